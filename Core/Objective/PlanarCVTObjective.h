@@ -1,0 +1,48 @@
+// The CVT energy of n sites in a polygonal domain (paper eq. 1).
+//
+// Wraps RestrictedVoronoi2D as an Objective: F, its gradient 2 m_i (x_i - c_i)
+// and, for the second-order methods, the exact Hessian. Step control keeps
+// sites inside the domain: admissibleStep() returns the largest step for
+// which every site of X + t D is in the closed domain. The Lloyd map sends a
+// site to its centroid; in a non-convex domain the centroid can fall outside,
+// then the site moves to the nearest domain point instead.
+#ifndef CVT_OBJECTIVE_PLANARCVTOBJECTIVE_H
+#define CVT_OBJECTIVE_PLANARCVTOBJECTIVE_H
+
+#include "Optimization/Objective.h"
+#include "Voronoi/RestrictedVoronoi2D.h"
+
+namespace cvt
+{
+
+class PlanarCVTObjective : public Objective
+{
+public:
+  PlanarCVTObjective(const PolygonDomain& domain, const Density& density, Eigen::Index sites);
+
+  int dimension() const override { return 2; }
+  Eigen::Index numberOfSites() const override { return Sites; }
+
+  using Objective::evaluate;
+  double evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& gradient,
+    Eigen::SparseMatrix<double>* hessian) override;
+
+  const Eigen::VectorXd& masses() const override { return Diagram.masses(); }
+  const Eigen::VectorXd& centroids() const override { return Diagram.centroids(); }
+  void lloydMap(const Eigen::VectorXd& x, Eigen::VectorXd& next) const override;
+  double admissibleStep(
+    const Eigen::VectorXd& x, const Eigen::VectorXd& d, double tMax) const override;
+  bool hasHessian() const override { return true; }
+
+  const PolygonDomain& domain() const { return Domain; }
+  const RestrictedVoronoi2D& diagram() const { return Diagram; }
+
+private:
+  const PolygonDomain& Domain;
+  Eigen::Index Sites;
+  RestrictedVoronoi2D Diagram;
+};
+
+} // namespace cvt
+
+#endif

@@ -1,0 +1,78 @@
+#include "Optimization/Optimizer.h"
+
+#include "Common/Errors.h"
+
+#include <cmath>
+
+namespace cvt
+{
+
+const char* toString(StopReason reason)
+{
+  switch (reason)
+  {
+    case StopReason::GradientTolerance:
+      return "gradient tolerance reached";
+    case StopReason::MaximumIterations:
+      return "maximum number of iterations reached";
+    case StopReason::NoSufficientDecrease:
+      return "no sufficient decrease in the line search";
+    case StopReason::Stagnation:
+      return "iterate no longer moves";
+    case StopReason::Aborted:
+      return "aborted";
+    case StopReason::Failure:
+      return "failure";
+  }
+  return "unknown";
+}
+
+void Optimizer::setMaximumIterations(int iterations)
+{
+  if (iterations < 0)
+  {
+    throw InvalidArgumentError(
+      "maximum number of iterations must be >= 0, got " + std::to_string(iterations));
+  }
+  MaximumIterations = iterations;
+}
+
+void Optimizer::setGradientTolerance(double tolerance)
+{
+  if (!(tolerance >= 0.0) || !std::isfinite(tolerance))
+  {
+    throw InvalidArgumentError(
+      "gradient tolerance must be finite and >= 0, got " + std::to_string(tolerance));
+  }
+  GradientTolerance = tolerance;
+}
+
+void Optimizer::startRun(OptimizationResult& result)
+{
+  Start = std::chrono::steady_clock::now();
+  result = OptimizationResult();
+}
+
+bool Optimizer::record(OptimizationResult& result, int iteration, double energy,
+  double gradientNorm, long long evaluations)
+{
+  IterationRecord row;
+  row.Iteration = iteration;
+  row.Energy = energy;
+  row.GradientNorm = gradientNorm;
+  row.Evaluations = evaluations;
+  row.Seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - Start).count();
+  result.History.push_back(row);
+  return !Callback || Callback(row);
+}
+
+OptimizationResult& Optimizer::finish(
+  OptimizationResult& result, StopReason reason, std::string message)
+{
+  result.Reason = reason;
+  result.Message = message.empty() ? std::string(toString(reason)) : std::move(message);
+  return result;
+}
+
+} // namespace cvt
