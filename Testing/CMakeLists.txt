@@ -14,3 +14,7 @@ function(cvt_add_gtest name)
 endfunction()
 
 add_subdirectory(Core)
+if (VTKCVT_BUILD_FILTERS)
+  add_subdirectory(Filters)
+  add_subdirectory(Python)
+endif ()

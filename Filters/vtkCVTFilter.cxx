@@ -1,0 +1,192 @@
+#include "vtkCVTFilter.h"
+
+#include "vtkDataObject.h"
+#include "vtkImplicitFunction.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointSet.h"
+#include "vtkPolyData.h"
+#include "vtkTable.h"
+
+#include <algorithm>
+
+
+vtkStandardNewMacro(vtkCVTFilter);
+vtkCxxSetObjectMacro(vtkCVTFilter, DensityFunction, vtkImplicitFunction);
+
+namespace
+{
+enum OutputPort
+{
+  CellsPort = 0,
+  SitesPort = 1,
+  HistoryPort = 2
+};
+}
+
+//------------------------------------------------------------------------------
+vtkCVTFilter::vtkCVTFilter()
+  : Method(LBFGS)
+  , NumberOfSites(100)
+  , RandomSeed(0)
+  , MaximumNumberOfIterations(1000)
+  , GradientTolerance(1e-7)
+  , LBFGSMemory(7)
+  , DensityFunction(nullptr)
+  , DensitySubdivisions(0)
+  , DensityArrayName(nullptr)
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(3);
+}
+
+//------------------------------------------------------------------------------
+vtkCVTFilter::~vtkCVTFilter()
+{
+  this->SetDensityFunction(nullptr);
+  this->SetDensityArrayName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+const char* vtkCVTFilter::GetMethodAsString()
+{
+  switch (this->Method)
+  {
+    case LLOYD:
+      return "Lloyd";
+    case LBFGS:
+      return "LBFGS";
+    case PLBFGS:
+      return "PLBFGS";
+    case NEWTON:
+      return "Newton";
+    case LLOYD_NEWTON:
+      return "LloydNewton";
+  }
+  return "Unknown";
+}
+
+//------------------------------------------------------------------------------
+void vtkCVTFilter::SetInitialSitesConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+//------------------------------------------------------------------------------
+void vtkCVTFilter::SetInitialSitesData(vtkDataObject* sites)
+{
+  this->SetInputData(1, sites);
+}
+
+//------------------------------------------------------------------------------
+vtkPolyData* vtkCVTFilter::GetSitesOutput()
+{
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(SitesPort));
+}
+
+//------------------------------------------------------------------------------
+vtkTable* vtkCVTFilter::GetHistoryOutput()
+{
+  return vtkTable::SafeDownCast(this->GetOutputDataObject(HistoryPort));
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkCVTFilter::GetMTime()
+{
+  vtkMTimeType mtime = this->Superclass::GetMTime();
+  if (this->DensityFunction)
+  {
+    mtime = std::max(mtime, this->DensityFunction->GetMTime());
+  }
+  return mtime;
+}
+
+//------------------------------------------------------------------------------
+int vtkCVTFilter::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    return 1;
+  }
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
+  return 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkCVTFilter::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  switch (port)
+  {
+    case CellsPort:
+      // The concrete type follows the input (RequestDataObject).
+      info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkDataObject");
+      return 1;
+    case SitesPort:
+      info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkPolyData");
+      return 1;
+    case HistoryPort:
+      info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
+      return 1;
+  }
+  return 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkCVTFilter::RequestDataObject(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // Planar (vtkPolyData) domains give polygonal cells. Volume domains will
+  // give a vtkUnstructuredGrid of polyhedra here.
+  auto ensure = [outputVector](int port, const char* type, auto makeObject) {
+    vtkInformation* info = outputVector->GetInformationObject(port);
+    vtkDataObject* current = info->Get(vtkDataObject::DATA_OBJECT());
+    if (!current || !current->IsA(type))
+    {
+      auto object = makeObject();
+      info->Set(vtkDataObject::DATA_OBJECT(), object);
+      object->FastDelete();
+    }
+  };
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  if (input && !vtkPolyData::SafeDownCast(input))
+  {
+    vtkErrorMacro("the domain must be a vtkPolyData, got a " << input->GetClassName());
+    return 0;
+  }
+  ensure(CellsPort, "vtkPolyData", [] { return vtkPolyData::New(); });
+  ensure(SitesPort, "vtkPolyData", [] { return vtkPolyData::New(); });
+  ensure(HistoryPort, "vtkTable", [] { return vtkTable::New(); });
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkCVTFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Method: " << this->GetMethodAsString() << "\n";
+  os << indent << "NumberOfSites: " << this->NumberOfSites << "\n";
+  os << indent << "RandomSeed: " << this->RandomSeed << "\n";
+  os << indent << "MaximumNumberOfIterations: " << this->MaximumNumberOfIterations << "\n";
+  os << indent << "GradientTolerance: " << this->GradientTolerance << "\n";
+  os << indent << "LBFGSMemory: " << this->LBFGSMemory << "\n";
+  os << indent << "DensityFunction: ";
+  if (this->DensityFunction)
+  {
+    os << "\n";
+    this->DensityFunction->PrintSelf(os, indent.GetNextIndent());
+  }
+  else
+  {
+    os << "(none)\n";
+  }
+  os << indent << "DensitySubdivisions: " << this->DensitySubdivisions << "\n";
+  os << indent << "DensityArrayName: "
+     << (this->DensityArrayName ? this->DensityArrayName : "(none)") << "\n";
+}

@@ -1,0 +1,225 @@
+/**
+ * @class   vtkCVTFilter
+ * @brief   centroidal Voronoi tessellation of a planar polygonal domain
+ *
+ * vtkCVTFilter computes a centroidal Voronoi tessellation (CVT): sites
+ * x_1..x_n in a domain Omega such that every site is the centroid (for the
+ * density rho) of its Voronoi cell restricted to Omega. A CVT is a critical
+ * point of the energy F(X) = sum_i \int_{Omega_i} rho(x) |x - x_i|^2, whose
+ * gradient is dF/dx_i = 2 m_i (x_i - c_i). The filter minimises F by L-BFGS
+ * (default, Liu, Wang, Levy et al. 2009) or Lloyd's method; the mathematics
+ * lives in the VTK-free vtkCVT Core, this class only converts.
+ *
+ * Input 0 (required): the domain, a vtkPolyData lying in one plane (any
+ * plane: it is fitted, the problem solved in 2D plane coordinates and the
+ * results mapped back). Either
+ *  - polygons and/or closed polyline loops (a polyline is closed when its
+ *    first and last points coincide; loose line segments are chained into
+ *    loops). Loops may be convex or not; a loop inside another is a hole, a
+ *    loop inside a hole an island; or
+ *  - a triangle mesh (polygons sharing edges, e.g. from vtkDelaunay2D or
+ *    vtkTriangleFilter): the domain is the area it covers. With
+ *    DensityArrayName such a mesh carries a piecewise-linear density.
+ * Input 1 (optional): initial sites, any vtkPointSet whose points lie in the
+ * domain's plane. Without it, NumberOfSites random sites are drawn with
+ * probability proportional to rho from RandomSeed.
+ *
+ * Outputs (the types are fixed per input type; RequestDataObject makes them):
+ *  - 0, the cells: vtkPolyData (for planar input; volume input will give a
+ *    vtkUnstructuredGrid of polyhedra). One polygon per connected piece of a
+ *    restricted Voronoi cell (in a non-convex domain a cell can have several
+ *    pieces). Cell data: SiteId (vtkIdType), Mass (\int rho over the piece),
+ *    Centroid (3 components), Energy (\int rho |x - x_i|^2 over the piece).
+ *    Field data: Energy, GradientNorm, Iterations, Evaluations (numbers),
+ *    StopReason, StopMessage, Optimizer (strings), all of the final sites.
+ *  - 1, the sites: vtkPolyData with one vertex cell per site. Point data:
+ *    Mass (m_i, summed over the cell's pieces), Gradient (dF/dx_i, 3
+ *    components, in the plane).
+ *  - 2, the convergence history: vtkTable with one row per iteration (row 0
+ *    is the initial sites): Iteration, Energy, GradientNorm, Evaluations
+ *    (cumulative energy evaluations), Seconds (wall time).
+ *
+ * The filter reports progress every iteration (iteration / maximum) and
+ * stops at the next iteration when AbortExecute is set (e.g. from a
+ * ProgressEvent observer); the outputs then describe the sites reached.
+ *
+ * Bad input (an empty, degenerate, self-intersecting or non-planar domain,
+ * non-finite coordinates, a missing or non-positive density, invalid sites,
+ * out-of-range parameters) gives a vtkErrorMacro naming the problem, empty
+ * outputs and a failed update; it never crashes.
+ *
+ * @sa
+ * vtkVoronoi2D vtkDelaunay2D
+ */
+
+#ifndef vtkCVTFilter_h
+#define vtkCVTFilter_h
+
+#include "vtkCVTFiltersModule.h" // For export macro
+#include "vtkDataObjectAlgorithm.h"
+
+class vtkImplicitFunction;
+class vtkPolyData;
+class vtkTable;
+
+class VTKCVTFILTERS_EXPORT vtkCVTFilter : public vtkDataObjectAlgorithm
+{
+public:
+  ///@{
+  /**
+   * Standard methods for instantiation, type information, and printing.
+   */
+  static vtkCVTFilter* New();
+  vtkTypeMacro(vtkCVTFilter, vtkDataObjectAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+  ///@}
+
+  /**
+   * The optimization methods. The numbering is stable.
+   */
+  enum MethodType
+  {
+    LLOYD = 0,       ///< Lloyd's fixed-point iteration (sites <- centroids)
+    LBFGS = 1,       ///< L-BFGS(LBFGSMemory), the default
+    PLBFGS = 2,      ///< preconditioned L-BFGS (paper section 4.3)
+    NEWTON = 3,      ///< Newton with a modified-Cholesky Hessian
+    LLOYD_NEWTON = 4 ///< Lloyd, then Newton on X - T(X) (paper section 5.2)
+  };
+
+  ///@{
+  /**
+   * The optimization method (default LBFGS). Methods that the linked Core
+   * does not provide yet are reported as an error by RequestData.
+   */
+  vtkSetClampMacro(Method, int, LLOYD, LLOYD_NEWTON);
+  vtkGetMacro(Method, int);
+  void SetMethodToLloyd() { this->SetMethod(LLOYD); }
+  void SetMethodToLBFGS() { this->SetMethod(LBFGS); }
+  void SetMethodToPLBFGS() { this->SetMethod(PLBFGS); }
+  void SetMethodToNewton() { this->SetMethod(NEWTON); }
+  void SetMethodToLloydNewton() { this->SetMethod(LLOYD_NEWTON); }
+  const char* GetMethodAsString();
+  ///@}
+
+  ///@{
+  /**
+   * Number of random initial sites (default 100), used when input 1 is not
+   * connected. Must be >= 1; RequestData reports other values.
+   */
+  vtkSetMacro(NumberOfSites, vtkIdType);
+  vtkGetMacro(NumberOfSites, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
+   * Seed of the random initial sites (default 0). The same seed and input
+   * give the same sites and the same result.
+   */
+  vtkSetMacro(RandomSeed, vtkTypeUInt64);
+  vtkGetMacro(RandomSeed, vtkTypeUInt64);
+  ///@}
+
+  ///@{
+  /**
+   * Iteration budget of the optimizer (default 1000, the paper's setting).
+   */
+  vtkSetClampMacro(MaximumNumberOfIterations, int, 0, VTK_INT_MAX);
+  vtkGetMacro(MaximumNumberOfIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * The optimizer stops when the Euclidean norm of the gradient of F over
+   * all sites is at most this (default 1e-7, the paper's setting).
+   */
+  vtkSetClampMacro(GradientTolerance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(GradientTolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Number M of correction pairs kept by L-BFGS (default 7).
+   */
+  vtkSetClampMacro(LBFGSMemory, int, 1, VTK_INT_MAX);
+  vtkGetMacro(LBFGSMemory, int);
+  ///@}
+
+  ///@{
+  /**
+   * The density rho, evaluated at points of the domain's plane (default
+   * none: rho = 1, unless DensityArrayName is set). Values must be finite
+   * and > 0 on the domain. Cell integrals use a degree-5 triangle
+   * quadrature, each triangle split DensitySubdivisions times (4^s parts).
+   * Evaluated from one thread (implicit functions may cache state).
+   */
+  virtual void SetDensityFunction(vtkImplicitFunction*);
+  vtkGetObjectMacro(DensityFunction, vtkImplicitFunction);
+  ///@}
+
+  ///@{
+  /**
+   * Subdivisions of each quadrature triangle for DensityFunction, in [0, 6]
+   * (default 0).
+   */
+  vtkSetClampMacro(DensitySubdivisions, int, 0, 6);
+  vtkGetMacro(DensitySubdivisions, int);
+  ///@}
+
+  ///@{
+  /**
+   * Name of a one-component point array on the domain giving rho at the
+   * domain's vertices, linear in between (on each triangle of a triangle
+   * mesh input; on the domain's own triangulation of its loop vertices for
+   * polygon input). Default none. Values must be finite and > 0. Setting
+   * both this and DensityFunction is an error.
+   */
+  vtkSetStringMacro(DensityArrayName);
+  vtkGetStringMacro(DensityArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * Connect the optional initial sites (input port 1).
+   */
+  void SetInitialSitesConnection(vtkAlgorithmOutput* output);
+  void SetInitialSitesData(vtkDataObject* sites);
+  ///@}
+
+  ///@{
+  /**
+   * The outputs by role (see the class description).
+   */
+  vtkPolyData* GetSitesOutput();
+  vtkTable* GetHistoryOutput();
+  ///@}
+
+  /**
+   * Includes the DensityFunction's modification time.
+   */
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkCVTFilter();
+  ~vtkCVTFilter() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestDataObject(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  int Method;
+  vtkIdType NumberOfSites;
+  vtkTypeUInt64 RandomSeed;
+  int MaximumNumberOfIterations;
+  double GradientTolerance;
+  int LBFGSMemory;
+  vtkImplicitFunction* DensityFunction;
+  int DensitySubdivisions;
+  char* DensityArrayName;
+
+private:
+  vtkCVTFilter(const vtkCVTFilter&) = delete;
+  void operator=(const vtkCVTFilter&) = delete;
+};
+
+#endif
