@@ -1,0 +1,282 @@
+#include "Delaunay/Delaunay2D.h"
+
+#include "Common/Errors.h"
+
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+namespace cvt
+{
+
+namespace
+{
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>;
+using FaceBase = CGAL::Triangulation_face_base_with_info_2<int, Kernel>;
+using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
+using Triangulation = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
+using Point = Kernel::Point_2;
+using VertexHandle = Triangulation::Vertex_handle;
+using FaceHandle = Triangulation::Face_handle;
+
+constexpr int FrameVertex = -1;
+
+Point point(const Eigen::VectorXd& sites, int i)
+{
+  return Point(sites[2 * i], sites[2 * i + 1]);
+}
+
+[[noreturn]] void throwDuplicate(const Eigen::VectorXd& sites)
+{
+  const int n = static_cast<int>(sites.size() / 2);
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  auto key = [&](int i) { return std::make_pair(sites[2 * i], sites[2 * i + 1]); };
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
+  for (int k = 1; k < n; ++k)
+  {
+    if (key(order[k - 1]) == key(order[k]))
+    {
+      const int a = std::min(order[k - 1], order[k]), b = std::max(order[k - 1], order[k]);
+      std::ostringstream msg;
+      msg << "sites " << a << " and " << b << " coincide at (" << sites[2 * a] << ", "
+          << sites[2 * a + 1] << ")";
+      throw InvalidSitesError(msg.str());
+    }
+  }
+  throw InvalidSitesError("coincident sites");
+}
+} // namespace
+
+struct Delaunay2D::Impl
+{
+  Triangulation Dt;
+  std::vector<VertexHandle> SiteVertex;
+  std::vector<FaceHandle> Faces;          // finite faces; face->info() indexes this
+  std::vector<Eigen::Vector2d> Circumcentres;
+  Eigen::Vector2d ValidLower, ValidUpper; // sites must stay in here for the frame to hold
+  Statistics Stats;
+
+  void rebuild(const Eigen::VectorXd& sites, const Eigen::Vector2d& lower,
+    const Eigen::Vector2d& upper);
+  bool repair(const Eigen::VectorXd& sites);
+  void indexFaces();
+  void computeCircumcentres();
+};
+
+void Delaunay2D::Impl::rebuild(
+  const Eigen::VectorXd& sites, const Eigen::Vector2d& lower, const Eigen::Vector2d& upper)
+{
+  const int n = static_cast<int>(sites.size() / 2);
+  // Region R = bbox(domain ∪ sites), L its diagonal. Frame corners 4L beyond
+  // R: a point of the domain is within 2L of every site in R grown by L/2,
+  // but more than 4L from every frame vertex, so frame cells never reach it.
+  Eigen::Vector2d lo = lower, hi = upper;
+  for (int i = 0; i < n; ++i)
+  {
+    lo = lo.cwiseMin(Eigen::Vector2d(sites[2 * i], sites[2 * i + 1]));
+    hi = hi.cwiseMax(Eigen::Vector2d(sites[2 * i], sites[2 * i + 1]));
+  }
+  const double diagonal = std::max((hi - lo).norm(), 1e-300);
+  ValidLower = lo.array() - 0.5 * diagonal;
+  ValidUpper = hi.array() + 0.5 * diagonal;
+  const Eigen::Vector2d flo = lo.array() - 4.0 * diagonal;
+  const Eigen::Vector2d fhi = hi.array() + 4.0 * diagonal;
+
+  std::vector<std::pair<Point, int>> points;
+  points.reserve(n + 4);
+  for (int i = 0; i < n; ++i)
+  {
+    points.emplace_back(point(sites, i), i);
+  }
+  points.emplace_back(Point(flo.x(), flo.y()), FrameVertex);
+  points.emplace_back(Point(fhi.x(), flo.y()), FrameVertex);
+  points.emplace_back(Point(fhi.x(), fhi.y()), FrameVertex);
+  points.emplace_back(Point(flo.x(), fhi.y()), FrameVertex);
+
+  Dt.clear();
+  Dt.insert(points.begin(), points.end());
+  if (static_cast<int>(Dt.number_of_vertices()) != n + 4)
+  {
+    throwDuplicate(sites);
+  }
+  SiteVertex.assign(n, VertexHandle());
+  for (auto v = Dt.finite_vertices_begin(); v != Dt.finite_vertices_end(); ++v)
+  {
+    if (v->info() != FrameVertex)
+    {
+      SiteVertex[v->info()] = v;
+    }
+  }
+  indexFaces();
+  ++Stats.Rebuilds;
+}
+
+void Delaunay2D::Impl::indexFaces()
+{
+  Faces.clear();
+  Faces.reserve(Dt.number_of_faces());
+  for (auto f = Dt.all_faces_begin(); f != Dt.all_faces_end(); ++f)
+  {
+    f->info() = -1;
+  }
+  for (auto f = Dt.finite_faces_begin(); f != Dt.finite_faces_end(); ++f)
+  {
+    f->info() = static_cast<int>(Faces.size());
+    Faces.push_back(f);
+  }
+}
+
+bool Delaunay2D::Impl::repair(const Eigen::VectorXd& sites)
+{
+  const int n = static_cast<int>(SiteVertex.size());
+  for (int i = 0; i < n; ++i)
+  {
+    SiteVertex[i]->set_point(point(sites, i));
+  }
+  const auto orientation = Dt.geom_traits().orientation_2_object();
+  for (const FaceHandle& f : Faces)
+  {
+    if (orientation(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()) !=
+      CGAL::LEFT_TURN)
+    {
+      return false; // a triangle inverted or collapsed: rebuild
+    }
+  }
+  // Lawson flips; both faces of a flip are reused by CGAL, so the face
+  // indices stay valid.
+  const auto inCircle = Dt.geom_traits().side_of_oriented_circle_2_object();
+  std::vector<std::pair<FaceHandle, int>> stack;
+  stack.reserve(3 * Faces.size());
+  for (const FaceHandle& f : Faces)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (f->info() < f->neighbor(k)->info()) // each finite-finite edge once
+      {
+        stack.emplace_back(f, k);
+      }
+    }
+  }
+  long long flips = 0;
+  while (!stack.empty())
+  {
+    const auto [f, k] = stack.back();
+    stack.pop_back();
+    const FaceHandle g = f->neighbor(k);
+    if (Dt.is_infinite(g))
+    {
+      continue;
+    }
+    const Point& opposite = g->vertex(g->index(f))->point();
+    if (inCircle(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point(),
+          opposite) == CGAL::ON_POSITIVE_SIDE)
+    {
+      Dt.flip(f, k);
+      ++flips;
+      for (int j = 0; j < 3; ++j)
+      {
+        stack.emplace_back(f, j);
+        stack.emplace_back(g, j);
+      }
+    }
+  }
+  Stats.Flips += flips;
+  ++Stats.Repairs;
+  return true;
+}
+
+void Delaunay2D::Impl::computeCircumcentres()
+{
+  Circumcentres.resize(Faces.size());
+  const auto circumcentre = Dt.geom_traits().construct_circumcenter_2_object();
+  for (std::size_t k = 0; k < Faces.size(); ++k)
+  {
+    const FaceHandle& f = Faces[k];
+    const Point c =
+      circumcentre(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
+    Circumcentres[k] = Eigen::Vector2d(c.x(), c.y());
+  }
+}
+
+Delaunay2D::Delaunay2D() : Internals(std::make_unique<Impl>()) {}
+Delaunay2D::~Delaunay2D() = default;
+
+void Delaunay2D::update(
+  const Eigen::VectorXd& sites, const Eigen::Vector2d& lower, const Eigen::Vector2d& upper)
+{
+  if (sites.size() % 2 != 0)
+  {
+    throw InvalidSitesError("site coordinates must come in (x, y) pairs");
+  }
+  const int n = static_cast<int>(sites.size() / 2);
+  bool inFrame = static_cast<int>(Internals->SiteVertex.size()) == n;
+  for (int i = 0; i < n; ++i)
+  {
+    const double x = sites[2 * i], y = sites[2 * i + 1];
+    if (!std::isfinite(x) || !std::isfinite(y))
+    {
+      std::ostringstream msg;
+      msg << "site " << i << " has a non-finite coordinate (" << x << ", " << y << ")";
+      throw InvalidSitesError(msg.str());
+    }
+    inFrame = inFrame && x > Internals->ValidLower.x() && x < Internals->ValidUpper.x() &&
+      y > Internals->ValidLower.y() && y < Internals->ValidUpper.y();
+  }
+  if (!inFrame || !Internals->repair(sites))
+  {
+    Internals->rebuild(sites, lower, upper);
+  }
+  Internals->computeCircumcentres();
+}
+
+int Delaunay2D::numberOfSites() const
+{
+  return static_cast<int>(Internals->SiteVertex.size());
+}
+
+void Delaunay2D::voronoiCell(
+  int i, std::vector<Eigen::Vector2d>& vertices, std::vector<int>& neighbors) const
+{
+  vertices.clear();
+  neighbors.clear();
+  const VertexHandle v = Internals->SiteVertex[i];
+  auto face = Internals->Dt.incident_faces(v);
+  const auto done = face;
+  do
+  {
+    const int iv = face->index(v);
+    vertices.push_back(Internals->Circumcentres[face->info()]);
+    neighbors.push_back(face->vertex(Triangulation::cw(iv))->info());
+  } while (++face != done);
+}
+
+std::vector<int> Delaunay2D::neighbors(int i) const
+{
+  std::vector<int> result;
+  auto w = Internals->Dt.incident_vertices(Internals->SiteVertex[i]);
+  const auto done = w;
+  do
+  {
+    if (!Internals->Dt.is_infinite(w) && w->info() != FrameVertex)
+    {
+      result.push_back(w->info());
+    }
+  } while (++w != done);
+  std::sort(result.begin(), result.end());
+  return result;
+}
+
+const Delaunay2D::Statistics& Delaunay2D::statistics() const
+{
+  return Internals->Stats;
+}
+
+} // namespace cvt
