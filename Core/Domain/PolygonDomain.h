@@ -5,13 +5,17 @@
 // domain is the closed region of odd winding depth. Orientation is
 // normalised on construction (outer boundaries counter-clockwise, holes
 // clockwise) and validated: every loop has >= 3 distinct vertices and
-// positive area, no loop self-intersects or touches another, coordinates are
-// finite. Problems are reported by InvalidDomainError naming the loop and
-// vertex.
+// positive area, no loop self-intersects or touches another (no shared
+// vertex, no vertex on another edge, no overlapping collinear edges),
+// coordinates are finite. Problems are reported by InvalidDomainError naming
+// the loop and vertex.
 //
 // The domain keeps a constrained Delaunay triangulation of its loops (CGAL,
 // exact predicates, no Steiner points) and a partition into convex parts
 // built from it; the restricted Voronoi diagram clips cells against these.
+//
+// A domain is immutable once built; copies share its data. Every const
+// method is safe to call from many threads at once.
 #ifndef CVT_DOMAIN_POLYGONDOMAIN_H
 #define CVT_DOMAIN_POLYGONDOMAIN_H
 
@@ -30,6 +34,10 @@ using PolygonLoop = std::vector<Point2>;
 class PolygonDomain
 {
 public:
+  /// Largest number of vertices of a convex part (the partition stops
+  /// merging there, so that clipping a cell against one part stays cheap).
+  static constexpr int MaximumConvexPartVertices = 16;
+
   /// Builds the domain bounded by `loops` (any orientation, any order).
   /// Consecutive duplicate vertices and a closing vertex equal to the first
   /// are dropped. Throws InvalidDomainError.
@@ -37,8 +45,10 @@ public:
 
   /// Builds the domain covered by a triangulation (e.g. to carry a
   /// piecewise-linear density on it). Triangles must be non-degenerate and
-  /// form an edge-manifold, non-overlapping set; their orientation is
-  /// normalised. The given triangles are kept as the domain triangulation.
+  /// form an edge-manifold, non-overlapping set whose boundary loops are
+  /// simple and disjoint; their orientation is normalised (each triangle made
+  /// counter-clockwise). The points and triangles are kept as the domain
+  /// triangulation, in the given order. Throws InvalidDomainError.
   static PolygonDomain fromTriangulation(
     const std::vector<Point2>& points, const std::vector<std::array<int, 3>>& triangles);
 
@@ -48,7 +58,8 @@ public:
   PolygonDomain& operator=(PolygonDomain&&) noexcept;
   ~PolygonDomain();
 
-  /// The normalised loops: outer boundaries counter-clockwise, holes clockwise.
+  /// The normalised loops: outer boundaries counter-clockwise, holes
+  /// clockwise (for fromTriangulation: the boundary loops of the triangles).
   const std::vector<PolygonLoop>& loops() const;
 
   /// Area of the domain.
@@ -58,12 +69,27 @@ public:
   const Point2& lowerCorner() const;
   const Point2& upperCorner() const;
 
-  /// Whether every part is convex and there is one (fast paths).
+  /// Whether the domain is a single convex polygon (then convexParts() is
+  /// that one polygon: fast paths).
   bool isConvex() const;
 
   /// Triangulation of the domain: vertices and counter-clockwise triangles.
+  /// From loops: the distinct loop vertices in input order (loop by loop,
+  /// each loop in the order given, dropped duplicates left out; see
+  /// triangulationVertexSources()). From fromTriangulation: the given points.
   const std::vector<Point2>& triangulationVertices() const;
   const std::vector<std::array<int, 3>>& triangles() const;
+
+  /// Where triangulation vertex k came from: loop index and vertex index in
+  /// the loops given to the constructor (indices before duplicates were
+  /// dropped), so that per-input-vertex data (e.g. density values) can be
+  /// carried over. For fromTriangulation, Loop = -1 and Vertex = k.
+  struct VertexSource
+  {
+    int Loop = -1;
+    int Vertex = -1;
+  };
+  const std::vector<VertexSource>& triangulationVertexSources() const;
 
   /// A convex polygon of the partition (counter-clockwise, no three
   /// consecutive vertices collinear) and the domain triangles it unites.
@@ -73,30 +99,44 @@ public:
     std::vector<int> Triangles;
     Point2 Lower, Upper; ///< bounding box
     /// Per edge k (from vertex k to k+1): true when it lies on the domain
-    /// boundary, false when it is an interior diagonal shared with another part.
+    /// boundary, false when it is an interior diagonal shared with another
+    /// part (diagonals are whole edges of both parts: no T-junctions).
     std::vector<bool> BoundaryEdge;
   };
 
   /// Convex parts covering the domain without overlap. With
-  /// `trianglesOnly`, every part is a single domain triangle (needed when
-  /// the density is linear per triangle).
+  /// `trianglesOnly`, every part is a single domain triangle, part k being
+  /// triangle k (needed when the density is linear per triangle; built on
+  /// first use). Otherwise domain triangles are merged greedily
+  /// (Hertel-Mehlhorn) into convex parts of at most
+  /// MaximumConvexPartVertices vertices; a convex domain is one part.
   const std::vector<ConvexPart>& convexParts(bool trianglesOnly = false) const;
 
-  /// Indices of the convex parts whose bounding box meets the box [lo, hi].
+  /// Indices (ascending) of the convex parts whose closed bounding box meets
+  /// the closed box [lo, hi]. Cost O(1 + answer) for boxes of about a
+  /// part's size (uniform grid over the part boxes). `parts` is cleared first.
   void partsOverlapping(const Point2& lo, const Point2& hi, std::vector<int>& parts,
     bool trianglesOnly = false) const;
 
-  /// Whether p is in the closed domain (exact predicates).
+  /// Whether p is in the closed domain (exact predicates; boundary points
+  /// are inside). O(1) for typical points (uniform grid of cells known to be
+  /// inside, outside, or crossed by the boundary).
   bool contains(const Point2& p) const;
 
-  /// Index of the domain triangle containing p, or -1 outside. `hint` is a
-  /// triangle near p (e.g. the previous answer) that speeds up the walk.
+  /// Index of a domain triangle containing p (closed), or -1 outside. `hint`
+  /// is a triangle near p (e.g. the previous answer): a short walk from it
+  /// is tried before the grid.
   int locateTriangle(const Point2& p, int hint = -1) const;
+
+  /// The point of the closed domain nearest to p (p itself when inside);
+  /// the result is guaranteed to satisfy contains(). Cost O(boundary edges)
+  /// for points outside.
+  Point2 closestPoint(const Point2& p) const;
 
 private:
   PolygonDomain();
   struct Impl;
-  std::unique_ptr<Impl> Internals;
+  std::shared_ptr<const Impl> Internals;
 };
 
 } // namespace cvt

@@ -1,0 +1,779 @@
+// Tests of the planar domain: validation, orientation, triangulation, convex
+// partition, point location and part queries, against analytic areas and
+// brute-force oracles written independently here.
+#include "Common/Errors.h"
+#include "Common/Random.h"
+#include "Domain/PolygonDomain.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include <string>
+#include <thread>
+
+using cvt::InvalidDomainError;
+using cvt::Point2;
+using cvt::PolygonDomain;
+using cvt::PolygonLoop;
+
+namespace
+{
+
+const double Pi = 3.14159265358979323846;
+
+PolygonLoop regularPolygon(int n, double radius, Point2 center = Point2::Zero(), double phase = 0)
+{
+  PolygonLoop loop;
+  for (int k = 0; k < n; ++k)
+  {
+    const double a = phase + 2 * Pi * k / n;
+    loop.emplace_back(center.x() + radius * std::cos(a), center.y() + radius * std::sin(a));
+  }
+  return loop;
+}
+
+PolygonLoop box(double x0, double y0, double x1, double y1)
+{
+  return { { x0, y0 }, { x1, y0 }, { x1, y1 }, { x0, y1 } };
+}
+
+PolygonLoop reversed(PolygonLoop loop)
+{
+  std::reverse(loop.begin(), loop.end());
+  return loop;
+}
+
+/// A star with n spikes: outer radius R, inner radius r.
+PolygonLoop star(int n, double R, double r)
+{
+  PolygonLoop loop;
+  for (int k = 0; k < 2 * n; ++k)
+  {
+    const double a = Pi * k / n;
+    const double rad = k % 2 == 0 ? R : r;
+    loop.emplace_back(rad * std::cos(a), rad * std::sin(a));
+  }
+  return loop;
+}
+
+double cross(const Point2& u, const Point2& v)
+{
+  return u.x() * v.y() - u.y() * v.x();
+}
+
+double signedArea(const PolygonLoop& loop)
+{
+  double a = 0;
+  for (std::size_t k = 0; k < loop.size(); ++k)
+  {
+    a += cross(loop[k], loop[(k + 1) % loop.size()]);
+  }
+  return 0.5 * a;
+}
+
+double triangleArea(const Point2& a, const Point2& b, const Point2& c)
+{
+  return 0.5 * cross(b - a, c - a);
+}
+
+/// Even-odd ray casting, independent of the library (for points away from
+/// the boundary).
+bool insideByCrossings(const std::vector<PolygonLoop>& loops, const Point2& p)
+{
+  bool inside = false;
+  for (const PolygonLoop& loop : loops)
+  {
+    for (std::size_t k = 0; k < loop.size(); ++k)
+    {
+      const Point2& a = loop[k];
+      const Point2& b = loop[(k + 1) % loop.size()];
+      if ((a.y() > p.y()) != (b.y() > p.y()))
+      {
+        const double x = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+        if (x > p.x())
+        {
+          inside = !inside;
+        }
+      }
+    }
+  }
+  return inside;
+}
+
+double distanceToSegment(const Point2& p, const Point2& a, const Point2& b)
+{
+  const Point2 ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (p - (a + t * ab)).norm();
+}
+
+double distanceToBoundary(const std::vector<PolygonLoop>& loops, const Point2& p)
+{
+  double d = std::numeric_limits<double>::infinity();
+  for (const PolygonLoop& loop : loops)
+  {
+    for (std::size_t k = 0; k < loop.size(); ++k)
+    {
+      d = std::min(d, distanceToSegment(p, loop[k], loop[(k + 1) % loop.size()]));
+    }
+  }
+  return d;
+}
+
+/// Checks the error type and that the message names what it should.
+void expectInvalid(const std::vector<PolygonLoop>& loops, const std::vector<std::string>& words)
+{
+  try
+  {
+    PolygonDomain domain(loops);
+    ADD_FAILURE() << "no InvalidDomainError; area " << domain.area();
+  }
+  catch (const InvalidDomainError& e)
+  {
+    const std::string message = e.what();
+    for (const std::string& w : words)
+    {
+      EXPECT_NE(message.find(w), std::string::npos) << "message '" << message << "' lacks '" << w << "'";
+    }
+  }
+}
+
+void expectInvalidTriangulation(const std::vector<Point2>& points,
+  const std::vector<std::array<int, 3>>& triangles, const std::string& word)
+{
+  try
+  {
+    PolygonDomain::fromTriangulation(points, triangles);
+    ADD_FAILURE() << "no InvalidDomainError";
+  }
+  catch (const InvalidDomainError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find(word), std::string::npos) << e.what();
+  }
+}
+
+/// Partition invariants: every part convex (counter-clockwise, within
+/// rounding), no three consecutive vertices collinear, parts partition the
+/// triangles, part area = sum of its triangle areas, total = domain area,
+/// boundary flags right (boundary edges lie on loops, diagonals are shared
+/// whole with exactly one other part, reversed).
+void checkPartition(const PolygonDomain& domain, bool trianglesOnly)
+{
+  const auto& parts = domain.convexParts(trianglesOnly);
+  const auto& V = domain.triangulationVertices();
+  const auto& T = domain.triangles();
+  ASSERT_FALSE(parts.empty());
+  std::vector<int> owner(T.size(), -1);
+  double total = 0;
+  std::map<std::pair<std::pair<double, double>, std::pair<double, double>>, int> diagonals;
+  for (std::size_t q = 0; q < parts.size(); ++q)
+  {
+    const auto& part = parts[q];
+    const std::size_t n = part.Vertices.size();
+    ASSERT_GE(n, 3u);
+    ASSERT_EQ(part.BoundaryEdge.size(), n);
+    if (!trianglesOnly)
+    {
+      EXPECT_LE(n, std::size_t(PolygonDomain::MaximumConvexPartVertices));
+    }
+    double area = 0;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const Point2& a = part.Vertices[k];
+      const Point2& b = part.Vertices[(k + 1) % n];
+      const Point2& c = part.Vertices[(k + 2) % n];
+      const double turn = cross(b - a, c - b);
+      const double scale = (b - a).norm() * (c - b).norm();
+      EXPECT_GT(turn, -1e-12 * scale) << "part " << q << " is not convex at vertex " << (k + 1) % n;
+      EXPECT_NE(turn, 0.0) << "part " << q << " has collinear vertices at " << (k + 1) % n;
+      EXPECT_TRUE(part.Lower.x() <= a.x() && a.x() <= part.Upper.x() && part.Lower.y() <= a.y() &&
+        a.y() <= part.Upper.y());
+      area += 0.5 * cross(a, b);
+      if (part.BoundaryEdge[k])
+      {
+        EXPECT_LT(distanceToBoundary(domain.loops(), 0.5 * (a + b)), 1e-12 * (1 + a.norm()))
+          << "part " << q << " edge " << k << " flagged as boundary is not on a loop";
+      }
+      else
+      {
+        diagonals[{ { a.x(), a.y() }, { b.x(), b.y() } }] += 1;
+      }
+    }
+    double trianglesArea = 0;
+    for (int t : part.Triangles)
+    {
+      ASSERT_GE(t, 0);
+      ASSERT_LT(t, int(T.size()));
+      EXPECT_EQ(owner[t], -1) << "triangle " << t << " in two parts";
+      owner[t] = int(q);
+      trianglesArea += triangleArea(V[T[t][0]], V[T[t][1]], V[T[t][2]]);
+    }
+    EXPECT_NEAR(area, trianglesArea, 1e-12 * std::max(1.0, std::abs(area)));
+    total += area;
+  }
+  for (std::size_t t = 0; t < T.size(); ++t)
+  {
+    EXPECT_GE(owner[t], 0) << "triangle " << t << " in no part";
+  }
+  EXPECT_NEAR(total, domain.area(), 1e-12 * domain.area());
+  for (const auto& [edge, count] : diagonals)
+  {
+    EXPECT_EQ(count, 1);
+    const auto twin = diagonals.find({ edge.second, edge.first });
+    EXPECT_TRUE(twin != diagonals.end()) << "diagonal without its twin in another part";
+  }
+}
+
+/// Random points in (a slight enlargement of) the bounding box.
+std::vector<Point2> randomPoints(const PolygonDomain& domain, int n, std::uint64_t seed)
+{
+  cvt::RandomGenerator random(seed);
+  const Point2 size = domain.upperCorner() - domain.lowerCorner();
+  const Point2 lo = domain.lowerCorner() - 0.05 * size;
+  std::vector<Point2> points;
+  for (int i = 0; i < n; ++i)
+  {
+    points.emplace_back(lo.x() + 1.1 * size.x() * random.uniform(), lo.y() + 1.1 * size.y() * random.uniform());
+  }
+  return points;
+}
+
+void checkContainsAgainstCrossings(const PolygonDomain& domain, const std::vector<PolygonLoop>& loops, int n)
+{
+  const double scale = (domain.upperCorner() - domain.lowerCorner()).norm();
+  int checked = 0;
+  for (const Point2& p : randomPoints(domain, n, 17))
+  {
+    if (distanceToBoundary(loops, p) < 1e-9 * scale)
+    {
+      continue;
+    }
+    ++checked;
+    EXPECT_EQ(domain.contains(p), insideByCrossings(loops, p)) << p.transpose();
+  }
+  EXPECT_GT(checked, n / 2);
+}
+
+} // namespace
+
+TEST(PolygonDomain, SquareAreaBoxAndOnePart)
+{
+  PolygonDomain d({ box(1, 2, 3, 5) });
+  EXPECT_DOUBLE_EQ(d.area(), 6.0);
+  EXPECT_EQ(d.lowerCorner(), Point2(1, 2));
+  EXPECT_EQ(d.upperCorner(), Point2(3, 5));
+  EXPECT_TRUE(d.isConvex());
+  ASSERT_EQ(d.convexParts().size(), 1u);
+  EXPECT_EQ(d.convexParts()[0].Vertices.size(), 4u);
+  EXPECT_EQ(d.triangles().size(), 2u);
+  checkPartition(d, false);
+  checkPartition(d, true);
+}
+
+TEST(PolygonDomain, RegularOctagonIsOneConvexPartEqualToTheOctagon)
+{
+  // Example 3 of the paper: vertices at radius 2.
+  const PolygonLoop octagon = regularPolygon(8, 2.0);
+  PolygonDomain d({ octagon });
+  EXPECT_NEAR(d.area(), 8 * std::sqrt(2.0), 1e-13);
+  EXPECT_TRUE(d.isConvex());
+  ASSERT_EQ(d.convexParts().size(), 1u);
+  const auto& part = d.convexParts()[0];
+  ASSERT_EQ(part.Vertices.size(), 8u);
+  // Same cyclic sequence of vertices (counter-clockwise), every edge boundary.
+  const auto start = std::find(part.Vertices.begin(), part.Vertices.end(), octagon[0]);
+  ASSERT_NE(start, part.Vertices.end());
+  const std::size_t s = start - part.Vertices.begin();
+  for (std::size_t k = 0; k < 8; ++k)
+  {
+    EXPECT_EQ(part.Vertices[(s + k) % 8], octagon[k]);
+    EXPECT_TRUE(part.BoundaryEdge[k]);
+  }
+  EXPECT_EQ(part.Triangles.size(), 6u);
+  EXPECT_NEAR(part.Lower.x(), -2, 1e-15);
+  EXPECT_NEAR(part.Upper.y(), 2, 1e-15);
+  checkPartition(d, true);
+  std::vector<int> hits;
+  d.partsOverlapping(Point2(-0.1, -0.1), Point2(0.1, 0.1), hits);
+  EXPECT_EQ(hits, std::vector<int>{ 0 });
+  d.partsOverlapping(Point2(5, 5), Point2(6, 6), hits);
+  EXPECT_TRUE(hits.empty());
+}
+
+TEST(PolygonDomain, CollinearVerticesAreDroppedFromParts)
+{
+  // A square with extra vertices in the middle of its sides.
+  PolygonDomain d({ { { 0, 0 }, { 1, 0 }, { 2, 0 }, { 2, 1 }, { 2, 2 }, { 1, 2 }, { 0, 2 }, { 0, 1 } } });
+  EXPECT_DOUBLE_EQ(d.area(), 4.0);
+  EXPECT_EQ(d.triangles().size(), 6u);
+  checkPartition(d, false);
+  // However merged, no part keeps a straight-angle vertex between boundary edges.
+  ASSERT_TRUE(d.isConvex());
+  EXPECT_EQ(d.convexParts()[0].Vertices.size(), 4u);
+}
+
+TEST(PolygonDomain, LargeConvexPolygonIsSplitAtTheVertexCap)
+{
+  PolygonDomain d({ regularPolygon(40, 1.0) });
+  EXPECT_NEAR(d.area(), 0.5 * 40 * std::sin(2 * Pi / 40), 1e-13);
+  EXPECT_FALSE(d.isConvex());
+  EXPECT_GE(d.convexParts().size(), 3u); // 40 vertices, at most 16 per part
+  checkPartition(d, false);
+}
+
+TEST(PolygonDomain, NonConvexAreas)
+{
+  // L-shape: 3x3 square minus a 2x2 corner.
+  PolygonDomain l({ { { 0, 0 }, { 3, 0 }, { 3, 1 }, { 1, 1 }, { 1, 3 }, { 0, 3 } } });
+  EXPECT_DOUBLE_EQ(l.area(), 5.0);
+  EXPECT_FALSE(l.isConvex());
+  checkPartition(l, false);
+  checkPartition(l, true);
+
+  // Star: 2n triangles (0, p_k, p_{k+1}) of area R r sin(pi/n) / 2.
+  const int n = 7;
+  const double R = 2, r = 0.7;
+  PolygonDomain s({ star(n, R, r) });
+  EXPECT_NEAR(s.area(), 2 * n * 0.5 * R * r * std::sin(Pi / n), 1e-13);
+  EXPECT_EQ(s.triangles().size(), std::size_t(2 * n - 2));
+  EXPECT_GE(s.convexParts().size(), std::size_t(n)); // every spike needs its own part
+  checkPartition(s, false);
+  checkContainsAgainstCrossings(s, s.loops(), 2000);
+}
+
+TEST(PolygonDomain, HolesAndTriangleCount)
+{
+  // n vertices and h holes give n + 2h - 2 triangles (no Steiner points).
+  const PolygonLoop outer = box(0, 0, 10, 6);
+  const PolygonLoop hole1 = regularPolygon(5, 1.0, Point2(3, 3));
+  const PolygonLoop hole2 = box(6, 2, 8, 4);
+  PolygonDomain d({ outer, hole1, hole2 });
+  const double holeArea = 0.5 * 5 * std::sin(2 * Pi / 5);
+  EXPECT_NEAR(d.area(), 60 - holeArea - 4, 1e-12);
+  EXPECT_EQ(d.triangles().size(), std::size_t(4 + 5 + 4 + 2 * 2 - 2));
+  checkPartition(d, false);
+  checkPartition(d, true);
+  checkContainsAgainstCrossings(d, d.loops(), 3000);
+  EXPECT_FALSE(d.contains(Point2(3, 3)));  // in hole 1
+  EXPECT_FALSE(d.contains(Point2(7, 3)));  // in hole 2
+  EXPECT_TRUE(d.contains(Point2(6, 3)));   // on hole 2's boundary
+  EXPECT_TRUE(d.contains(Point2(8, 2)));   // a hole vertex
+  EXPECT_TRUE(d.contains(Point2(5, 5)));
+
+  PolygonDomain star1({ star(6, 3, 1), regularPolygon(6, 0.5, Point2::Zero(), 0.3) });
+  EXPECT_EQ(star1.triangles().size(), std::size_t(12 + 6 + 2 - 2));
+}
+
+TEST(PolygonDomain, OrientationIsNormalised)
+{
+  // Outer clockwise, hole counter-clockwise, island clockwise, given in a
+  // scrambled order.
+  const PolygonLoop outer = reversed(box(0, 0, 10, 10));
+  const PolygonLoop hole = box(2, 2, 8, 8);
+  const PolygonLoop island = reversed(box(4, 4, 6, 6));
+  PolygonDomain d({ hole, island, outer });
+  ASSERT_EQ(d.loops().size(), 3u);
+  EXPECT_LT(signedArea(d.loops()[0]), 0); // the hole: clockwise
+  EXPECT_GT(signedArea(d.loops()[1]), 0); // the island: counter-clockwise
+  EXPECT_GT(signedArea(d.loops()[2]), 0); // the outer boundary
+  EXPECT_DOUBLE_EQ(d.area(), 100 - 36 + 4);
+  // First vertex kept, same vertex set.
+  EXPECT_EQ(d.loops()[0][0], hole[0]);
+  EXPECT_EQ(d.loops()[2][0], outer[0]);
+  // Every triangle counter-clockwise.
+  for (const auto& t : d.triangles())
+  {
+    const auto& V = d.triangulationVertices();
+    EXPECT_GT(triangleArea(V[t[0]], V[t[1]], V[t[2]]), 0);
+  }
+  // Island in the lake: inside; the lake: outside.
+  EXPECT_TRUE(d.contains(Point2(5, 5)));
+  EXPECT_FALSE(d.contains(Point2(3, 5)));
+  EXPECT_TRUE(d.contains(Point2(1, 5)));
+  EXPECT_TRUE(d.contains(Point2(4, 5))); // island boundary
+  EXPECT_TRUE(d.contains(Point2(2, 5))); // hole boundary
+  checkPartition(d, false);
+  checkContainsAgainstCrossings(d, d.loops(), 2000);
+
+  // Two separate components are fine too.
+  PolygonDomain two({ box(0, 0, 1, 1), box(2, 0, 3, 1) });
+  EXPECT_DOUBLE_EQ(two.area(), 2);
+  EXPECT_FALSE(two.contains(Point2(1.5, 0.5)));
+  EXPECT_EQ(two.convexParts().size(), 2u);
+}
+
+TEST(PolygonDomain, DuplicateVerticesAreDroppedAndSourcesKept)
+{
+  PolygonDomain d({ { { 0, 0 }, { 0, 0 }, { 2, 0 }, { 2, 2 }, { 2, 2 }, { 2, 2 }, { 0, 2 }, { 0, 0 } } });
+  ASSERT_EQ(d.loops()[0].size(), 4u);
+  EXPECT_DOUBLE_EQ(d.area(), 4);
+  const auto& sources = d.triangulationVertexSources();
+  ASSERT_EQ(sources.size(), 4u);
+  EXPECT_EQ(sources[0].Vertex, 0);
+  EXPECT_EQ(sources[1].Vertex, 2);
+  EXPECT_EQ(sources[2].Vertex, 3);
+  EXPECT_EQ(sources[3].Vertex, 6);
+  for (std::size_t k = 0; k < sources.size(); ++k)
+  {
+    EXPECT_EQ(sources[k].Loop, 0);
+  }
+  // Sources of a second loop, whose orientation is reversed (a hole given CCW).
+  PolygonDomain h({ box(0, 0, 4, 4), box(1, 1, 2, 2) });
+  const auto& V = h.triangulationVertices();
+  const std::vector<PolygonLoop> input = { box(0, 0, 4, 4), box(1, 1, 2, 2) };
+  for (std::size_t k = 0; k < V.size(); ++k)
+  {
+    const auto s = h.triangulationVertexSources()[k];
+    EXPECT_EQ(V[k], input[s.Loop][s.Vertex]);
+  }
+}
+
+TEST(PolygonDomain, BadInputsRaiseClearErrors)
+{
+  expectInvalid({}, { "no loops" });
+  expectInvalid({ {} }, { "loop 0", "0 distinct" });
+  expectInvalid({ { { 0, 0 }, { 1, 0 } } }, { "loop 0", "2 distinct" });
+  expectInvalid({ { { 0, 0 }, { 1, 0 }, { 0, 0 } } }, { "loop 0", "2 distinct" });
+  expectInvalid({ box(0, 0, 4, 4), { { 1, 1 }, { 1, 1 }, { 2, 2 }, { 1, 1 } } }, { "loop 1", "2 distinct" });
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  expectInvalid({ { { 0, 0 }, { 1, 0 }, { nan, 1 } } }, { "loop 0 vertex 2", "non-finite" });
+  expectInvalid({ box(0, 0, 4, 4), { { 1, 1 }, { 2, 1 }, { 2, inf } } }, { "loop 1 vertex 2", "non-finite" });
+  // Zero area.
+  expectInvalid({ { { 0, 0 }, { 1, 1 }, { 2, 2 }, { 3, 3 } } }, { "loop 0", "zero area", "collinear" });
+  expectInvalid({ { { 0, 0 }, { 1, 0 }, { 0, 0 }, { 1, 0 } } }, { "loop 0", "zero area" });
+  // Bow tie: edge 1 crosses edge 3.
+  expectInvalid({ { { 0, 0 }, { 2, 2 }, { 2, 0 }, { 0, 2 } } },
+    { "loop 0 intersects itself", "crosses", "edge 0", "edge 2", "(0, 0)", "(2, 2)" });
+  // Figure eight through one vertex.
+  expectInvalid({ { { 0, 0 }, { 1, 1 }, { 2, 0 }, { 2, 2 }, { 1, 1 }, { 0, 2 } } },
+    { "loop 0 touches itself", "vertex 4", "vertex 1", "(1, 1)" });
+  // A vertex of the loop on one of its own edges.
+  expectInvalid({ { { 0, 0 }, { 4, 0 }, { 4, 4 }, { 2, 0 }, { 0, 4 } } }, { "loop 0", "touches itself", "lies on" });
+  // A spike folding back onto the previous edge.
+  expectInvalid({ { { 0, 0 }, { 4, 0 }, { 2, 0 }, { 2, 3 } } }, { "loop 0", "overlaps" });
+  // Two loops crossing.
+  expectInvalid({ box(0, 0, 2, 2), box(1, 1, 3, 3) }, { "loop 0 and loop 1 intersect", "crosses" });
+  // A hole crossing the outer boundary.
+  expectInvalid({ box(0, 0, 4, 4), box(3, 1, 5, 2) }, { "intersect", "loop 1 edge" });
+  // A hole touching the outer boundary at a vertex.
+  expectInvalid({ box(0, 0, 4, 4), { { 0, 0 }, { 2, 1 }, { 1, 2 } } },
+    { "loop 0 and loop 1 touch", "loop 1 vertex 0", "loop 0 vertex 0", "(0, 0)" });
+  // A hole vertex on an outer edge.
+  expectInvalid({ box(0, 0, 4, 4), { { 2, 0 }, { 3, 1 }, { 1, 1 } } },
+    { "touch", "loop 1 vertex 0", "(2, 0)", "lies on loop 0 edge 0" });
+  // Two squares side by side sharing part of an edge (collinear overlap).
+  expectInvalid({ box(0, 0, 1, 1), box(1, 0.5, 2, 1.5) }, { "loop 0", "loop 1" });
+  // Overlapping collinear edges whose vertices do not lie on each other's... (one contains the other).
+  expectInvalid({ box(0, 0, 4, 4), { { 0, 4 }, { 4, 4 }, { 2, 6 } } }, { "loop 0", "loop 1" });
+  expectInvalid({ { { 0, 0 }, { 3, 0 }, { 3, 3 }, { 0, 3 } }, { { 1, 0 }, { 2, 0 }, { 1.5, -1 } } }, { "loop 0", "loop 1" });
+  // The same loop twice.
+  expectInvalid({ box(0, 0, 1, 1), box(0, 0, 1, 1) }, { "touch" });
+  // Overflowing area.
+  expectInvalid({ box(-1e300, -1e300, 1e300, 1e300) }, { "area" });
+}
+
+TEST(PolygonDomain, ContainsOnBoundaryVerticesHolesAndFarAway)
+{
+  // Integer coordinates: edge midpoints are exactly on the edges.
+  const PolygonLoop outer = { { 0, 0 }, { 8, 0 }, { 8, 4 }, { 4, 8 }, { 0, 4 } };
+  const PolygonLoop hole = { { 2, 2 }, { 4, 1 }, { 6, 2 }, { 4, 4 } };
+  PolygonDomain d({ outer, hole });
+  for (const PolygonLoop& loop : { outer, hole })
+  {
+    for (std::size_t k = 0; k < loop.size(); ++k)
+    {
+      const Point2& a = loop[k];
+      const Point2& b = loop[(k + 1) % loop.size()];
+      EXPECT_TRUE(d.contains(a)) << a.transpose();
+      EXPECT_TRUE(d.contains(0.5 * (a + b))) << (0.5 * (a + b)).transpose();
+      EXPECT_TRUE(d.contains(0.25 * (3 * a + b)));
+      EXPECT_GE(d.locateTriangle(a), 0);
+      EXPECT_GE(d.locateTriangle(0.5 * (a + b)), 0);
+    }
+  }
+  EXPECT_FALSE(d.contains(Point2(4, 2)));   // in the hole
+  EXPECT_FALSE(d.contains(Point2(4, 3.5))); // in the hole
+  EXPECT_TRUE(d.contains(Point2(4, 0.5)));
+  EXPECT_FALSE(d.contains(Point2(4, -1e-300)));
+  EXPECT_FALSE(d.contains(Point2(std::nextafter(8.0, 9.0), 2)));
+  EXPECT_TRUE(d.contains(Point2(8, 2)));
+  EXPECT_FALSE(d.contains(Point2(1e300, 0)));
+  EXPECT_FALSE(d.contains(Point2(-1e300, -1e300)));
+  EXPECT_FALSE(d.contains(Point2(std::numeric_limits<double>::quiet_NaN(), 1)));
+  EXPECT_FALSE(d.contains(Point2(1, std::numeric_limits<double>::infinity())));
+  EXPECT_EQ(d.locateTriangle(Point2(4, 2)), -1);
+  EXPECT_EQ(d.locateTriangle(Point2(100, 2), 0), -1);
+  EXPECT_DOUBLE_EQ(d.area(), 48 - 6);
+  checkContainsAgainstCrossings(d, d.loops(), 4000);
+  // Just inside / just outside an oblique edge (4,8)-(0,4): y = x + 4.
+  EXPECT_TRUE(d.contains(Point2(1, 5)));
+  EXPECT_FALSE(d.contains(Point2(1, std::nextafter(5.0, 6.0))));
+  EXPECT_TRUE(d.contains(Point2(1, std::nextafter(5.0, 4.0))));
+}
+
+TEST(PolygonDomain, LocateTriangleAgreesWithContains)
+{
+  PolygonDomain d({ star(9, 3, 1.2), regularPolygon(7, 0.6, Point2(0.1, 0)) });
+  const auto& V = d.triangulationVertices();
+  const auto& T = d.triangles();
+  int hint = -1, inside = 0;
+  cvt::RandomGenerator random(5);
+  for (const Point2& p : randomPoints(d, 5000, 3))
+  {
+    const int t = d.locateTriangle(p);
+    const int th = d.locateTriangle(p, hint);
+    const int tr = d.locateTriangle(p, int(random.index(T.size())));
+    EXPECT_EQ(t >= 0, d.contains(p));
+    EXPECT_EQ(th >= 0, d.contains(p));
+    EXPECT_EQ(tr >= 0, d.contains(p));
+    for (int found : { t, th, tr })
+    {
+      if (found >= 0)
+      {
+        const auto& tri = T[found];
+        // Closed-triangle test in doubles with a rounding allowance.
+        for (int k = 0; k < 3; ++k)
+        {
+          const Point2& a = V[tri[k]];
+          const Point2& b = V[tri[(k + 1) % 3]];
+          EXPECT_GE(cross(b - a, p - a), -1e-13);
+        }
+      }
+    }
+    if (t >= 0)
+    {
+      hint = t;
+      ++inside;
+    }
+  }
+  EXPECT_GT(inside, 1000);
+}
+
+TEST(PolygonDomain, PartsOverlappingMatchesBruteForce)
+{
+  PolygonDomain d({ star(11, 4, 1.5), box(-0.5, -0.5, 0.5, 0.5), regularPolygon(6, 0.3, Point2(2, 0)) });
+  for (bool trianglesOnly : { false, true })
+  {
+    const auto& parts = d.convexParts(trianglesOnly);
+    ASSERT_GT(parts.size(), 5u);
+    cvt::RandomGenerator random(trianglesOnly ? 2 : 1);
+    std::vector<int> hits;
+    for (int trial = 0; trial < 3000; ++trial)
+    {
+      const double size = trial % 3 == 0 ? 2.0 : (trial % 3 == 1 ? 0.2 : 8.0);
+      Point2 lo(random.uniform(-5, 5), random.uniform(-5, 5));
+      Point2 hi = lo + Point2(size * random.uniform(), size * random.uniform());
+      d.partsOverlapping(lo, hi, hits, trianglesOnly);
+      std::vector<int> expected;
+      for (std::size_t q = 0; q < parts.size(); ++q)
+      {
+        if (parts[q].Lower.x() <= hi.x() && lo.x() <= parts[q].Upper.x() &&
+          parts[q].Lower.y() <= hi.y() && lo.y() <= parts[q].Upper.y())
+        {
+          expected.push_back(int(q));
+        }
+      }
+      ASSERT_EQ(hits, expected) << "box " << lo.transpose() << " / " << hi.transpose();
+    }
+    // A point box on a part corner and the whole plane.
+    d.partsOverlapping(parts[0].Vertices[0], parts[0].Vertices[0], hits, trianglesOnly);
+    EXPECT_TRUE(std::find(hits.begin(), hits.end(), 0) != hits.end());
+    d.partsOverlapping(Point2(-1e300, -1e300), Point2(1e300, 1e300), hits, trianglesOnly);
+    EXPECT_EQ(hits.size(), parts.size());
+  }
+  // With triangles only, part k is triangle k.
+  const auto& tparts = d.convexParts(true);
+  ASSERT_EQ(tparts.size(), d.triangles().size());
+  for (std::size_t t = 0; t < tparts.size(); ++t)
+  {
+    EXPECT_EQ(tparts[t].Triangles, std::vector<int>{ int(t) });
+    EXPECT_EQ(tparts[t].Vertices[0], d.triangulationVertices()[d.triangles()[t][0]]);
+  }
+}
+
+TEST(PolygonDomain, FromTriangulationRoundTrip)
+{
+  PolygonDomain d({ star(5, 3, 1), box(-0.4, -0.4, 0.4, 0.4) });
+  PolygonDomain r = PolygonDomain::fromTriangulation(d.triangulationVertices(), d.triangles());
+  EXPECT_NEAR(r.area(), d.area(), 1e-14 * d.area());
+  EXPECT_EQ(r.triangles(), d.triangles());
+  EXPECT_EQ(r.loops().size(), 2u);
+  double loopArea = 0;
+  for (const auto& loop : r.loops())
+  {
+    loopArea += signedArea(loop);
+  }
+  EXPECT_NEAR(loopArea, d.area(), 1e-13);
+  for (const Point2& p : randomPoints(d, 2000, 9))
+  {
+    EXPECT_EQ(r.contains(p), d.contains(p));
+  }
+  checkPartition(r, false);
+  EXPECT_EQ(r.triangulationVertexSources()[3].Loop, -1);
+  EXPECT_EQ(r.triangulationVertexSources()[3].Vertex, 3);
+
+  // Clockwise triangles are turned round.
+  std::vector<std::array<int, 3>> cw = d.triangles();
+  for (auto& t : cw)
+  {
+    std::swap(t[0], t[1]);
+  }
+  PolygonDomain c = PolygonDomain::fromTriangulation(d.triangulationVertices(), cw);
+  EXPECT_NEAR(c.area(), d.area(), 1e-14 * d.area());
+  for (const auto& t : c.triangles())
+  {
+    const auto& V = c.triangulationVertices();
+    EXPECT_GT(triangleArea(V[t[0]], V[t[1]], V[t[2]]), 0);
+  }
+}
+
+TEST(PolygonDomain, FromTriangulationWithInteriorVertices)
+{
+  // A k x k grid of squares in [0,2]^2, each split into two triangles, plus
+  // an unused point: area 4, one boundary loop, interior vertices.
+  const int k = 6;
+  std::vector<Point2> points;
+  for (int j = 0; j <= k; ++j)
+  {
+    for (int i = 0; i <= k; ++i)
+    {
+      points.emplace_back(2.0 * i / k, 2.0 * j / k);
+    }
+  }
+  points.emplace_back(10, 10); // not used by any triangle
+  std::vector<std::array<int, 3>> tris;
+  for (int j = 0; j < k; ++j)
+  {
+    for (int i = 0; i < k; ++i)
+    {
+      const int a = j * (k + 1) + i, b = a + 1, c = a + k + 2, e = a + k + 1;
+      tris.push_back({ a, b, c });
+      tris.push_back({ a, c, e });
+    }
+  }
+  PolygonDomain d = PolygonDomain::fromTriangulation(points, tris);
+  EXPECT_NEAR(d.area(), 4.0, 1e-14);
+  EXPECT_EQ(d.triangulationVertices().size(), points.size());
+  EXPECT_EQ(d.upperCorner(), Point2(2, 2)); // the unused point is not in the domain
+  ASSERT_EQ(d.loops().size(), 1u);
+  EXPECT_EQ(d.loops()[0].size(), std::size_t(4 * k));
+  EXPECT_GT(signedArea(d.loops()[0]), 0);
+  checkPartition(d, false);
+  checkPartition(d, true);
+  EXPECT_TRUE(d.contains(Point2(1, 1)));
+  EXPECT_TRUE(d.contains(Point2(2, 0.5)));
+  EXPECT_FALSE(d.contains(Point2(10, 10)));
+  const int t = d.locateTriangle(Point2(0.05, 0.01));
+  EXPECT_EQ(t, 0);
+  EXPECT_EQ(d.locateTriangle(Point2(1.99, 1.995), 0), int(tris.size()) - 1);
+}
+
+TEST(PolygonDomain, BadTriangulationsRaiseClearErrors)
+{
+  const std::vector<Point2> p = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 }, { 2, 2 }, { 0.5, -1 }, { 0.5, 0.2 } };
+  expectInvalidTriangulation({}, {}, "empty");
+  expectInvalidTriangulation(p, {}, "empty");
+  expectInvalidTriangulation(p, { { 0, 1, 7 } }, "triangle 0 refers to point 7");
+  expectInvalidTriangulation(p, { { 0, 1, 2 }, { -1, 1, 2 } }, "triangle 1 refers to point -1");
+  expectInvalidTriangulation(p, { { 0, 1, 1 } }, "triangle 0 (points 0, 1, 1) is degenerate");
+  expectInvalidTriangulation({ { 0, 0 }, { 1, 1 }, { 2, 2 } }, { { 0, 1, 2 } }, "degenerate");
+  expectInvalidTriangulation({ { 0, 0 }, { 1, 0 }, { std::nan(""), 1 } }, { { 0, 1, 2 } }, "point 2 has a non-finite");
+  // Three triangles on one edge.
+  expectInvalidTriangulation(p, { { 0, 1, 2 }, { 0, 1, 5 }, { 0, 1, 3 } }, "not edge-manifold");
+  // Two triangles on the same side of their shared edge.
+  expectInvalidTriangulation(p, { { 0, 1, 2 }, { 0, 1, 6 } }, "overlap");
+  // Two triangles sharing only a vertex (bow tie).
+  expectInvalidTriangulation({ { 0, 0 }, { 1, 0 }, { 1, 1 }, { 2, 1 }, { 2, 2 } }, { { 0, 1, 2 }, { 2, 3, 4 } },
+    "not simple at point 2");
+  // Two separate triangles crossing each other.
+  expectInvalidTriangulation({ { 0, 0 }, { 2, 0 }, { 0, 2 }, { 1, 1.5 }, { 1, -1 }, { 3, 1 } },
+    { { 0, 1, 2 }, { 3, 4, 5 } }, "intersect");
+  // A triangle inside another one (consistently oriented, no shared edge):
+  // the inner boundary is taken as a hole, whose orientation is wrong.
+  expectInvalidTriangulation({ { 0, 0 }, { 4, 0 }, { 0, 4 }, { 1, 1 }, { 2, 1 }, { 1, 2 } },
+    { { 0, 1, 2 }, { 3, 4, 5 } }, "overlap");
+}
+
+TEST(PolygonDomain, FromTriangulationFoldedMeshIsRejected)
+{
+  // A fan whose angles at the centre add to 720 degrees: locally consistent,
+  // every edge shared by two oppositely oriented triangles, but it covers the
+  // plane around the centre twice.
+  std::vector<Point2> points = { { 0, 0 } };
+  const int n = 10;
+  for (int k = 0; k < n; ++k)
+  {
+    const double a = 4 * Pi * k / n; // goes round twice
+    points.emplace_back((k % 2 == 0 ? 1.0 : 1.3) * std::cos(a), (k % 2 == 0 ? 1.0 : 1.3) * std::sin(a));
+  }
+  std::vector<std::array<int, 3>> tris;
+  for (int k = 0; k < n; ++k)
+  {
+    tris.push_back({ 0, 1 + k, 1 + (k + 1) % n });
+  }
+  EXPECT_THROW(PolygonDomain::fromTriangulation(points, tris), InvalidDomainError);
+}
+
+TEST(PolygonDomain, ClosestPoint)
+{
+  PolygonDomain d({ box(0, 0, 4, 4), box(1, 1, 3, 3) });
+  EXPECT_EQ(d.closestPoint(Point2(0.5, 0.5)), Point2(0.5, 0.5));
+  EXPECT_EQ(d.closestPoint(Point2(-1, 2)), Point2(0, 2));
+  EXPECT_EQ(d.closestPoint(Point2(5, 6)), Point2(4, 4));
+  EXPECT_EQ(d.closestPoint(Point2(2, 1.25)), Point2(2, 1)); // in the hole
+  PolygonDomain o({ regularPolygon(8, 2.0) });
+  cvt::RandomGenerator random(4);
+  for (int i = 0; i < 2000; ++i)
+  {
+    const Point2 p(random.uniform(-4, 4), random.uniform(-4, 4));
+    const Point2 q = o.closestPoint(p);
+    EXPECT_TRUE(o.contains(q));
+    // No boundary point is nearer (up to rounding).
+    EXPECT_LE((p - q).norm(), (o.contains(p) ? 0.0 : distanceToBoundary(o.loops(), p)) + 1e-12);
+  }
+}
+
+TEST(PolygonDomain, ConcurrentQueriesAgreeWithSerial)
+{
+  PolygonDomain d({ star(13, 3, 1), regularPolygon(9, 0.5) });
+  const std::vector<Point2> points = randomPoints(d, 4000, 21);
+  std::vector<char> serial;
+  for (const Point2& p : points)
+  {
+    serial.push_back(d.contains(p));
+  }
+  PolygonDomain copy = d; // shares the data
+  std::vector<std::thread> threads;
+  std::vector<int> mismatches(4, 0);
+  for (int w = 0; w < 4; ++w)
+  {
+    threads.emplace_back([&, w]() {
+      const PolygonDomain& dom = w % 2 ? copy : d;
+      std::vector<int> hits;
+      for (std::size_t i = 0; i < points.size(); ++i)
+      {
+        const Point2& p = points[i];
+        if (char(dom.contains(p)) != serial[i] || (dom.locateTriangle(p, int(i % 7)) >= 0) != bool(serial[i]))
+        {
+          ++mismatches[w];
+        }
+        // The first call builds the per-triangle parts: concurrently.
+        dom.partsOverlapping(p, p + Point2(0.1, 0.1), hits, w < 2);
+      }
+    });
+  }
+  for (auto& t : threads)
+  {
+    t.join();
+  }
+  for (int w = 0; w < 4; ++w)
+  {
+    EXPECT_EQ(mismatches[w], 0);
+  }
+  EXPECT_EQ(&d.convexParts(true), &copy.convexParts(true));
+}
