@@ -470,6 +470,70 @@ std::vector<Triangle> buildAdjacency(
   return neighbors;
 }
 
+/// A convex part from its vertex indices and per-edge boundary flags.
+PolygonDomain::ConvexPart makePart(const std::vector<Point2>& V, const std::vector<int>& ids,
+  const std::vector<char>& boundary, std::vector<int> triangles)
+{
+  PolygonDomain::ConvexPart part;
+  part.Lower = part.Upper = V[ids[0]];
+  for (std::size_t k = 0; k < ids.size(); ++k)
+  {
+    const Point2& x = V[ids[k]];
+    part.Vertices.push_back(x);
+    part.BoundaryEdge.push_back(boundary[k] != 0);
+    part.Lower = part.Lower.cwiseMin(x);
+    part.Upper = part.Upper.cwiseMax(x);
+  }
+  part.Triangles = std::move(triangles);
+  return part;
+}
+
+/// Fills Neighbor and Diagonal: an interior edge u -> v of one part is the
+/// edge v -> u of exactly one other part.
+void linkParts(std::vector<PolygonDomain::ConvexPart>& parts, const std::vector<std::vector<int>>& ids)
+{
+  struct DirectedEdge
+  {
+    int From, To, Part, Edge;
+  };
+  std::vector<DirectedEdge> edges;
+  for (std::size_t q = 0; q < parts.size(); ++q)
+  {
+    const std::size_t n = ids[q].size();
+    parts[q].Neighbor.assign(n, -1);
+    parts[q].Diagonal.assign(n, -1);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      if (!parts[q].BoundaryEdge[k])
+      {
+        edges.push_back({ ids[q][k], ids[q][(k + 1) % n], static_cast<int>(q), static_cast<int>(k) });
+      }
+    }
+  }
+  std::vector<DirectedEdge> sorted = edges;
+  auto less = [](const DirectedEdge& x, const DirectedEdge& y) {
+    return std::tie(x.From, x.To) < std::tie(y.From, y.To);
+  };
+  std::sort(sorted.begin(), sorted.end(), less);
+  int diagonals = 0;
+  for (const DirectedEdge& e : edges) // in part order: ids by first appearance
+  {
+    if (parts[e.Part].Diagonal[e.Edge] >= 0)
+    {
+      continue;
+    }
+    const DirectedEdge key{ e.To, e.From, -1, -1 };
+    const auto twin = std::lower_bound(sorted.begin(), sorted.end(), key, less);
+    if (twin == sorted.end() || twin->From != e.To || twin->To != e.From)
+    {
+      throw NumericalError("convex partition lost the twin of an interior diagonal");
+    }
+    parts[e.Part].Neighbor[e.Edge] = twin->Part;
+    parts[twin->Part].Neighbor[twin->Edge] = e.Part;
+    parts[e.Part].Diagonal[e.Edge] = parts[twin->Part].Diagonal[twin->Edge] = diagonals++;
+  }
+}
+
 // ---------------------------------------------------------------------------
 // Convex partition (Hertel-Mehlhorn): start from the triangles and remove a
 // diagonal whenever the union of the two parts it separates stays convex.
@@ -652,6 +716,7 @@ std::vector<PolygonDomain::ConvexPart> mergeConvexParts(const std::vector<Point2
     apply(m);
   }
 
+  std::vector<std::vector<int>> vertexIds;
   std::vector<PolygonDomain::ConvexPart> parts;
   for (int t = 0; t < nt; ++t)
   {
@@ -660,40 +725,32 @@ std::vector<PolygonDomain::ConvexPart> mergeConvexParts(const std::vector<Point2
       continue;
     }
     Polygon& p = poly[t];
-    PolygonDomain::ConvexPart part;
     // Start at the smallest vertex index: deterministic and readable.
-    const int start = static_cast<int>(
-      std::min_element(p.Vertex.begin(), p.Vertex.end()) - p.Vertex.begin());
-    const int n = static_cast<int>(p.Vertex.size());
-    part.Lower = part.Upper = V[p.Vertex[start]];
-    for (int s = 0; s < n; ++s)
-    {
-      const Point2& x = V[p.Vertex[(start + s) % n]];
-      part.Vertices.push_back(x);
-      part.BoundaryEdge.push_back(p.Boundary[(start + s) % n] != 0);
-      part.Lower = part.Lower.cwiseMin(x);
-      part.Upper = part.Upper.cwiseMax(x);
-    }
+    const auto start = std::min_element(p.Vertex.begin(), p.Vertex.end()) - p.Vertex.begin();
+    std::rotate(p.Vertex.begin(), p.Vertex.begin() + start, p.Vertex.end());
+    std::rotate(p.Boundary.begin(), p.Boundary.begin() + start, p.Boundary.end());
     std::sort(p.Triangles.begin(), p.Triangles.end());
-    part.Triangles = std::move(p.Triangles);
-    parts.push_back(std::move(part));
+    parts.push_back(makePart(V, p.Vertex, p.Boundary, std::move(p.Triangles)));
+    vertexIds.push_back(std::move(p.Vertex));
   }
+  linkParts(parts, vertexIds);
   return parts;
 }
 
 std::vector<PolygonDomain::ConvexPart> triangleParts(
   const std::vector<Point2>& V, const std::vector<Triangle>& T, const std::vector<Triangle>& N)
 {
-  std::vector<PolygonDomain::ConvexPart> parts(T.size());
+  std::vector<PolygonDomain::ConvexPart> parts;
+  std::vector<std::vector<int>> vertexIds;
+  parts.reserve(T.size());
+  vertexIds.reserve(T.size());
   for (std::size_t t = 0; t < T.size(); ++t)
   {
-    PolygonDomain::ConvexPart& part = parts[t];
-    part.Vertices = { V[T[t][0]], V[T[t][1]], V[T[t][2]] };
-    part.Triangles = { static_cast<int>(t) };
-    part.BoundaryEdge = { N[t][0] < 0, N[t][1] < 0, N[t][2] < 0 };
-    part.Lower = part.Vertices[0].cwiseMin(part.Vertices[1]).cwiseMin(part.Vertices[2]);
-    part.Upper = part.Vertices[0].cwiseMax(part.Vertices[1]).cwiseMax(part.Vertices[2]);
+    vertexIds.push_back({ T[t][0], T[t][1], T[t][2] });
+    parts.push_back(makePart(V, vertexIds.back(),
+      { N[t][0] < 0, N[t][1] < 0, N[t][2] < 0 }, { static_cast<int>(t) }));
   }
+  linkParts(parts, vertexIds);
   return parts;
 }
 

@@ -102,6 +102,12 @@ public:
     /// boundary, false when it is an interior diagonal shared with another
     /// part (diagonals are whole edges of both parts: no T-junctions).
     std::vector<bool> BoundaryEdge;
+    /// Per edge k: the part across the diagonal, or -1 on the boundary.
+    std::vector<int> Neighbor;
+    /// Per edge k: the id of the diagonal, the same in the two parts it
+    /// separates (ids 0, 1, ... in order of first appearance), or -1 on the
+    /// boundary.
+    std::vector<int> Diagonal;
   };
 
   /// Convex parts covering the domain without overlap. With

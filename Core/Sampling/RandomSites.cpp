@@ -2,6 +2,7 @@
 
 #include "Common/Errors.h"
 #include "Common/Random.h"
+#include "Integration/QuadratureRules.h"
 
 #include <algorithm>
 #include <array>
@@ -24,26 +25,6 @@ std::string str(double x, double y)
   out.precision(17);
   out << "(" << x << ", " << y << ")";
   return out.str();
-}
-
-// Radon's 7-point rule, exact for polynomials of degree 5 on a triangle:
-// barycentric points and weights (summing to 1).
-// TODO(domain2d): use Core/Integration/TriangleQuadrature.h once it lands.
-struct QuadraturePoint
-{
-  double L0, L1, L2, Weight;
-};
-const std::array<QuadraturePoint, 7>& degreeFiveRule()
-{
-  static const std::array<QuadraturePoint, 7> rule = [] {
-    const double s = std::sqrt(15.0);
-    const double a1 = (6.0 - s) / 21.0, b1 = (9.0 + 2.0 * s) / 21.0, w1 = (155.0 - s) / 1200.0;
-    const double a2 = (6.0 + s) / 21.0, b2 = (9.0 - 2.0 * s) / 21.0, w2 = (155.0 + s) / 1200.0;
-    return std::array<QuadraturePoint, 7>{ { { 1.0 / 3, 1.0 / 3, 1.0 / 3, 9.0 / 40.0 },
-      { b1, a1, a1, w1 }, { a1, b1, a1, w1 }, { a1, a1, b1, w1 }, { b2, a2, a2, w2 },
-      { a2, b2, a2, w2 }, { a2, a2, b2, w2 } } };
-  }();
-  return rule;
 }
 
 struct SampleTriangle
@@ -187,7 +168,7 @@ public:
         {
           double integral = 0.0;
           double bound = std::max({ evaluate(t.A), evaluate(t.B), evaluate(t.C) });
-          for (const QuadraturePoint& q : degreeFiveRule())
+          for (const TriangleQuadraturePoint& q : triangleQuadrature7())
           {
             const double value = evaluate(q.L0 * t.A + q.L1 * t.B + q.L2 * t.C);
             integral += q.Weight * value;

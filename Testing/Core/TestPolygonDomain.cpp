@@ -220,6 +220,40 @@ void checkPartition(const PolygonDomain& domain, bool trianglesOnly)
     EXPECT_GE(owner[t], 0) << "triangle " << t << " in no part";
   }
   EXPECT_NEAR(total, domain.area(), 1e-12 * domain.area());
+  // Neighbor and Diagonal: each id names one diagonal, seen from both sides.
+  std::map<int, std::vector<std::pair<int, int>>> byId;
+  for (std::size_t q = 0; q < parts.size(); ++q)
+  {
+    const auto& part = parts[q];
+    ASSERT_EQ(part.Neighbor.size(), part.Vertices.size());
+    ASSERT_EQ(part.Diagonal.size(), part.Vertices.size());
+    for (std::size_t k = 0; k < part.Vertices.size(); ++k)
+    {
+      if (part.BoundaryEdge[k])
+      {
+        EXPECT_EQ(part.Neighbor[k], -1);
+        EXPECT_EQ(part.Diagonal[k], -1);
+        continue;
+      }
+      ASSERT_GE(part.Neighbor[k], 0);
+      ASSERT_LT(part.Neighbor[k], int(parts.size()));
+      EXPECT_NE(part.Neighbor[k], int(q));
+      byId[part.Diagonal[k]].push_back({ int(q), int(k) });
+    }
+  }
+  int expectedId = 0;
+  for (const auto& [id, sides] : byId)
+  {
+    EXPECT_EQ(id, expectedId++);
+    ASSERT_EQ(sides.size(), 2u) << "diagonal " << id;
+    const auto& [p, i] = sides[0];
+    const auto& [r, j] = sides[1];
+    EXPECT_EQ(parts[p].Neighbor[i], r);
+    EXPECT_EQ(parts[r].Neighbor[j], p);
+    const std::size_t np = parts[p].Vertices.size(), nr = parts[r].Vertices.size();
+    EXPECT_EQ(parts[p].Vertices[i], parts[r].Vertices[(j + 1) % nr]);
+    EXPECT_EQ(parts[p].Vertices[(i + 1) % np], parts[r].Vertices[j]);
+  }
   for (const auto& [edge, count] : diagonals)
   {
     EXPECT_EQ(count, 1);
