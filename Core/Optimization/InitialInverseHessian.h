@@ -23,28 +23,41 @@ public:
   /// Called once per iteration k, before apply(), at the current iterate x
   /// with gradient g. s and y are the newest correction pair (null at k = 0).
   /// Returns the number of extra objective evaluations it made (e.g. to
-  /// assemble a Hessian), so the optimizer can count them.
+  /// assemble a Hessian), so the optimizer can count them; any evaluation
+  /// must be at x, so that the objective's state stays there.
   virtual int prepare(Objective& objective, int k, const Eigen::VectorXd& x,
     const Eigen::VectorXd& g, const Eigen::VectorXd* s, const Eigen::VectorXd* y) = 0;
 
   /// d = H0 r.
   virtual void apply(const Eigen::VectorXd& r, Eigen::VectorXd& d) const = 0;
 
-  /// Suffix for the optimizer name, e.g. "" or ",20" for P-L-BFGS(M,T).
+  /// Whether apply() carries the scale of the inverse Hessian, so that the
+  /// unit step is the natural first trial of the line search. A Hessian
+  /// solve does; the scaled identity does not before its first pair (the
+  /// optimizer then scales the first trial step itself).
+  virtual bool isScaled() const { return true; }
+
+  /// Suffix for the optimizer name, e.g. "" or ",20" for P-L-BFGS(M,T). A
+  /// non-empty suffix names the method P-L-BFGS (a preconditioned H0).
   virtual std::string describe() const { return std::string(); }
 };
 
 /// H0 = (s^T y / y^T y) I with the newest pair [Liu and Nocedal 1989]; at
-/// k = 0 the identity (the line search then scales the first step).
+/// k = 0 the identity (the line search then scales the first step). Without
+/// a new pair (memory just reset) it keeps the last scale.
 class ScaledIdentityInverseHessian : public InitialInverseHessian
 {
 public:
   int prepare(Objective& objective, int k, const Eigen::VectorXd& x, const Eigen::VectorXd& g,
     const Eigen::VectorXd* s, const Eigen::VectorXd* y) override;
   void apply(const Eigen::VectorXd& r, Eigen::VectorXd& d) const override;
+  bool isScaled() const override { return Scaled; }
+
+  double scale() const { return Scale; }
 
 private:
   double Scale = 1.0;
+  bool Scaled = false;
 };
 
 } // namespace cvt

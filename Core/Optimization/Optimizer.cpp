@@ -2,7 +2,9 @@
 
 #include "Common/Errors.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace cvt
 {
@@ -51,6 +53,25 @@ void Optimizer::startRun(OptimizationResult& result)
 {
   Start = std::chrono::steady_clock::now();
   result = OptimizationResult();
+}
+
+void Optimizer::checkStart(const Objective& objective, const Eigen::VectorXd& x)
+{
+  if (x.size() != objective.size())
+  {
+    throw InvalidArgumentError("the start vector has " + std::to_string(x.size()) +
+      " entries, the objective expects " + std::to_string(objective.size()) + " (" +
+      std::to_string(objective.numberOfSites()) + " sites x " +
+      std::to_string(objective.dimension()) + " coordinates)");
+  }
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+  {
+    if (!std::isfinite(x[i]))
+    {
+      throw InvalidSitesError("site " + std::to_string(i / std::max(1, objective.dimension())) +
+        " has a non-finite coordinate");
+    }
+  }
 }
 
 bool Optimizer::record(OptimizationResult& result, int iteration, double energy,

@@ -43,6 +43,10 @@ protected:
   /// Starts the clock and clears the history; call first in minimize().
   void startRun(OptimizationResult& result);
 
+  /// Throws InvalidArgumentError when x does not have objective.size()
+  /// entries and InvalidSitesError when an entry is not finite.
+  static void checkStart(const Objective& objective, const Eigen::VectorXd& x);
+
   /// Appends a history row and calls the callback; false means "aborted".
   bool record(OptimizationResult& result, int iteration, double energy, double gradientNorm,
     long long evaluations);

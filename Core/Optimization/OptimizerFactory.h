@@ -5,6 +5,7 @@
 #include "Optimization/Optimizer.h"
 
 #include <memory>
+#include <string>
 
 namespace cvt
 {
@@ -29,6 +30,10 @@ struct MethodParameters
 
 /// "Lloyd", "LBFGS", ... (the names the filters accept).
 const char* toString(Method method);
+
+/// The inverse of toString(Method); throws InvalidArgumentError for an
+/// unknown name.
+Method methodFromString(const std::string& name);
 
 /// Creates the optimizer. Throws InvalidArgumentError for bad parameters or
 /// a method this build does not provide.

@@ -1,0 +1,75 @@
+// The limited memory of L-BFGS: the M newest correction pairs and the
+// two-loop recursion that applies their BFGS updates (paper §4.2).
+//
+// With s_i = x_{i+1} - x_i, y_i = g_{i+1} - g_i, rho_i = 1 / (y_i^T s_i) and
+// V_i = I - rho_i y_i s_i^T, the inverse-Hessian estimate is
+//   H = V_k^T ... V_{k-m+1}^T H0 V_{k-m+1} ... V_k + (terms rho_i s_i s_i^T),
+// applied to a vector in O(M n) without forming H. Pairs live in a ring
+// buffer: the vectors are allocated on first use and then reused, so an
+// iteration allocates nothing once M pairs exist.
+#ifndef CVT_OPTIMIZATION_CORRECTIONMEMORY_H
+#define CVT_OPTIMIZATION_CORRECTIONMEMORY_H
+
+#include "Optimization/InitialInverseHessian.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace cvt
+{
+
+class CorrectionMemory
+{
+public:
+  /// Keeps up to `capacity` >= 1 pairs of vectors of size n.
+  CorrectionMemory(int capacity, Eigen::Index n);
+
+  int capacity() const { return Capacity; }
+  int size() const { return Count; }
+  bool empty() const { return Count == 0; }
+  /// Forgets all pairs (keeps the storage).
+  void clear() { Count = 0; }
+
+  /// Storage for the next pair, to be filled by the caller; it overwrites
+  /// the oldest pair once the memory is full, and joins the memory only
+  /// through commit().
+  Eigen::VectorXd& nextS();
+  Eigen::VectorXd& nextY();
+
+  /// Stores the pair written to nextS()/nextY() if it carries curvature,
+  /// s^T y > CurvatureTolerance |s| |y|; else drops it (returns false). Below
+  /// that the BFGS update loses positive definiteness or is ill-conditioned;
+  /// the test is scale-free (the cosine of the angle between s and y).
+  bool commit();
+  static constexpr double CurvatureTolerance = 1e-10;
+
+  /// Pair by age, 0 = newest, size() - 1 = oldest.
+  const Eigen::VectorXd& s(int age) const;
+  const Eigen::VectorXd& y(int age) const;
+
+  /// d = -H g by the two-loop recursion (paper §4.2, which numbers the pairs
+  /// from the oldest, i = 0): r = -g; from newest to oldest gamma_i =
+  /// rho_i s_i^T r, r -= gamma_i y_i; d = H0 r; from oldest to newest
+  /// d += s_i (gamma_i - rho_i y_i^T d). `d` must not alias `g`.
+  void direction(const Eigen::VectorXd& g, const InitialInverseHessian& h0, Eigen::VectorXd& d);
+
+private:
+  int nextSlot() const { return (Newest + 1) % Capacity; }
+  std::size_t slot(int age) const;
+  Eigen::VectorXd& slotVector(std::vector<Eigen::VectorXd>& v);
+
+  int Capacity;
+  Eigen::Index N;
+  int Count = 0;
+  int Newest;
+  std::vector<Eigen::VectorXd> S;
+  std::vector<Eigen::VectorXd> Y;
+  std::vector<double> Rho;
+  std::vector<double> Gamma;
+  Eigen::VectorXd R;
+};
+
+} // namespace cvt
+
+#endif
