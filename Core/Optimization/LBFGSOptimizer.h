@@ -7,8 +7,18 @@
 // steps beyond Objective::admissibleStep (paper §5.1: sites stay inside the
 // domain) and evaluates trial points after Objective::retract (surfaces).
 //
-// Stops when |grad F| <= tolerance, after MaximumIterations, when the line
-// search finds no sufficient decrease, or when aborted by the callback.
+// First trial step: 1 when H0 carries a scale (a pair exists, or a Hessian
+// solve), else 1/|d| (a move of length 1; at k = 0, d = -g). The line search
+// may go up to 1000 times that, cut by admissibleStep. A direction that does
+// not descend resets the memory (then falls back to -g); a failed line
+// search is retried once with the memory reset (or with -g when the memory
+// was empty), and only then ends the run with NoSufficientDecrease. Pairs
+// with s^T y <= 1e-10 |s| |y| are skipped (see CorrectionMemory).
+//
+// Stops when |grad F| <= tolerance (also at the start), after
+// MaximumIterations, when the line search finds no sufficient decrease, or
+// when aborted by the callback. On return the objective's last evaluation
+// is at the returned x (masses, centroids belong to it).
 #ifndef CVT_OPTIMIZATION_LBFGSOPTIMIZER_H
 #define CVT_OPTIMIZATION_LBFGSOPTIMIZER_H
 
@@ -37,6 +47,7 @@ public:
   /// Line-search parameters (sufficient decrease, curvature, evaluations).
   MoreThuenteLineSearch::Parameters& lineSearchParameters() { return LineSearchParameters; }
 
+  /// "L-BFGS(M)", or "P-L-BFGS(M<suffix>)" for an H0 with a describe() suffix.
   std::string name() const override;
   OptimizationResult minimize(Objective& objective, Eigen::VectorXd& x) override;
 
