@@ -127,7 +127,16 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
 
   int resets = 0;
   int skippedUpdates = 0;
+  // Length of the last accepted step; before the first one, the length of
+  // the Lloyd step T(x) - x, which has the scale of the domain and of the
+  // site spacing (1 if the map does not move).
   double lastStepNorm = 0.0;
+  objective.lloydMap(x, xTrial);
+  if (xTrial.size() == n)
+  {
+    const double lloydStep = (xTrial - x).norm();
+    lastStepNorm = std::isfinite(lloydStep) && lloydStep > 0.0 ? lloydStep : 0.0;
+  }
   const auto statistics = [&]() {
     std::string text;
     if (resets > 0)
@@ -178,8 +187,8 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
     for (int attempt = 0;; ++attempt)
     {
       // A scaled direction tries the unit step; an unscaled one (first
-      // iteration, or the raw gradient) moves as far as the last step did,
-      // or by a length of 1 at the start.
+      // iteration, or the raw gradient) moves as far as the last step did
+      // (at the start: as far as a Lloyd step, else by a length of 1).
       const bool unitStep = !rawGradient && (!pairs.empty() || H0->isScaled());
       double t0 = unitStep ? 1.0 : (lastStepNorm > 0.0 ? lastStepNorm : 1.0) / d.norm();
       if (!(t0 > 0.0) || !std::isfinite(t0))

@@ -8,7 +8,9 @@
 // domain) and evaluates trial points after Objective::retract (surfaces).
 //
 // First trial step: 1 when H0 carries a scale (a pair exists, or a Hessian
-// solve), else 1/|d| (a move of length 1; at k = 0, d = -g). The line search
+// solve), else a move as long as the last step (at k = 0, d = -g, as long
+// as the Lloyd step |T(x) - x|, which has the domain's scale; 1 if T does
+// not move). The line search
 // may go up to 1000 times that, cut by admissibleStep. A direction that does
 // not descend resets the memory (then falls back to -g); a failed line
 // search is retried once with the memory reset (or with -g when the memory
