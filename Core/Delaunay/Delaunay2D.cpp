@@ -59,6 +59,7 @@ struct Delaunay2D::Impl
 {
   Triangulation Dt;
   std::vector<VertexHandle> SiteVertex;
+  std::vector<int> SpatialOrder;
   std::vector<FaceHandle> Faces;          // finite faces; face->info() indexes this
   std::vector<Eigen::Vector2d> Circumcentres;
   Eigen::Vector2d ValidLower, ValidUpper; // sites must stay in here for the frame to hold
@@ -108,11 +109,13 @@ void Delaunay2D::Impl::rebuild(
     throwDuplicate(sites);
   }
   SiteVertex.assign(n, VertexHandle());
+  SpatialOrder.clear();
   for (auto v = Dt.finite_vertices_begin(); v != Dt.finite_vertices_end(); ++v)
   {
     if (v->info() != FrameVertex)
     {
       SiteVertex[v->info()] = v;
+      SpatialOrder.push_back(v->info());
     }
   }
   indexFaces();
@@ -256,6 +259,11 @@ void Delaunay2D::voronoiCell(
     vertices.push_back(Internals->Circumcentres[face->info()]);
     neighbors.push_back(face->vertex(Triangulation::cw(iv))->info());
   } while (++face != done);
+}
+
+const std::vector<int>& Delaunay2D::spatialOrder() const
+{
+  return Internals->SpatialOrder;
 }
 
 std::vector<int> Delaunay2D::neighbors(int i) const

@@ -48,6 +48,10 @@ public:
   void voronoiCell(int i, std::vector<Eigen::Vector2d>& vertices,
     std::vector<int>& neighbors) const;
 
+  /// The sites in the triangulation's memory order (spatially sorted at the
+  /// last rebuild): visiting cells in this order keeps memory access local.
+  const std::vector<int>& spatialOrder() const;
+
   /// Delaunay neighbours of site i (frame vertices excluded), ascending.
   std::vector<int> neighbors(int i) const;
 

@@ -38,7 +38,7 @@ public:
   const RestrictedVoronoi2D& diagram() const { return Diagram; }
 
 private:
-  const PolygonDomain& Domain;
+  const PolygonDomain Domain; // copies share the domain's data
   Eigen::Index Sites;
   RestrictedVoronoi2D Diagram;
 };

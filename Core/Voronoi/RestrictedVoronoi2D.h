@@ -74,7 +74,7 @@ public:
     long long Repairs = 0;  ///< flip repairs so far
     long long Flips = 0;    ///< edge flips in those repairs
   };
-  const Statistics& statistics() const;
+  Statistics statistics() const;
 
 private:
   struct Impl;

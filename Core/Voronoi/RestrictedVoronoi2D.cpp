@@ -1,0 +1,506 @@
+#include "Voronoi/RestrictedVoronoi2D.h"
+
+#include "Common/Errors.h"
+#include "Delaunay/Delaunay2D.h"
+#include "Integration/QuadratureRules.h"
+#include "Integration/TriangleIntegrals.h"
+#include "Voronoi/LabeledPolygon2D.h"
+#include "Voronoi/MergeCellPieces2D.h"
+
+#include <Eigen/LU>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace cvt
+{
+
+namespace
+{
+// rho restricted to one convex part: constant, affine (piecewise-linear
+// density on a domain triangle) or a general function.
+struct PartDensity
+{
+  Density::Kind Kind = Density::Kind::Constant;
+  double Value = 1.0;                                // constant, or affine offset
+  Eigen::Vector2d Gradient = Eigen::Vector2d::Zero(); // affine slope
+
+  double at(const Eigen::Vector2d& x) const { return Value + Gradient.dot(x); }
+};
+
+// Affine interpolant of the values (ra, rb, rc) at (a, b, c).
+PartDensity affineDensity(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+  const Eigen::Vector2d& c, double ra, double rb, double rc)
+{
+  Eigen::Matrix2d m;
+  m << b.x() - a.x(), b.y() - a.y(), c.x() - a.x(), c.y() - a.y();
+  const Eigen::Vector2d g = m.inverse() * Eigen::Vector2d(rb - ra, rc - ra);
+  PartDensity d;
+  d.Kind = Density::Kind::PiecewiseLinear;
+  d.Gradient = g;
+  d.Value = ra - g.dot(a);
+  return d;
+}
+
+// 2x2 Hessian block accumulated against neighbour Site.
+struct NeighbourBlock
+{
+  int Site;
+  Eigen::Matrix2d Block;
+};
+
+// Per-thread working storage; one per TBB chunk, so nothing allocates per cell.
+struct Scratch
+{
+  std::vector<Eigen::Vector2d> CellVertices;
+  std::vector<int> CellNeighbours;
+  std::vector<int> Candidates;
+  LabeledPolygon2D Piece, ClipBuffer;
+  std::vector<double> Side;
+  std::vector<NeighbourBlock> Blocks;
+};
+} // namespace
+
+struct RestrictedVoronoi2D::Impl
+{
+  const PolygonDomain Domain; // copies share the domain's data
+  const Density Rho;
+  bool TrianglesOnly;                    // parts are single triangles (PL density)
+  std::vector<PartDensity> PartDensities;
+  std::vector<std::vector<int>> PartEdgeLabels; // per part edge: boundary or diagonal label
+
+  Delaunay2D Delaunay;
+  Eigen::VectorXd Sites, Masses, Centroids, Energies;
+  double TotalEnergy = 0.0;
+  Eigen::SparseMatrix<double> Hessian;
+
+  Impl(const PolygonDomain& domain, const Density& density);
+  const std::vector<PolygonDomain::ConvexPart>& parts() const
+  {
+    return Domain.convexParts(TrianglesOnly);
+  }
+
+  // Clips the Voronoi cell of site i (already in s.CellVertices/Neighbours)
+  // with part p into s.Piece; false when the piece is empty.
+  bool clipCellWithPart(int p, Scratch& s) const;
+  // Integrates the piece in s.Piece for site x with the density of part p.
+  void integratePiece(int p, const Eigen::Vector2d& x, const LabeledPolygon2D& piece,
+    CellMoments2D& moments) const;
+  // Adds the facet integrals of the piece's bisector edges (paper §4.3).
+  void accumulateFacets(int i, int p, const LabeledPolygon2D& piece, Scratch& s,
+    Eigen::Matrix2d& diagonal) const;
+  // Visits every non-empty piece of cell i: visit(part, piece).
+  template <typename Visit>
+  void forEachPiece(int i, Scratch& s, Visit&& visit) const;
+};
+
+RestrictedVoronoi2D::Impl::Impl(const PolygonDomain& domain, const Density& density)
+  : Domain(domain)
+  , Rho(density)
+  , TrianglesOnly(density.kind() == Density::Kind::PiecewiseLinear)
+{
+  const auto& vertices = domain.triangulationVertices();
+  const auto& triangles = domain.triangles();
+  density.checkVertexCount(vertices.size());
+  const auto& convex = parts();
+  PartDensities.resize(convex.size());
+  for (std::size_t p = 0; p < convex.size(); ++p)
+  {
+    PartDensity& d = PartDensities[p];
+    d.Kind = density.kind();
+    d.Value = density.kind() == Density::Kind::Constant ? density.constantValue() : 0.0;
+    if (density.kind() == Density::Kind::PiecewiseLinear)
+    {
+      const auto& t = triangles[convex[p].Triangles.front()];
+      const auto& values = density.vertexValues();
+      d = affineDensity(vertices[t[0]], vertices[t[1]], vertices[t[2]], values[t[0]],
+        values[t[1]], values[t[2]]);
+    }
+  }
+
+  // Interior diagonals: a part edge that is not on the domain boundary is
+  // shared, with reversed direction, by exactly one other part. Give both
+  // sides the same diagonal id so output pieces can be merged across it.
+  PartEdgeLabels.resize(convex.size());
+  std::map<std::array<double, 4>, int> open; // (from, to) -> diagonal id
+  int diagonals = 0;
+  for (std::size_t p = 0; p < convex.size(); ++p)
+  {
+    const auto& part = convex[p];
+    const std::size_t m = part.Vertices.size();
+    PartEdgeLabels[p].assign(m, EdgeLabel::DomainBoundary);
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      if (k < part.BoundaryEdge.size() && part.BoundaryEdge[k])
+      {
+        continue;
+      }
+      const Eigen::Vector2d& a = part.Vertices[k];
+      const Eigen::Vector2d& b = part.Vertices[(k + 1) % m];
+      const auto reversed = open.find({ b.x(), b.y(), a.x(), a.y() });
+      if (reversed != open.end())
+      {
+        PartEdgeLabels[p][k] = EdgeLabel::diagonal(reversed->second);
+        open.erase(reversed);
+      }
+      else
+      {
+        open[{ a.x(), a.y(), b.x(), b.y() }] = diagonals;
+        PartEdgeLabels[p][k] = EdgeLabel::diagonal(diagonals++);
+      }
+    }
+  }
+}
+
+bool RestrictedVoronoi2D::Impl::clipCellWithPart(int p, Scratch& s) const
+{
+  const auto& part = parts()[p];
+  LabeledPolygon2D& piece = s.Piece;
+  piece.Vertices.assign(s.CellVertices.begin(), s.CellVertices.end());
+  piece.Labels.assign(s.CellNeighbours.begin(), s.CellNeighbours.end());
+  for (int& label : piece.Labels)
+  {
+    label = label < 0 ? EdgeLabel::Frame : label;
+  }
+  const std::size_t m = part.Vertices.size();
+  for (std::size_t k = 0; k < m && piece.size() >= 3; ++k)
+  {
+    clipByHalfPlane(piece, part.Vertices[k], part.Vertices[(k + 1) % m],
+      PartEdgeLabels[p][k], s.ClipBuffer, s.Side);
+  }
+  return piece.size() >= 3;
+}
+
+void RestrictedVoronoi2D::Impl::integratePiece(int p, const Eigen::Vector2d& x,
+  const LabeledPolygon2D& piece, CellMoments2D& moments) const
+{
+  const PartDensity& d = PartDensities[p];
+  const auto& v = piece.Vertices;
+  const std::size_t m = v.size();
+  switch (d.Kind)
+  {
+    case Density::Kind::Constant:
+      for (std::size_t k = 1; k + 1 < m; ++k)
+      {
+        integrateTriangleConstant(v[0], v[k], v[k + 1], x, d.Value, moments);
+      }
+      break;
+    case Density::Kind::PiecewiseLinear:
+    {
+      const double r0 = d.at(v[0]);
+      for (std::size_t k = 1; k + 1 < m; ++k)
+      {
+        integrateTriangleLinear(
+          v[0], v[k], v[k + 1], r0, d.at(v[k]), d.at(v[k + 1]), x, moments);
+      }
+      break;
+    }
+    case Density::Kind::Function:
+      for (std::size_t k = 1; k + 1 < m; ++k)
+      {
+        integrateTriangleQuadrature(v[0], v[k], v[k + 1], x, Rho, moments);
+      }
+      break;
+  }
+}
+
+void RestrictedVoronoi2D::Impl::accumulateFacets(int i, int p, const LabeledPolygon2D& piece,
+  Scratch& s, Eigen::Matrix2d& diagonal) const
+{
+  // On the facet Omega_i ∩ Omega_j, with d = |x_j - x_i| (paper §4.3):
+  //   d2F/dx_i dx_j  =  \int 2 rho/d (x_i - x)(x_j - x)^T,
+  //   d2F/dx_i^2    -=  \int 2 rho/d (x_i - x)(x_i - x)^T.
+  // The integrands are quadratic times rho: 3-point Gauss is exact for
+  // constant and linear rho.
+  const Eigen::Vector2d xi(Sites[2 * i], Sites[2 * i + 1]);
+  const PartDensity& d = PartDensities[p];
+  const std::size_t m = piece.size();
+  for (std::size_t k = 0; k < m; ++k)
+  {
+    const int j = piece.Labels[k];
+    if (j < 0)
+    {
+      continue;
+    }
+    const Eigen::Vector2d& a = piece.Vertices[k];
+    const Eigen::Vector2d& b = piece.Vertices[(k + 1) % m];
+    const double length = (b - a).norm();
+    if (length == 0.0)
+    {
+      continue;
+    }
+    const Eigen::Vector2d xj(Sites[2 * j], Sites[2 * j + 1]);
+    // A density function is integrated on 2^s sub-segments, matching the
+    // 4^s sub-triangles of the cell integrals.
+    const int segments = d.Kind == Density::Kind::Function ? 1 << Rho.subdivisions() : 1;
+    const double scale = 2.0 * length / ((xj - xi).norm() * segments);
+    Eigen::Matrix2d offDiagonal = Eigen::Matrix2d::Zero();
+    for (int piece = 0; piece < segments; ++piece)
+    {
+      for (const SegmentQuadraturePoint& q : segmentQuadrature3())
+      {
+        const Eigen::Vector2d x = a + ((piece + q.T) / segments) * (b - a);
+        const double rho = d.Kind == Density::Kind::Function
+          ? Rho.evaluate(Eigen::Vector3d(x.x(), x.y(), 0.0))
+          : d.at(x);
+        const double w = scale * q.Weight * rho;
+        const Eigen::Vector2d ui = xi - x, uj = xj - x;
+        offDiagonal.noalias() += w * ui * uj.transpose();
+        diagonal.noalias() -= w * ui * ui.transpose();
+      }
+    }
+    auto block = std::find_if(
+      s.Blocks.begin(), s.Blocks.end(), [j](const NeighbourBlock& nb) { return nb.Site == j; });
+    if (block == s.Blocks.end())
+    {
+      s.Blocks.push_back({ j, offDiagonal });
+    }
+    else
+    {
+      block->Block += offDiagonal;
+    }
+  }
+}
+
+template <typename Visit>
+void RestrictedVoronoi2D::Impl::forEachPiece(int i, Scratch& s, Visit&& visit) const
+{
+  Delaunay.voronoiCell(i, s.CellVertices, s.CellNeighbours);
+  Eigen::Vector2d lo = s.CellVertices[0], hi = s.CellVertices[0];
+  for (const Eigen::Vector2d& v : s.CellVertices)
+  {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  Domain.partsOverlapping(lo, hi, s.Candidates, TrianglesOnly);
+  for (int p : s.Candidates)
+  {
+    if (clipCellWithPart(p, s))
+    {
+      visit(p, s.Piece);
+    }
+  }
+}
+
+RestrictedVoronoi2D::RestrictedVoronoi2D(const PolygonDomain& domain, const Density& density)
+  : Internals(std::make_unique<Impl>(domain, density))
+{
+}
+
+RestrictedVoronoi2D::~RestrictedVoronoi2D() = default;
+
+void RestrictedVoronoi2D::compute(const Eigen::VectorXd& sites, bool withHessian)
+{
+  Impl& d = *Internals;
+  const int n = static_cast<int>(sites.size() / 2);
+  if (n < 1)
+  {
+    throw InvalidSitesError("the restricted Voronoi diagram needs at least one site");
+  }
+  d.Sites = sites;
+  d.Delaunay.update(sites, d.Domain.lowerCorner(), d.Domain.upperCorner());
+  d.Masses.resize(n);
+  d.Centroids.resize(2 * n);
+  d.Energies.resize(n);
+
+  std::vector<std::vector<NeighbourBlock>> rows(withHessian ? n : 0);
+  std::vector<Eigen::Matrix2d> diagonals(withHessian ? n : 0);
+
+  const std::vector<int>& order = d.Delaunay.spatialOrder();
+  auto processRange = [&](const tbb::blocked_range<int>& range) {
+    Scratch s;
+    for (int k = range.begin(); k != range.end(); ++k)
+    {
+      const int i = order[k];
+      const Eigen::Vector2d x(sites[2 * i], sites[2 * i + 1]);
+      CellMoments2D moments;
+      Eigen::Matrix2d diagonal = Eigen::Matrix2d::Zero();
+      s.Blocks.clear();
+      d.forEachPiece(i, s, [&](int p, const LabeledPolygon2D& piece) {
+        d.integratePiece(p, x, piece, moments);
+        if (withHessian)
+        {
+          d.accumulateFacets(i, p, piece, s, diagonal);
+        }
+      });
+      d.Masses[i] = moments.Mass;
+      d.Energies[i] = moments.Energy;
+      const Eigen::Vector2d c = moments.Mass > 0.0 ? Eigen::Vector2d(moments.Moment / moments.Mass) : x;
+      d.Centroids[2 * i] = c.x();
+      d.Centroids[2 * i + 1] = c.y();
+      if (withHessian)
+      {
+        diagonals[i] = diagonal + 2.0 * moments.Mass * Eigen::Matrix2d::Identity();
+        rows[i] = s.Blocks;
+      }
+    }
+  };
+  if (d.Rho.threadSafe())
+  {
+    tbb::parallel_for(tbb::blocked_range<int>(0, n, 64), processRange);
+  }
+  else
+  {
+    processRange(tbb::blocked_range<int>(0, n));
+  }
+
+  d.TotalEnergy = 0.0;
+  for (int i = 0; i < n; ++i)
+  {
+    d.TotalEnergy += d.Energies[i];
+  }
+  if (!std::isfinite(d.TotalEnergy))
+  {
+    throw NumericalError("the CVT energy is not finite");
+  }
+
+  if (withHessian)
+  {
+    std::vector<Eigen::Triplet<double>> triplets;
+    triplets.reserve(4 * 8 * n);
+    auto addBlock = [&](int r, int c, const Eigen::Matrix2d& b) {
+      for (int u = 0; u < 2; ++u)
+      {
+        for (int v = 0; v < 2; ++v)
+        {
+          triplets.emplace_back(2 * r + u, 2 * c + v, b(u, v));
+        }
+      }
+    };
+    for (int i = 0; i < n; ++i)
+    {
+      addBlock(i, i, diagonals[i]);
+      for (const NeighbourBlock& nb : rows[i])
+      {
+        addBlock(i, nb.Site, nb.Block);
+      }
+    }
+    Eigen::SparseMatrix<double> h(2 * n, 2 * n);
+    h.setFromTriplets(triplets.begin(), triplets.end());
+    // Both sides of a facet integrate the same segment; average the rounding.
+    Eigen::SparseMatrix<double> ht = h.transpose();
+    d.Hessian = 0.5 * (h + ht);
+  }
+}
+
+Eigen::Index RestrictedVoronoi2D::numberOfSites() const
+{
+  return Internals->Masses.size();
+}
+
+double RestrictedVoronoi2D::energy() const
+{
+  return Internals->TotalEnergy;
+}
+
+const Eigen::VectorXd& RestrictedVoronoi2D::masses() const
+{
+  return Internals->Masses;
+}
+
+const Eigen::VectorXd& RestrictedVoronoi2D::centroids() const
+{
+  return Internals->Centroids;
+}
+
+const Eigen::VectorXd& RestrictedVoronoi2D::energies() const
+{
+  return Internals->Energies;
+}
+
+void RestrictedVoronoi2D::gradient(Eigen::VectorXd& g) const
+{
+  const Impl& d = *Internals;
+  const Eigen::Index n = d.Masses.size();
+  g.resize(2 * n);
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    g[2 * i] = 2.0 * d.Masses[i] * (d.Sites[2 * i] - d.Centroids[2 * i]);
+    g[2 * i + 1] = 2.0 * d.Masses[i] * (d.Sites[2 * i + 1] - d.Centroids[2 * i + 1]);
+  }
+}
+
+const Eigen::SparseMatrix<double>& RestrictedVoronoi2D::hessian() const
+{
+  return Internals->Hessian;
+}
+
+std::vector<std::vector<int>> RestrictedVoronoi2D::neighbors() const
+{
+  const int n = Internals->Delaunay.numberOfSites();
+  std::vector<std::vector<int>> result(n);
+  for (int i = 0; i < n; ++i)
+  {
+    result[i] = Internals->Delaunay.neighbors(i);
+  }
+  return result;
+}
+
+RestrictedVoronoi2D::Statistics RestrictedVoronoi2D::statistics() const
+{
+  const Delaunay2D::Statistics& s = Internals->Delaunay.statistics();
+  Statistics result;
+  result.Rebuilds = s.Rebuilds;
+  result.Repairs = s.Repairs;
+  result.Flips = s.Flips;
+  return result;
+}
+
+std::vector<RestrictedVoronoi2D::CellPiece> RestrictedVoronoi2D::cellPieces() const
+{
+  const Impl& d = *Internals;
+  const int n = static_cast<int>(d.Masses.size());
+  const double tolerance =
+    1e-9 * (d.Domain.upperCorner() - d.Domain.lowerCorner()).lpNorm<Eigen::Infinity>();
+  std::vector<std::vector<CellPiece>> perSite(n);
+  auto processRange = [&](const tbb::blocked_range<int>& range) {
+    Scratch s;
+    std::vector<CellPiece2D> pieces;
+    for (int i = range.begin(); i != range.end(); ++i)
+    {
+      const Eigen::Vector2d x(d.Sites[2 * i], d.Sites[2 * i + 1]);
+      pieces.clear();
+      d.forEachPiece(i, s, [&](int p, const LabeledPolygon2D& piece) {
+        CellPiece2D out;
+        out.Polygon = piece;
+        d.integratePiece(p, x, piece, out.Moments);
+        pieces.push_back(std::move(out));
+      });
+      mergeCellPieces(pieces, tolerance);
+      for (const CellPiece2D& piece : pieces)
+      {
+        CellPiece out;
+        out.Site = i;
+        out.Vertices = piece.Polygon.Vertices;
+        out.Mass = piece.Moments.Mass;
+        out.Energy = piece.Moments.Energy;
+        out.Centroid = piece.Moments.Mass > 0.0 ? Point2(piece.Moments.Moment / piece.Moments.Mass)
+                                                : Point2(x);
+        perSite[i].push_back(std::move(out));
+      }
+    }
+  };
+  if (d.Rho.threadSafe())
+  {
+    tbb::parallel_for(tbb::blocked_range<int>(0, n, 64), processRange);
+  }
+  else
+  {
+    processRange(tbb::blocked_range<int>(0, n));
+  }
+  std::vector<CellPiece> result;
+  for (auto& site : perSite)
+  {
+    for (auto& piece : site)
+    {
+      result.push_back(std::move(piece));
+    }
+  }
+  return result;
+}
+
+} // namespace cvt
