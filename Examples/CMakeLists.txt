@@ -1,1 +1,3 @@
-
+# Paper reproductions and benchmarks (the demo and the CLI join here).
+add_subdirectory(Paper)
+add_subdirectory(Benchmarks)

@@ -1,0 +1,107 @@
+// Speed of the planar engine (issue 2 goals):
+//  - one energy + gradient evaluation, the way optimizers call it: the sites
+//    moved a little since the previous call, so the triangulation is
+//    repaired, not rebuilt (Evaluate), and from scratch (EvaluateRebuild);
+//  - the paper's Example 3 solved by L-BFGS(7) to |grad F| <= 1e-7.
+// Thread count is the second argument of each benchmark (1 or 2).
+//
+//   cvt_benchmark_planarcvt [--benchmark_filter=...]
+#include "Density/Density.h"
+#include "Domain/PolygonDomain.h"
+#include "Objective/PlanarCVTObjective.h"
+#include "Optimization/OptimizerFactory.h"
+#include "Sampling/RandomSites.h"
+#include "Voronoi/RestrictedVoronoi2D.h"
+
+#include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+
+namespace
+{
+cvt::PolygonDomain octagon()
+{
+  cvt::PolygonLoop loop;
+  for (int i = 0; i < 8; ++i)
+  {
+    loop.emplace_back(2.0 * std::cos(M_PI * i / 4), 2.0 * std::sin(M_PI * i / 4));
+  }
+  return cvt::PolygonDomain({ loop });
+}
+
+void Evaluate(benchmark::State& state)
+{
+  tbb::global_control threads(
+    tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(1)));
+  const cvt::PolygonDomain domain = octagon();
+  const Eigen::VectorXd x = cvt::randomSites(domain, cvt::Density(), state.range(0), 1);
+  // A nearby configuration: alternating between the two makes every
+  // evaluation repair the triangulation after a move.
+  Eigen::VectorXd moved = x;
+  for (Eigen::Index k = 0; k < x.size(); ++k)
+  {
+    moved[k] *= 1.0 - 1e-7 * ((k * 7919) % 13 - 6);
+  }
+  cvt::RestrictedVoronoi2D diagram(domain, cvt::Density());
+  diagram.compute(x);
+  Eigen::VectorXd gradient;
+  bool flip = false;
+  for (auto _ : state)
+  {
+    diagram.compute(flip ? x : moved);
+    diagram.gradient(gradient);
+    benchmark::DoNotOptimize(diagram.energy());
+    flip = !flip;
+  }
+  state.counters["rebuilds"] = static_cast<double>(diagram.statistics().Rebuilds);
+}
+BENCHMARK(Evaluate)
+  ->ArgsProduct({ { 2000, 100000, 1000000 }, { 1, 2 } })
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+
+void EvaluateRebuild(benchmark::State& state)
+{
+  tbb::global_control threads(
+    tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(1)));
+  const cvt::PolygonDomain domain = octagon();
+  const Eigen::VectorXd x = cvt::randomSites(domain, cvt::Density(), state.range(0), 1);
+  Eigen::VectorXd gradient;
+  for (auto _ : state)
+  {
+    cvt::RestrictedVoronoi2D diagram(domain, cvt::Density());
+    diagram.compute(x);
+    diagram.gradient(gradient);
+    benchmark::DoNotOptimize(diagram.energy());
+  }
+}
+BENCHMARK(EvaluateRebuild)
+  ->ArgsProduct({ { 2000, 100000 }, { 1 } })
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+
+void ExampleThreeLBFGS(benchmark::State& state)
+{
+  tbb::global_control threads(
+    tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(0)));
+  const cvt::PolygonDomain domain = octagon();
+  const Eigen::VectorXd start = cvt::randomSites(domain, cvt::Density(), 2000, 1);
+  cvt::MethodParameters parameters; // L-BFGS(7), |grad F| <= 1e-7, 1000 iterations
+  int iterations = 0;
+  double gradientNorm = 0.0;
+  for (auto _ : state)
+  {
+    cvt::PlanarCVTObjective objective(domain, cvt::Density(), 2000);
+    Eigen::VectorXd x = start;
+    const auto result = cvt::makeOptimizer(cvt::Method::LBFGS, parameters)->minimize(objective, x);
+    iterations = result.final().Iteration;
+    gradientNorm = result.final().GradientNorm;
+  }
+  state.counters["iterations"] = iterations;
+  state.counters["grad_norm"] = gradientNorm;
+}
+BENCHMARK(ExampleThreeLBFGS)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+} // namespace
+
+BENCHMARK_MAIN();
