@@ -2,41 +2,8 @@
 
 #include "Common/Errors.h"
 
-#include <algorithm>
-#include <limits>
-
 namespace cvt
 {
-
-namespace
-{
-// Nearest point of the closed domain to p (p outside): nearest point on the
-// boundary loops. Linear in the boundary size; used only for the rare Lloyd
-// centroid that falls outside a non-convex domain.
-Point2 nearestBoundaryPoint(const PolygonDomain& domain, const Point2& p)
-{
-  Point2 best = p;
-  double bestDistance = std::numeric_limits<double>::infinity();
-  for (const PolygonLoop& loop : domain.loops())
-  {
-    for (std::size_t k = 0; k < loop.size(); ++k)
-    {
-      const Point2& a = loop[k];
-      const Point2& b = loop[(k + 1) % loop.size()];
-      const Point2 e = b - a;
-      const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
-      const Point2 q = a + t * e;
-      const double distance = (q - p).squaredNorm();
-      if (distance < bestDistance)
-      {
-        bestDistance = distance;
-        best = q;
-      }
-    }
-  }
-  return best;
-}
-} // namespace
 
 PlanarCVTObjective::PlanarCVTObjective(
   const PolygonDomain& domain, const Density& density, Eigen::Index sites)
@@ -81,7 +48,7 @@ void PlanarCVTObjective::lloydMap(const Eigen::VectorXd& x, Eigen::VectorXd& nex
     }
     else if (!Domain.contains(target))
     {
-      target = nearestBoundaryPoint(Domain, target);
+      target = Domain.closestPoint(target);
     }
     next[2 * i] = target.x();
     next[2 * i + 1] = target.y();

@@ -13,7 +13,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <sstream>
 
 namespace cvt
@@ -122,36 +121,18 @@ RestrictedVoronoi2D::Impl::Impl(const PolygonDomain& domain, const Density& dens
     }
   }
 
-  // Interior diagonals: a part edge that is not on the domain boundary is
-  // shared, with reversed direction, by exactly one other part. Give both
-  // sides the same diagonal id so output pieces can be merged across it.
+  // Clip labels of the part edges: the domain boundary, or the diagonal
+  // shared with the neighbouring part (same id on both sides, so output
+  // pieces can be glued back across it).
   PartEdgeLabels.resize(convex.size());
-  std::map<std::array<double, 4>, int> open; // (from, to) -> diagonal id
-  int diagonals = 0;
   for (std::size_t p = 0; p < convex.size(); ++p)
   {
     const auto& part = convex[p];
-    const std::size_t m = part.Vertices.size();
-    PartEdgeLabels[p].assign(m, EdgeLabel::DomainBoundary);
-    for (std::size_t k = 0; k < m; ++k)
+    PartEdgeLabels[p].resize(part.Vertices.size());
+    for (std::size_t k = 0; k < part.Vertices.size(); ++k)
     {
-      if (k < part.BoundaryEdge.size() && part.BoundaryEdge[k])
-      {
-        continue;
-      }
-      const Eigen::Vector2d& a = part.Vertices[k];
-      const Eigen::Vector2d& b = part.Vertices[(k + 1) % m];
-      const auto reversed = open.find({ b.x(), b.y(), a.x(), a.y() });
-      if (reversed != open.end())
-      {
-        PartEdgeLabels[p][k] = EdgeLabel::diagonal(reversed->second);
-        open.erase(reversed);
-      }
-      else
-      {
-        open[{ a.x(), a.y(), b.x(), b.y() }] = diagonals;
-        PartEdgeLabels[p][k] = EdgeLabel::diagonal(diagonals++);
-      }
+      PartEdgeLabels[p][k] =
+        part.Diagonal[k] < 0 ? EdgeLabel::DomainBoundary : EdgeLabel::diagonal(part.Diagonal[k]);
     }
   }
 }
