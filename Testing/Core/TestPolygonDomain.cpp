@@ -4,6 +4,7 @@
 #include "Common/Errors.h"
 #include "Common/Random.h"
 #include "Domain/PolygonDomain.h"
+#include "LoopFile.h"
 
 #include <gtest/gtest.h>
 
@@ -810,4 +811,49 @@ TEST(PolygonDomain, ConcurrentQueriesAgreeWithSerial)
     EXPECT_EQ(mismatches[w], 0);
   }
   EXPECT_EQ(&d.convexParts(true), &copy.convexParts(true));
+}
+
+TEST(PolygonDomain, RealCountryOutlineWithHoleAndIsland)
+{
+  // South Africa (Natural Earth 1:50m): a non-convex mainland, the hole of
+  // Lesotho, and the Prince Edward Islands; rings closed as stored.
+  const std::vector<PolygonLoop> loops = readLoopFile(VTKCVT_TEST_DATA_DIR "/SouthAfrica.txt");
+  ASSERT_EQ(loops.size(), 3u);
+  PolygonDomain d(loops);
+  // Shoelace areas of the rings as read (the closing vertex adds nothing).
+  const double expected =
+    std::abs(signedArea(loops[0])) - std::abs(signedArea(loops[1])) + std::abs(signedArea(loops[2]));
+  EXPECT_NEAR(d.area(), expected, 1e-12 * expected);
+  ASSERT_EQ(d.loops().size(), 3u);
+  EXPECT_EQ(d.loops()[0].size(), loops[0].size() - 1); // closing duplicate dropped
+  EXPECT_GT(signedArea(d.loops()[0]), 0);
+  EXPECT_LT(signedArea(d.loops()[1]), 0);
+  EXPECT_GT(signedArea(d.loops()[2]), 0);
+  // n vertices, h holes, c components: n + 2h - 2c triangles.
+  const std::size_t n = loops[0].size() + loops[1].size() + loops[2].size() - 3;
+  EXPECT_EQ(d.triangles().size(), n + 2 * 1 - 2 * 2);
+  EXPECT_FALSE(d.isConvex());
+  checkPartition(d, false);
+  checkPartition(d, true);
+  EXPECT_TRUE(d.contains(Point2(28.04, -26.20)));  // Johannesburg
+  EXPECT_TRUE(d.contains(Point2(26.22, -29.12)));  // Bloemfontein
+  EXPECT_TRUE(d.contains(Point2(37.76, -46.90)));  // Marion Island
+  EXPECT_FALSE(d.contains(Point2(28.20, -29.68))); // Lesotho
+  EXPECT_FALSE(d.contains(Point2(25.91, -24.65))); // Gaborone, Botswana
+  EXPECT_FALSE(d.contains(Point2(32.57, -25.97))); // Maputo, Mozambique
+  for (const PolygonLoop& loop : loops)
+  {
+    for (const Point2& v : loop)
+    {
+      EXPECT_TRUE(d.contains(v));
+    }
+  }
+  checkContainsAgainstCrossings(d, loops, 4000);
+  int hint = -1;
+  for (const Point2& p : randomPoints(d, 4000, 77))
+  {
+    const int t = d.locateTriangle(p, hint);
+    EXPECT_EQ(t >= 0, d.contains(p));
+    hint = t >= 0 ? t : hint;
+  }
 }

@@ -6,6 +6,7 @@
 #include "Density/Density.h"
 #include "Domain/PolygonDomain.h"
 #include "Sampling/RandomSites.h"
+#include "LoopFile.h"
 
 #include <gtest/gtest.h>
 
@@ -39,6 +40,35 @@ PolygonLoop regularPolygon(int n, double radius, double phase = 0)
 PolygonLoop box(double x0, double y0, double x1, double y1)
 {
   return { { x0, y0 }, { x1, y0 }, { x1, y1 }, { x0, y1 } };
+}
+
+/// Signed area of a loop clipped to the half-plane x > c (Sutherland-Hodgman;
+/// for one half-plane the degenerate edges it may add along x = c cancel).
+double clippedSignedArea(const PolygonLoop& loop, double c)
+{
+  PolygonLoop out;
+  for (std::size_t k = 0; k < loop.size(); ++k)
+  {
+    const Point2& a = loop[k];
+    const Point2& b = loop[(k + 1) % loop.size()];
+    if (a.x() > c)
+    {
+      out.push_back(a);
+    }
+    if ((a.x() > c) != (b.x() > c))
+    {
+      const double t = (c - a.x()) / (b.x() - a.x());
+      out.push_back(a + t * (b - a));
+    }
+  }
+  double area = 0;
+  for (std::size_t k = 0; k < out.size(); ++k)
+  {
+    const Point2& a = out[k];
+    const Point2& b = out[(k + 1) % out.size()];
+    area += a.x() * b.y() - a.y() * b.x();
+  }
+  return 0.5 * area;
 }
 
 /// Fraction of sites satisfying `inRegion`.
@@ -288,4 +318,41 @@ TEST(RandomSites, CheckSitesNamesTheFirstProblem)
   Eigen::VectorXd zero(4);
   zero << 0.0, 1.0, -0.0, 1.0;
   expectThrowsWith([&] { cvt::checkSites(d, zero); }, "sites 0 and 1");
+}
+
+TEST(RandomSites, RealCountryOutline)
+{
+  // South Africa with the hole of Lesotho and the Prince Edward Islands.
+  const std::vector<PolygonLoop> loops = readLoopFile(VTKCVT_TEST_DATA_DIR "/SouthAfrica.txt");
+  PolygonDomain d(loops);
+  const Eigen::Index n = 30000;
+  const Eigen::VectorXd s = cvt::randomSites(d, Density(), n, 2024);
+  EXPECT_NO_THROW(cvt::checkSites(d, s));
+  // Area east of 25 degrees from the normalised loops clipped independently.
+  double east = 0;
+  for (const PolygonLoop& loop : d.loops())
+  {
+    east += clippedSignedArea(loop, 25.0);
+  }
+  expectFraction(fraction(s, [](const Point2& p) { return p.x() > 25; }), east / d.area(), n);
+  // The island: its own area fraction (mainland and Lesotho lie north of -36).
+  const double island = 0.5 * std::abs([&] {
+    double a = 0;
+    for (std::size_t k = 0; k < loops[2].size(); ++k)
+    {
+      const Point2& p = loops[2][k];
+      const Point2& q = loops[2][(k + 1) % loops[2].size()];
+      a += p.x() * q.y() - p.y() * q.x();
+    }
+    return a;
+  }());
+  expectFraction(fraction(s, [](const Point2& p) { return p.y() < -40; }), island / d.area(), n);
+  // A density peaked on Johannesburg.
+  const Density peaked = Density::function([](const Eigen::Vector3d& x) {
+    return 0.1 + std::exp(-((x.x() - 28.0) * (x.x() - 28.0) + (x.y() + 26.2) * (x.y() + 26.2)));
+  });
+  const Eigen::VectorXd t = cvt::randomSites(d, peaked, 5000, 3);
+  EXPECT_NO_THROW(cvt::checkSites(d, t));
+  EXPECT_GT(fraction(t, [](const Point2& p) { return (p - Point2(28.0, -26.2)).norm() < 1.0; }),
+    5 * fraction(s, [](const Point2& p) { return (p - Point2(28.0, -26.2)).norm() < 1.0; }));
 }
