@@ -21,6 +21,7 @@
 #include <queue>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 namespace cvt
 {
@@ -196,40 +197,74 @@ LoopTriangulation triangulateLoops(const IndexedLoops& in)
     }
   }
 
-  Cdt cdt;
-  // Vertices first, so that no vertex is ever inserted into a constrained
-  // edge; a vertex at the position of an earlier one is a touching point.
-  std::vector<std::vector<Cdt::Vertex_handle>> handles(numberOfLoops);
+  // Coincident vertices (a loop touching itself or another loop at a
+  // vertex): sort by position, report the first equal pair.
   std::vector<std::pair<int, int>> owner(pts.size(), { -1, -1 }); // point -> (loop, position)
-  Cdt::Face_handle hint;
+  std::vector<std::pair<int, int>> all;
   for (int l = 0; l < numberOfLoops; ++l)
   {
-    const std::vector<int>& loop = in.Loops[l];
-    handles[l].reserve(loop.size());
-    for (int k = 0; k < static_cast<int>(loop.size()); ++k)
+    for (int k = 0; k < static_cast<int>(in.Loops[l].size()); ++k)
     {
-      const std::size_t before = cdt.number_of_vertices();
-      Cdt::Vertex_handle v = cdt.insert(toCgal(pts[loop[k]]), hint);
-      if (cdt.number_of_vertices() == before)
+      owner[in.Loops[l][k]] = { l, k };
+      all.emplace_back(l, k);
+    }
+  }
+  auto position = [&](const std::pair<int, int>& v) -> const Point2& {
+    return pts[in.Loops[v.first][v.second]];
+  };
+  std::sort(all.begin(), all.end(), [&](const std::pair<int, int>& u, const std::pair<int, int>& v) {
+    const Point2& p = position(u);
+    const Point2& q = position(v);
+    return std::make_tuple(p.x(), p.y(), u) < std::make_tuple(q.x(), q.y(), v);
+  });
+  for (std::size_t i = 1; i < all.size(); ++i)
+  {
+    if (position(all[i]) == position(all[i - 1]))
+    {
+      const auto [l0, k0] = all[i - 1];
+      const auto [l1, k1] = all[i];
+      std::ostringstream out;
+      if (l0 == l1)
       {
-        const std::pair<int, int> first = owner[v->info()];
-        std::ostringstream out;
-        if (first.first == l)
-        {
-          out << in.NameLoop(l) << " touches itself: ";
-        }
-        else
-        {
-          out << in.NameLoop(first.first) << " and " << in.NameLoop(l) << " touch: ";
-        }
-        out << in.NameVertex(l, k) << " and " << in.NameVertex(first.first, first.second)
-            << " are both at " << str(pts[loop[k]]);
-        throw InvalidDomainError(out.str());
+        out << in.NameLoop(l1) << " touches itself: ";
       }
-      v->info() = loop[k];
-      owner[loop[k]] = { l, k };
-      handles[l].push_back(v);
-      hint = v->face();
+      else
+      {
+        out << in.NameLoop(l0) << " and " << in.NameLoop(l1) << " touch: ";
+      }
+      out << in.NameVertex(l1, k1) << " and " << in.NameVertex(l0, k0) << " are both at "
+          << str(position(all[i]));
+      throw InvalidDomainError(out.str());
+    }
+  }
+
+  // Vertices first (spatially sorted range insertion: O(n log n) even for
+  // vertices given in order along a curve, the worst case of one-by-one
+  // insertion), so that no vertex is ever inserted into a constrained edge.
+  Cdt cdt;
+  {
+    std::vector<std::pair<KPoint, int>> points;
+    points.reserve(all.size());
+    for (int l = 0; l < numberOfLoops; ++l)
+    {
+      for (int idx : in.Loops[l])
+      {
+        points.emplace_back(toCgal(pts[idx]), idx);
+      }
+    }
+    cdt.insert(points.begin(), points.end());
+  }
+  std::vector<Cdt::Vertex_handle> vertexOf(pts.size());
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
+  {
+    vertexOf[v->info()] = v;
+  }
+  std::vector<std::vector<Cdt::Vertex_handle>> handles(numberOfLoops);
+  for (int l = 0; l < numberOfLoops; ++l)
+  {
+    for (int idx : in.Loops[l])
+    {
+      handles[l].push_back(vertexOf[idx]);
     }
   }
 
@@ -804,28 +839,6 @@ struct GridFrame
   Point2 cellUpper(int ix, int iy) const { return Lo + Point2((ix + 1) * CellX, (iy + 1) * CellY); }
 };
 
-/// Conservative separation test: true only if the box [lo, hi] lies entirely
-/// on the right of the directed line a -> b by more than `margin`.
-bool boxRightOfLine(
-  const Point2& a, const Point2& b, const Point2& lo, const Point2& hi, double margin)
-{
-  const Point2 d = b - a;
-  const double length = d.norm();
-  if (!(length > 0))
-  {
-    return false;
-  }
-  const Point2 corners[4] = { lo, { hi.x(), lo.y() }, hi, { lo.x(), hi.y() } };
-  for (const Point2& c : corners)
-  {
-    if (!(cross(d, c - a) / length < -margin))
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
 /// Point location: every cell lists the triangles that may meet it, and is
 /// known to be entirely inside, entirely outside, or crossed by the boundary.
 struct TriangleGrid
@@ -844,28 +857,59 @@ struct TriangleGrid
   void build(const std::vector<Point2>& V, const std::vector<Triangle>& T,
     const std::vector<std::array<int, 2>>& boundary, const Point2& lo, const Point2& hi)
   {
-    Frame.setup(lo, hi, std::clamp<long long>(4 * static_cast<long long>(T.size()), 4096, 1 << 22));
+    Frame.setup(lo, hi, std::clamp<long long>(4 * static_cast<long long>(T.size()), 1 << 14, 1 << 22));
     // Margin of the conservative tests: far above rounding, far below a cell.
     const double scale = std::max({ std::abs(lo.x()), std::abs(lo.y()), std::abs(hi.x()), std::abs(hi.y()) });
     const double margin = 1e-3 * std::min(Frame.CellX, Frame.CellY) + 1e-12 * scale;
-    auto forCellsOfTriangle = [&](int t, auto&& visit) {
-      const Point2& a = V[T[t][0]];
-      const Point2& b = V[T[t][1]];
-      const Point2& c = V[T[t][2]];
-      const Point2 tl = a.cwiseMin(b).cwiseMin(c), th = a.cwiseMax(b).cwiseMax(c);
-      for (int iy = Frame.cellY(tl.y()); iy <= Frame.cellY(th.y()); ++iy)
+    // Conservative rasterisation of a convex polygon (triangle or segment):
+    // row by row, the x-extent of its intersection with the row's band,
+    // widened by the margin. Cost ~ cells covered, not bounding-box cells.
+    auto forCellsOf = [&](const Point2* const* p, int n, auto&& visit) {
+      double ylo = p[0]->y(), yhi = p[0]->y();
+      for (int k = 1; k < n; ++k)
       {
-        for (int ix = Frame.cellX(tl.x()); ix <= Frame.cellX(th.x()); ++ix)
+        ylo = std::min(ylo, p[k]->y());
+        yhi = std::max(yhi, p[k]->y());
+      }
+      for (int iy = Frame.cellY(ylo - margin); iy <= Frame.cellY(yhi + margin); ++iy)
+      {
+        const double lo = std::max(ylo, Frame.cellLower(0, iy).y() - margin);
+        const double hi = std::min(yhi, Frame.cellUpper(0, iy).y() + margin);
+        double xlo = std::numeric_limits<double>::infinity(), xhi = -xlo;
+        for (int k = 0; k < n; ++k)
         {
-          const Point2 cl = Frame.cellLower(ix, iy), ch = Frame.cellUpper(ix, iy);
-          if (boxRightOfLine(a, b, cl, ch, margin) || boxRightOfLine(b, c, cl, ch, margin) ||
-            boxRightOfLine(c, a, cl, ch, margin))
+          const Point2& a = *p[k];
+          const Point2& b = *p[(k + 1) % n];
+          if (std::max(a.y(), b.y()) < lo || std::min(a.y(), b.y()) > hi)
           {
             continue;
           }
+          double t0 = 0, t1 = 1;
+          if (a.y() != b.y())
+          {
+            t0 = std::clamp((lo - a.y()) / (b.y() - a.y()), 0.0, 1.0);
+            t1 = std::clamp((hi - a.y()) / (b.y() - a.y()), 0.0, 1.0);
+          }
+          for (const double t : { t0, t1 })
+          {
+            const double x = a.x() + t * (b.x() - a.x());
+            xlo = std::min(xlo, x);
+            xhi = std::max(xhi, x);
+          }
+        }
+        if (!(xlo <= xhi))
+        {
+          continue;
+        }
+        for (int ix = Frame.cellX(xlo - margin); ix <= Frame.cellX(xhi + margin); ++ix)
+        {
           visit(Frame.index(ix, iy));
         }
       }
+    };
+    auto forCellsOfTriangle = [&](int t, auto&& visit) {
+      const Point2* corners[3] = { &V[T[t][0]], &V[T[t][1]], &V[T[t][2]] };
+      forCellsOf(corners, 3, visit);
     };
     CellStart.assign(Frame.cells() + 1, 0);
     for (int t = 0; t < static_cast<int>(T.size()); ++t)
@@ -884,20 +928,8 @@ struct TriangleGrid
     std::vector<char> crossed(Frame.cells(), 0);
     for (const auto& e : boundary)
     {
-      const Point2& a = V[e[0]];
-      const Point2& b = V[e[1]];
-      const Point2 el = a.cwiseMin(b), eh = a.cwiseMax(b);
-      for (int iy = Frame.cellY(el.y()); iy <= Frame.cellY(eh.y()); ++iy)
-      {
-        for (int ix = Frame.cellX(el.x()); ix <= Frame.cellX(eh.x()); ++ix)
-        {
-          const Point2 cl = Frame.cellLower(ix, iy), ch = Frame.cellUpper(ix, iy);
-          if (!boxRightOfLine(a, b, cl, ch, margin) && !boxRightOfLine(b, a, cl, ch, margin))
-          {
-            crossed[Frame.index(ix, iy)] = 1;
-          }
-        }
-      }
+      const Point2* ends[2] = { &V[e[0]], &V[e[1]] };
+      forCellsOf(ends, 2, [&](std::size_t cell) { crossed[cell] = 1; });
     }
     for (int iy = 0; iy < Frame.Ny; ++iy)
     {
@@ -1053,9 +1085,15 @@ const PartIndex& PolygonDomain::Impl::parts(bool trianglesOnly) const
 
 PolygonDomain::PolygonDomain() = default;
 PolygonDomain::PolygonDomain(const PolygonDomain&) = default;
-PolygonDomain::PolygonDomain(PolygonDomain&&) noexcept = default;
+// Moves share like copies (the data is immutable), so a moved-from domain
+// stays valid.
+PolygonDomain::PolygonDomain(PolygonDomain&& other) noexcept : Internals(other.Internals) {}
 PolygonDomain& PolygonDomain::operator=(const PolygonDomain&) = default;
-PolygonDomain& PolygonDomain::operator=(PolygonDomain&&) noexcept = default;
+PolygonDomain& PolygonDomain::operator=(PolygonDomain&& other) noexcept
+{
+  Internals = other.Internals;
+  return *this;
+}
 PolygonDomain::~PolygonDomain() = default;
 
 PolygonDomain::PolygonDomain(const std::vector<PolygonLoop>& loops)
@@ -1397,6 +1435,36 @@ bool PolygonDomain::contains(const Point2& p) const
     }
   }
   return false;
+}
+
+bool PolygonDomain::containsBox(const Point2& lo, const Point2& hi) const
+{
+  const Impl& d = *Internals;
+  if (!(lo.x() >= d.Lower.x() && hi.x() <= d.Upper.x() && lo.y() >= d.Lower.y() &&
+        hi.y() <= d.Upper.y() && lo.x() <= hi.x() && lo.y() <= hi.y()))
+  {
+    return false;
+  }
+  // Every point of the box maps into this range of grid cells; cells known
+  // to be entirely inside cover it.
+  const TriangleGrid& g = d.Locator;
+  const int x0 = g.Frame.cellX(lo.x()), x1 = g.Frame.cellX(hi.x());
+  const int y0 = g.Frame.cellY(lo.y()), y1 = g.Frame.cellY(hi.y());
+  if (static_cast<long long>(x1 - x0 + 1) * (y1 - y0 + 1) > 256)
+  {
+    return false;
+  }
+  for (int iy = y0; iy <= y1; ++iy)
+  {
+    for (int ix = x0; ix <= x1; ++ix)
+    {
+      if (g.CellState[g.Frame.index(ix, iy)] != TriangleGrid::Inside)
+      {
+        return false;
+      }
+    }
+  }
+  return true;
 }
 
 int PolygonDomain::locateTriangle(const Point2& p, int hint) const

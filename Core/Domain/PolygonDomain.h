@@ -14,8 +14,9 @@
 // exact predicates, no Steiner points) and a partition into convex parts
 // built from it; the restricted Voronoi diagram clips cells against these.
 //
-// A domain is immutable once built; copies share its data. Every const
-// method is safe to call from many threads at once.
+// A domain is immutable once built; copies (and moves) share its data, so
+// they are cheap and a moved-from domain stays valid. Every const method is
+// safe to call from many threads at once.
 #ifndef CVT_DOMAIN_POLYGONDOMAIN_H
 #define CVT_DOMAIN_POLYGONDOMAIN_H
 
@@ -128,6 +129,14 @@ public:
   /// are inside). O(1) for typical points (uniform grid of cells known to be
   /// inside, outside, or crossed by the boundary).
   bool contains(const Point2& p) const;
+
+  /// Conservative test that the closed box [lo, hi] lies in the domain:
+  /// true only when every point of it does; false also for some boxes that
+  /// are inside but within about a grid cell (~ sqrt(area / (4 triangles)),
+  /// at least 1/64 of the extent) of the boundary, or that span more than
+  /// 256 grid cells. O(1) for a box of a Voronoi cell's size: lets the
+  /// restricted Voronoi diagram skip clipping cells far from the boundary.
+  bool containsBox(const Point2& lo, const Point2& hi) const;
 
   /// Index of a domain triangle containing p (closed), or -1 outside. `hint`
   /// is a triangle near p (e.g. the previous answer): a short walk from it

@@ -7,4 +7,6 @@ foreach (benchmark_source IN LISTS cvt_benchmarks)
   string(TOLOWER "${name}" name)
   add_executable(cvt_benchmark_${name} "${benchmark_source}")
   target_link_libraries(cvt_benchmark_${name} PRIVATE cvtcore TBB::tbb benchmark::benchmark)
+  target_compile_definitions(cvt_benchmark_${name} PRIVATE
+    VTKCVT_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")
 endforeach ()

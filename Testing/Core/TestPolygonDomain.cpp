@@ -754,6 +754,76 @@ TEST(PolygonDomain, FromTriangulationFoldedMeshIsRejected)
   EXPECT_THROW(PolygonDomain::fromTriangulation(points, tris), InvalidDomainError);
 }
 
+/// Whether segment [a, b] meets the closed box (independent oracle: clip the
+/// segment's parameter interval by the four slabs).
+bool segmentMeetsBox(const Point2& a, const Point2& b, const Point2& lo, const Point2& hi)
+{
+  double t0 = 0, t1 = 1;
+  for (int axis = 0; axis < 2; ++axis)
+  {
+    const double d = b[axis] - a[axis];
+    if (d == 0)
+    {
+      if (a[axis] < lo[axis] || a[axis] > hi[axis])
+      {
+        return false;
+      }
+      continue;
+    }
+    double ta = (lo[axis] - a[axis]) / d, tb = (hi[axis] - a[axis]) / d;
+    if (ta > tb)
+    {
+      std::swap(ta, tb);
+    }
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  return t0 <= t1;
+}
+
+TEST(PolygonDomain, ContainsBoxIsConservativeAndUseful)
+{
+  for (const auto& loops : { std::vector<PolygonLoop>{ regularPolygon(8, 2.0) },
+         std::vector<PolygonLoop>{ star(9, 3, 1.2), regularPolygon(7, 0.6, Point2(0.1, 0)) } })
+  {
+    PolygonDomain d(loops);
+    cvt::RandomGenerator random(12);
+    int inside = 0, deepInside = 0;
+    for (int trial = 0; trial < 20000; ++trial)
+    {
+      const Point2 c(random.uniform(-3.2, 3.2), random.uniform(-3.2, 3.2));
+      const double h = 0.01 + 0.1 * random.uniform();
+      const Point2 lo = c - Point2(h, h), hi = c + Point2(h, h);
+      // Exact truth: the box is inside iff its centre is and no loop edge meets it.
+      bool truth = insideByCrossings(loops, c);
+      for (const PolygonLoop& loop : loops)
+      {
+        for (std::size_t k = 0; k < loop.size() && truth; ++k)
+        {
+          truth = !segmentMeetsBox(loop[k], loop[(k + 1) % loop.size()], lo, hi);
+        }
+      }
+      const bool answer = d.containsBox(lo, hi);
+      if (answer)
+      {
+        ++inside;
+        EXPECT_TRUE(truth) << "box around " << c.transpose() << " half-size " << h;
+      }
+      // Useful: far from the boundary (two grid cells plus the box) it says yes.
+      const double cell = (d.upperCorner() - d.lowerCorner()).maxCoeff() / 64;
+      if (truth && distanceToBoundary(loops, c) > 1.5 * h + 3 * cell)
+      {
+        ++deepInside;
+        EXPECT_TRUE(answer) << "box around " << c.transpose() << " half-size " << h;
+      }
+    }
+    EXPECT_GT(inside, 1000);
+    EXPECT_GT(deepInside, 100); // the case was exercised
+    EXPECT_FALSE(d.containsBox(d.lowerCorner(), d.upperCorner()));
+    EXPECT_FALSE(d.containsBox(Point2(10, 10), Point2(11, 11)));
+  }
+}
+
 TEST(PolygonDomain, ClosestPoint)
 {
   PolygonDomain d({ box(0, 0, 4, 4), box(1, 1, 3, 3) });
@@ -811,6 +881,10 @@ TEST(PolygonDomain, ConcurrentQueriesAgreeWithSerial)
     EXPECT_EQ(mismatches[w], 0);
   }
   EXPECT_EQ(&d.convexParts(true), &copy.convexParts(true));
+  // A moved-from domain stays usable.
+  PolygonDomain moved = std::move(copy);
+  EXPECT_EQ(moved.area(), d.area());
+  EXPECT_EQ(copy.area(), d.area()); // NOLINT(bugprone-use-after-move): documented behaviour
 }
 
 TEST(PolygonDomain, RealCountryOutlineWithHoleAndIsland)
