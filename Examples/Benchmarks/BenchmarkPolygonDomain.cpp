@@ -1,7 +1,7 @@
 // Benchmarks of the planar domain's hot paths (called for every site at
 // every energy evaluation by the restricted Voronoi diagram) and of the
 // initial-site sampler.
-//   build/bin/cvt_benchmark_polygondomain [--benchmark_filter=...]
+//   build/Examples/Benchmarks/cvt_benchmark_polygondomain [--benchmark_filter=...]
 #include "Density/Density.h"
 #include "Domain/PolygonDomain.h"
 #include "Common/Random.h"
