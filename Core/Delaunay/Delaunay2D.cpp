@@ -64,10 +64,15 @@ struct Delaunay2D::Impl
   std::vector<Eigen::Vector2d> Circumcentres;
   Eigen::Vector2d ValidLower, ValidUpper; // sites must stay in here for the frame to hold
   Statistics Stats;
+  // Reused storage of repair().
+  std::vector<Point> OldPoints;
+  std::vector<char> Restored;
+  std::vector<std::pair<FaceHandle, int>> Stack;
 
   void rebuild(const Eigen::VectorXd& sites, const Eigen::Vector2d& lower,
     const Eigen::Vector2d& upper);
   bool repair(const Eigen::VectorXd& sites);
+  void lawsonFlips();
   void indexFaces();
   void computeCircumcentres();
 };
@@ -140,60 +145,131 @@ void Delaunay2D::Impl::indexFaces()
 bool Delaunay2D::Impl::repair(const Eigen::VectorXd& sites)
 {
   const int n = static_cast<int>(SiteVertex.size());
+  const auto orientation = Dt.geom_traits().orientation_2_object();
+  auto inverted = [&](const FaceHandle& f) {
+    return orientation(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()) !=
+      CGAL::LEFT_TURN;
+  };
+
+  OldPoints.resize(n);
   for (int i = 0; i < n; ++i)
   {
+    OldPoints[i] = SiteVertex[i]->point();
     SiteVertex[i]->set_point(point(sites, i));
   }
-  const auto orientation = Dt.geom_traits().orientation_2_object();
+
+  // Sites whose move inverts a triangle go back to their old position for
+  // now; restoring one can invert a neighbouring triangle, so grow the set
+  // until every triangle is positive (at worst all sites are restored: the
+  // old, valid triangulation).
+  Restored.assign(n, 0);
+  std::vector<int> pending;
+  auto restore = [&](const FaceHandle& f) {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int i = f->vertex(k)->info();
+      if (i != FrameVertex && !Restored[i])
+      {
+        Restored[i] = 1;
+        SiteVertex[i]->set_point(OldPoints[i]);
+        pending.push_back(i);
+      }
+    }
+  };
   for (const FaceHandle& f : Faces)
   {
-    if (orientation(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()) !=
-      CGAL::LEFT_TURN)
+    if (inverted(f))
     {
-      return false; // a triangle inverted or collapsed: rebuild
+      restore(f);
     }
   }
-  // Lawson flips; both faces of a flip are reused by CGAL, so the face
-  // indices stay valid.
+  std::vector<int> moveLater;
+  while (!pending.empty())
+  {
+    const int i = pending.back();
+    pending.pop_back();
+    moveLater.push_back(i);
+    auto f = Dt.incident_faces(SiteVertex[i]);
+    const auto done = f;
+    do
+    {
+      if (!Dt.is_infinite(f) && inverted(f))
+      {
+        restore(f);
+      }
+    } while (++f != done);
+  }
+  if (8 * moveLater.size() > static_cast<std::size_t>(n))
+  {
+    return false; // too many conflicts: a rebuild is cheaper
+  }
+
+  lawsonFlips();
+
+  // The restored sites move one by one; CGAL relocates a vertex whose star
+  // would invert (remove + insert, same handle) and keeps the triangulation
+  // Delaunay.
+  std::sort(moveLater.begin(), moveLater.end());
+  for (int i : moveLater)
+  {
+    if (Dt.move_if_no_collision(SiteVertex[i], point(sites, i)) != SiteVertex[i])
+    {
+      return false; // lands on another site: the rebuild reports the duplicate
+    }
+  }
+  if (!moveLater.empty())
+  {
+    indexFaces(); // relocations replaced some faces
+  }
+  ++Stats.Repairs;
+  Stats.Relocations += static_cast<long long>(moveLater.size());
+  return true;
+}
+
+void Delaunay2D::Impl::lawsonFlips()
+{
+  // Every finite edge is tested once in memory order; a flip queues the
+  // four edges around the new diagonal. Both faces of a flip are reused by
+  // CGAL, so face indices stay valid. Infinite faces have index -1.
   const auto inCircle = Dt.geom_traits().side_of_oriented_circle_2_object();
-  std::vector<std::pair<FaceHandle, int>> stack;
-  stack.reserve(3 * Faces.size());
+  long long flips = 0;
+  auto flipIfIllegal = [&](const FaceHandle& f, int k) {
+    const FaceHandle g = f->neighbor(k);
+    if (g->info() < 0)
+    {
+      return false;
+    }
+    const Point& opposite = g->vertex(g->index(f))->point();
+    if (inCircle(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point(),
+          opposite) != CGAL::ON_POSITIVE_SIDE)
+    {
+      return false;
+    }
+    Dt.flip(f, k);
+    ++flips;
+    for (int j = 0; j < 3; ++j)
+    {
+      Stack.emplace_back(f, j);
+      Stack.emplace_back(g, j);
+    }
+    return true;
+  };
   for (const FaceHandle& f : Faces)
   {
     for (int k = 0; k < 3; ++k)
     {
-      if (f->info() < f->neighbor(k)->info()) // each finite-finite edge once
+      if (f->info() < f->neighbor(k)->info() && flipIfIllegal(f, k))
       {
-        stack.emplace_back(f, k);
-      }
-    }
-  }
-  long long flips = 0;
-  while (!stack.empty())
-  {
-    const auto [f, k] = stack.back();
-    stack.pop_back();
-    const FaceHandle g = f->neighbor(k);
-    if (Dt.is_infinite(g))
-    {
-      continue;
-    }
-    const Point& opposite = g->vertex(g->index(f))->point();
-    if (inCircle(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point(),
-          opposite) == CGAL::ON_POSITIVE_SIDE)
-    {
-      Dt.flip(f, k);
-      ++flips;
-      for (int j = 0; j < 3; ++j)
-      {
-        stack.emplace_back(f, j);
-        stack.emplace_back(g, j);
+        while (!Stack.empty())
+        {
+          const auto [h, j] = Stack.back();
+          Stack.pop_back();
+          flipIfIllegal(h, j);
+        }
       }
     }
   }
   Stats.Flips += flips;
-  ++Stats.Repairs;
-  return true;
 }
 
 void Delaunay2D::Impl::computeCircumcentres()

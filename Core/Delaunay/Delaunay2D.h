@@ -7,10 +7,13 @@
 // nearest to a point of the domain (see update()).
 //
 // update() first tries to repair the previous triangulation: move the
-// vertices, check that every triangle is still positively oriented, then
-// restore the Delaunay property by Lawson flips with the exact in-circle test
-// (which terminates: each flip strictly decreases the lifted volume). Only if a
-// triangle inverted does it rebuild from scratch (spatially sorted insertion).
+// vertices and check exactly that every triangle is still positively
+// oriented; sites whose move inverts a triangle are held back at their old
+// position. Lawson flips with the exact in-circle test then restore the
+// Delaunay property (they terminate: each flip strictly decreases the lifted
+// volume), and the held-back sites are relocated one by one (CGAL's
+// move_if_no_collision). Only when many sites conflict (early iterations with
+// long steps) does it rebuild from scratch (spatially sorted insertion).
 // Near convergence sites move little and repair costs a fraction of a rebuild
 // (DESIGN.md: 1.2 ms for 2000 sites from scratch).
 #ifndef CVT_DELAUNAY_DELAUNAY2D_H
@@ -60,6 +63,7 @@ public:
     long long Rebuilds = 0;
     long long Repairs = 0;
     long long Flips = 0;
+    long long Relocations = 0; ///< sites moved individually in repairs
   };
   const Statistics& statistics() const;
 

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace cvt
@@ -45,6 +46,34 @@ PartDensity affineDensity(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
   return d;
 }
 
+// A disk inside a convex part (centre: vertex average; radius: its distance
+// to the nearest edge line, shrunk by a relative margin for rounding).
+struct InscribedDisk
+{
+  Eigen::Vector2d Centre;
+  double SquaredRadius;
+};
+
+InscribedDisk inscribedDisk(const std::vector<Eigen::Vector2d>& polygon)
+{
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& v : polygon)
+  {
+    centre += v;
+  }
+  centre /= static_cast<double>(polygon.size());
+  double radius = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < polygon.size(); ++k)
+  {
+    const Eigen::Vector2d& a = polygon[k];
+    const Eigen::Vector2d e = polygon[(k + 1) % polygon.size()] - a;
+    const double distance = (e.x() * (centre.y() - a.y()) - e.y() * (centre.x() - a.x())) / e.norm();
+    radius = std::min(radius, distance);
+  }
+  radius *= 1.0 - 1e-9;
+  return { centre, radius > 0.0 ? radius * radius : 0.0 };
+}
+
 // 2x2 Hessian block accumulated against neighbour Site.
 struct NeighbourBlock
 {
@@ -71,6 +100,7 @@ struct RestrictedVoronoi2D::Impl
   bool TrianglesOnly;                    // parts are single triangles (PL density)
   std::vector<PartDensity> PartDensities;
   std::vector<std::vector<int>> PartEdgeLabels; // per part edge: boundary or diagonal label
+  std::vector<InscribedDisk> PartDisks;
 
   Delaunay2D Delaunay;
   Eigen::VectorXd Sites, Masses, Centroids, Energies;
@@ -125,9 +155,11 @@ RestrictedVoronoi2D::Impl::Impl(const PolygonDomain& domain, const Density& dens
   // shared with the neighbouring part (same id on both sides, so output
   // pieces can be glued back across it).
   PartEdgeLabels.resize(convex.size());
+  PartDisks.resize(convex.size());
   for (std::size_t p = 0; p < convex.size(); ++p)
   {
     const auto& part = convex[p];
+    PartDisks[p] = inscribedDisk(part.Vertices);
     PartEdgeLabels[p].resize(part.Vertices.size());
     for (std::size_t k = 0; k < part.Vertices.size(); ++k)
     {
@@ -142,12 +174,20 @@ bool RestrictedVoronoi2D::Impl::clipCellWithPart(int p, Scratch& s) const
   const auto& part = parts()[p];
   LabeledPolygon2D& piece = s.Piece;
   piece.Vertices.assign(s.CellVertices.begin(), s.CellVertices.end());
+  // Most cells lie well inside a part: a disk inscribed in the part proves
+  // it without testing every edge.
+  const InscribedDisk& disk = PartDisks[p];
+  bool insideDisk = true;
+  for (const Eigen::Vector2d& v : piece.Vertices)
+  {
+    insideDisk = insideDisk && (v - disk.Centre).squaredNorm() < disk.SquaredRadius;
+  }
   piece.Labels.assign(s.CellNeighbours.begin(), s.CellNeighbours.end());
   for (int& label : piece.Labels)
   {
     label = label < 0 ? EdgeLabel::Frame : label;
   }
-  const std::size_t m = part.Vertices.size();
+  const std::size_t m = insideDisk ? 0 : part.Vertices.size();
   for (std::size_t k = 0; k < m && piece.size() >= 3; ++k)
   {
     clipByHalfPlane(piece, part.Vertices[k], part.Vertices[(k + 1) % m],
@@ -428,6 +468,7 @@ RestrictedVoronoi2D::Statistics RestrictedVoronoi2D::statistics() const
   result.Rebuilds = s.Rebuilds;
   result.Repairs = s.Repairs;
   result.Flips = s.Flips;
+  result.Relocations = s.Relocations;
   return result;
 }
 

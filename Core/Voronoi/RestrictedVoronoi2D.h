@@ -73,6 +73,7 @@ public:
     long long Rebuilds = 0; ///< full Delaunay constructions so far
     long long Repairs = 0;  ///< flip repairs so far
     long long Flips = 0;    ///< edge flips in those repairs
+    long long Relocations = 0; ///< sites relocated one by one in repairs
   };
   Statistics statistics() const;
 

@@ -140,6 +140,39 @@ TEST(Delaunay2D, RepairGivesTheSameCellsAsARebuild)
   EXPECT_GT(kept.statistics().Flips, 0);
 }
 
+TEST(Delaunay2D, AFewLongMovesAreRelocatedNotRebuilt)
+{
+  const int n = 400;
+  Eigen::VectorXd x = randomSites(n, 11);
+  cvt::Delaunay2D kept;
+  kept.update(x, unitLower, unitUpper);
+  // Three sites jump across the square (their triangles invert); the others
+  // move a little.
+  cvt::RandomGenerator rng(12);
+  for (int k = 0; k < 2 * n; ++k)
+  {
+    x[k] += 1e-4 * (rng.uniform() - 0.5);
+  }
+  for (int i : { 5, 77, 301 })
+  {
+    x[2 * i] = 1.0 - x[2 * i];
+    x[2 * i + 1] = 1.0 - x[2 * i + 1];
+  }
+  kept.update(x, unitLower, unitUpper);
+  EXPECT_EQ(kept.statistics().Rebuilds, 1);
+  EXPECT_GE(kept.statistics().Relocations, 3);
+  cvt::Delaunay2D fresh;
+  fresh.update(x, unitLower, unitUpper);
+  std::vector<Vector2d> a, b;
+  std::vector<int> na, nb;
+  for (int i = 0; i < n; ++i)
+  {
+    kept.voronoiCell(i, a, na);
+    fresh.voronoiCell(i, b, nb);
+    ASSERT_NEAR(areaInUnitSquare(a), areaInUnitSquare(b), 1e-12) << "site " << i;
+  }
+}
+
 TEST(Delaunay2D, LargeMovesFallBackToRebuild)
 {
   const int n = 200;
