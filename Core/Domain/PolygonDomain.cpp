@@ -168,9 +168,25 @@ bool edgesConflict(const IndexedLoops& in, int la, int ka, int lb, int kb)
   throw InvalidDomainError(out.str());
 }
 
+LoopTriangulation triangulateLoopsUnguarded(const IndexedLoops& in);
+
 /// Validates the loops (each simple, pairwise disjoint, positive area) and
-/// triangulates the region of odd nesting depth. Throws InvalidDomainError.
+/// triangulates the region of odd nesting depth. Throws InvalidDomainError,
+/// also should CGAL ever fail a precondition (a safety net: the checks
+/// above it are meant to exclude that).
 LoopTriangulation triangulateLoops(const IndexedLoops& in)
+{
+  try
+  {
+    return triangulateLoopsUnguarded(in);
+  }
+  catch (const CGAL::Failure_exception& e)
+  {
+    throw InvalidDomainError(std::string("the loops could not be triangulated: ") + e.what());
+  }
+}
+
+LoopTriangulation triangulateLoopsUnguarded(const IndexedLoops& in)
 {
   const std::vector<Point2>& pts = *in.Points;
   const int numberOfLoops = static_cast<int>(in.Loops.size());

@@ -14,6 +14,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <iostream>
 #include <thread>
 
 using cvt::InvalidDomainError;
@@ -930,4 +931,254 @@ TEST(PolygonDomain, RealCountryOutlineWithHoleAndIsland)
     EXPECT_EQ(t >= 0, d.contains(p));
     hint = t >= 0 ? t : hint;
   }
+}
+
+namespace
+{
+// Exact predicates for small integer coordinates (independent oracle).
+long long orientInt(const Point2& a, const Point2& b, const Point2& c)
+{
+  const long long ux = llround(b.x() - a.x()), uy = llround(b.y() - a.y());
+  const long long vx = llround(c.x() - a.x()), vy = llround(c.y() - a.y());
+  const long long d = ux * vy - uy * vx;
+  return (d > 0) - (d < 0);
+}
+
+bool onSegmentInt(const Point2& a, const Point2& b, const Point2& p)
+{
+  return orientInt(a, b, p) == 0 && std::min(a.x(), b.x()) <= p.x() && p.x() <= std::max(a.x(), b.x()) &&
+    std::min(a.y(), b.y()) <= p.y() && p.y() <= std::max(a.y(), b.y());
+}
+
+bool segmentsMeetInt(const Point2& a, const Point2& b, const Point2& c, const Point2& d)
+{
+  const long long o1 = orientInt(a, b, c), o2 = orientInt(a, b, d);
+  const long long o3 = orientInt(c, d, a), o4 = orientInt(c, d, b);
+  if (o1 * o2 < 0 && o3 * o4 < 0)
+  {
+    return true;
+  }
+  return onSegmentInt(a, b, c) || onSegmentInt(a, b, d) || onSegmentInt(c, d, a) || onSegmentInt(c, d, b);
+}
+
+/// Brute force, O(n^2): loops (after dropping consecutive and closing
+/// duplicates) have >= 3 vertices, are not flat, and no two edges meet
+/// except consecutive edges at their shared vertex without folding back.
+bool validByBruteForce(std::vector<PolygonLoop> loops)
+{
+  for (PolygonLoop& loop : loops)
+  {
+    PolygonLoop clean;
+    for (const Point2& v : loop)
+    {
+      if (clean.empty() || clean.back() != v)
+      {
+        clean.push_back(v);
+      }
+    }
+    while (clean.size() > 1 && clean.back() == clean.front())
+    {
+      clean.pop_back();
+    }
+    if (clean.size() < 3)
+    {
+      return false;
+    }
+    bool flat = true;
+    for (std::size_t k = 2; k < clean.size() && flat; ++k)
+    {
+      flat = orientInt(clean[0], clean[1], clean[k]) == 0;
+    }
+    if (flat)
+    {
+      return false;
+    }
+    loop = clean;
+  }
+  struct Edge
+  {
+    int Loop, Index;
+    Point2 A, B;
+  };
+  std::vector<Edge> edges;
+  for (int l = 0; l < int(loops.size()); ++l)
+  {
+    for (int k = 0; k < int(loops[l].size()); ++k)
+    {
+      edges.push_back({ l, k, loops[l][k], loops[l][(k + 1) % loops[l].size()] });
+    }
+  }
+  for (std::size_t i = 0; i < edges.size(); ++i)
+  {
+    for (std::size_t j = i + 1; j < edges.size(); ++j)
+    {
+      const Edge& e = edges[i];
+      const Edge& f = edges[j];
+      const int n = int(loops[e.Loop].size());
+      if (e.Loop == f.Loop && ((e.Index + 1) % n == f.Index || (f.Index + 1) % n == e.Index))
+      {
+        // Consecutive: shared vertex b, others a and c; folding back is invalid.
+        const bool eFirst = (e.Index + 1) % n == f.Index;
+        const Point2& a = eFirst ? e.A : f.A;
+        const Point2& b = eFirst ? e.B : f.B;
+        const Point2& c = eFirst ? f.B : e.B;
+        if (orientInt(a, b, c) == 0 && (a - b).dot(c - b) > 0)
+        {
+          return false;
+        }
+        continue;
+      }
+      if (segmentsMeetInt(e.A, e.B, f.A, f.B))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+} // namespace
+
+TEST(PolygonDomain, RandomDegenerateInputsEitherBuildOrRaiseInvalidDomainError)
+{
+  // Random loops on a small integer grid: full of collinear vertices,
+  // repeated points, touching and overlapping edges. Every input must give
+  // a valid domain or an InvalidDomainError, nothing else.
+  cvt::RandomGenerator random(99);
+  int built = 0, refused = 0;
+  for (int trial = 0; trial < 3000; ++trial)
+  {
+    std::vector<PolygonLoop> loops(1 + random.index(3));
+    for (PolygonLoop& loop : loops)
+    {
+      const int n = 3 + int(random.index(7));
+      for (int k = 0; k < n; ++k)
+      {
+        loop.emplace_back(double(random.index(6)), double(random.index(6)));
+      }
+    }
+    if (trial % 3 == 0) // a valid outer box around small random loops
+    {
+      loops.insert(loops.begin(), box(-1, -1, 6, 6));
+    }
+    const bool valid = validByBruteForce(loops);
+    try
+    {
+      PolygonDomain d(loops);
+      ++built;
+      EXPECT_TRUE(valid) << "accepted an invalid input, trial " << trial;
+      // Area from the normalised loops' shoelace sum, the triangles, and parts.
+      double shoelace = 0;
+      for (const PolygonLoop& loop : d.loops())
+      {
+        shoelace += signedArea(loop);
+      }
+      EXPECT_GT(d.area(), 0);
+      EXPECT_NEAR(d.area(), shoelace, 1e-12 * (1 + std::abs(shoelace)));
+      checkPartition(d, false);
+      for (const PolygonLoop& loop : d.loops())
+      {
+        for (const Point2& v : loop)
+        {
+          EXPECT_TRUE(d.contains(v));
+        }
+      }
+    }
+    catch (const InvalidDomainError& e)
+    {
+      ++refused;
+      EXPECT_FALSE(valid) << "refused a valid input, trial " << trial << ": " << e.what();
+    }
+  }
+  EXPECT_GT(built, 100);
+  EXPECT_GT(refused, 100);
+  std::cout << "built " << built << ", refused " << refused << "\n";
+}
+
+TEST(PolygonDomain, RandomTriangleSetsAreAcceptedOnlyWithoutOverlap)
+{
+  // Random triangles on a small integer grid (a 4 x 4 grid mesh with some
+  // triangles dropped, flipped or replaced by random ones). Accepted sets
+  // must have pairwise disjoint triangle interiors (exact separating-axis
+  // test on integers) and the sum of their areas as area.
+  cvt::RandomGenerator random(7);
+  std::vector<Point2> points;
+  for (int j = 0; j <= 4; ++j)
+  {
+    for (int i = 0; i <= 4; ++i)
+    {
+      points.emplace_back(i, j);
+    }
+  }
+  auto separated = [](const std::array<Point2, 3>& p, const std::array<Point2, 3>& q) {
+    for (int k = 0; k < 3; ++k)
+    {
+      bool allOut = true;
+      for (int m = 0; m < 3 && allOut; ++m)
+      {
+        allOut = orientInt(p[k], p[(k + 1) % 3], q[m]) <= 0;
+      }
+      if (allOut)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  int built = 0, refused = 0;
+  for (int trial = 0; trial < 700; ++trial)
+  {
+    std::vector<std::array<int, 3>> tris;
+    for (int j = 0; j < 4; ++j)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        const int a = j * 5 + i, b = a + 1, c = a + 6, e = a + 5;
+        for (const std::array<int, 3>& t : { std::array<int, 3>{ a, b, c }, std::array<int, 3>{ a, c, e } })
+        {
+          const std::uint64_t r = random.index(60);
+          if (r < 2)
+          {
+            continue; // dropped
+          }
+          if (r == 2)
+          {
+            tris.push_back({ int(random.index(25)), int(random.index(25)), int(random.index(25)) });
+            continue;
+          }
+          tris.push_back(r == 3 ? std::array<int, 3>{ t[0], t[2], t[1] } : t);
+        }
+      }
+    }
+    if (tris.empty())
+    {
+      continue;
+    }
+    try
+    {
+      PolygonDomain d = PolygonDomain::fromTriangulation(points, tris);
+      ++built;
+      const auto& T = d.triangles();
+      double area = 0;
+      for (std::size_t s = 0; s < T.size(); ++s)
+      {
+        const std::array<Point2, 3> p = { points[T[s][0]], points[T[s][1]], points[T[s][2]] };
+        ASSERT_GT(orientInt(p[0], p[1], p[2]), 0);
+        area += triangleArea(p[0], p[1], p[2]);
+        for (std::size_t u = s + 1; u < T.size(); ++u)
+        {
+          const std::array<Point2, 3> q = { points[T[u][0]], points[T[u][1]], points[T[u][2]] };
+          EXPECT_TRUE(separated(p, q) || separated(q, p)) << "trial " << trial << ": triangles " << s << " and " << u << " overlap";
+        }
+      }
+      EXPECT_DOUBLE_EQ(d.area(), area);
+      checkPartition(d, false);
+    }
+    catch (const InvalidDomainError&)
+    {
+      ++refused;
+    }
+  }
+  EXPECT_GT(built, 50);
+  EXPECT_GT(refused, 50);
+  std::cout << "built " << built << ", refused " << refused << "\n";
 }
