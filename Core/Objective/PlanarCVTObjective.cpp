@@ -55,31 +55,51 @@ void PlanarCVTObjective::lloydMap(const Eigen::VectorXd& x, Eigen::VectorXd& nex
   }
 }
 
+double PlanarCVTObjective::siteStep(
+  const Eigen::VectorXd& x, const Eigen::VectorXd& d, Eigen::Index i, double t) const
+{
+  // Accepted at once when the far end is inside (a site's path can leave
+  // and re-enter a non-convex domain; only evaluated points matter),
+  // otherwise by bisection on [0, t] starting from the inside point x_i.
+  const Point2 xi(x[2 * i], x[2 * i + 1]);
+  const Point2 di(d[2 * i], d[2 * i + 1]);
+  if (di.isZero() || Domain.contains(xi + t * di))
+  {
+    return t;
+  }
+  double inside = 0.0, outside = t;
+  for (int k = 0; k < 60 && outside - inside > 1e-12 * t; ++k)
+  {
+    const double mid = 0.5 * (inside + outside);
+    (Domain.contains(xi + mid * di) ? inside : outside) = mid;
+  }
+  return inside;
+}
+
 double PlanarCVTObjective::admissibleStep(
   const Eigen::VectorXd& x, const Eigen::VectorXd& d, double tMax) const
 {
-  // Per site, the largest t <= tMax keeping x_i + t d_i in the domain:
-  // accepted at once when the far end is inside (a site's path can leave and
-  // re-enter a non-convex domain; only evaluated points matter), otherwise by
-  // bisection on [0, tMax] starting from the inside point x_i.
   double step = tMax;
   for (Eigen::Index i = 0; i < Sites; ++i)
   {
-    const Point2 xi(x[2 * i], x[2 * i + 1]);
-    const Point2 di(d[2 * i], d[2 * i + 1]);
-    if (di.isZero() || Domain.contains(xi + step * di))
-    {
-      continue;
-    }
-    double inside = 0.0, outside = step;
-    for (int k = 0; k < 60 && outside - inside > 1e-12 * step; ++k)
-    {
-      const double mid = 0.5 * (inside + outside);
-      (Domain.contains(xi + mid * di) ? inside : outside) = mid;
-    }
-    step = inside;
+    step = siteStep(x, d, i, step);
   }
   return step;
+}
+
+int PlanarCVTObjective::freezeBlockedSites(
+  const Eigen::VectorXd& x, Eigen::VectorXd& d, double t) const
+{
+  int frozen = 0;
+  for (Eigen::Index i = 0; i < Sites; ++i)
+  {
+    if (siteStep(x, d, i, t) < 0.01 * t)
+    {
+      d[2 * i] = d[2 * i + 1] = 0.0;
+      ++frozen;
+    }
+  }
+  return frozen;
 }
 
 } // namespace cvt

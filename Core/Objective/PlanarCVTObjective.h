@@ -3,7 +3,9 @@
 // Wraps RestrictedVoronoi2D as an Objective: F, its gradient 2 m_i (x_i - c_i)
 // and, for the second-order methods, the exact Hessian. Step control keeps
 // sites inside the domain: admissibleStep() returns the largest step for
-// which every site of X + t D is in the closed domain. The Lloyd map sends a
+// which every site of X + t D is in the closed domain, and a site pressed
+// against the boundary (in a non-convex domain its centroid can lie
+// outside) is frozen for the step rather than blocking all the others. The Lloyd map sends a
 // site to its centroid; in a non-convex domain the centroid can fall outside,
 // then the site moves to the nearest domain point instead.
 #ifndef CVT_OBJECTIVE_PLANARCVTOBJECTIVE_H
@@ -32,12 +34,16 @@ public:
   void lloydMap(const Eigen::VectorXd& x, Eigen::VectorXd& next) const override;
   double admissibleStep(
     const Eigen::VectorXd& x, const Eigen::VectorXd& d, double tMax) const override;
+  int freezeBlockedSites(const Eigen::VectorXd& x, Eigen::VectorXd& d, double t) const override;
   bool hasHessian() const override { return true; }
 
   const PolygonDomain& domain() const { return Domain; }
   const RestrictedVoronoi2D& diagram() const { return Diagram; }
 
 private:
+  /// Largest t' <= t with x_i + t' d_i in the domain (x_i inside).
+  double siteStep(const Eigen::VectorXd& x, const Eigen::VectorXd& d, Eigen::Index i, double t) const;
+
   const PolygonDomain Domain; // copies share the domain's data
   Eigen::Index Sites;
   RestrictedVoronoi2D Diagram;

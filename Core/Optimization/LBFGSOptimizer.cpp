@@ -184,6 +184,7 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
     MoreThuenteLineSearch::Result search;
     double tMax = 0.0;
     bool accepted = false;
+    bool allBlocked = false;
     for (int attempt = 0;; ++attempt)
     {
       // A scaled direction tries the unit step; an unscaled one (first
@@ -194,6 +195,26 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
       if (!(t0 > 0.0) || !std::isfinite(t0))
       {
         t0 = 1.0;
+      }
+      // Sites pressed against the domain boundary sit this step out instead
+      // of blocking everyone (active set); if what remains no longer
+      // descends, the raw gradient gets the same treatment.
+      if (objective.freezeBlockedSites(x, d, t0) > 0)
+      {
+        slope = g.dot(d);
+        if (!(slope < 0.0) && !rawGradient)
+        {
+          d = -g;
+          rawGradient = true;
+          t0 = (lastStepNorm > 0.0 ? lastStepNorm : 1.0) / d.norm();
+          objective.freezeBlockedSites(x, d, t0);
+          slope = g.dot(d);
+        }
+        if (!(slope < 0.0))
+        {
+          allBlocked = true;
+          break;
+        }
       }
       tMax = objective.admissibleStep(
         x, d, std::min(MaximumStepFactor * t0, std::numeric_limits<double>::max()));
@@ -249,7 +270,12 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
       }
       std::string message = "no sufficient decrease along the search direction at iteration " +
         std::to_string(k + 1) + " (line search: " + toString(search.Status);
-      if (tMax == 0.0)
+      if (allBlocked)
+      {
+        message = "no descent direction at iteration " + std::to_string(k + 1) +
+          " (every site that could decrease F is blocked by the domain boundary";
+      }
+      else if (tMax == 0.0)
       {
         message += "; the step control admits no step along the direction";
       }

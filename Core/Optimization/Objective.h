@@ -58,6 +58,16 @@ public:
     return tMax;
   }
 
+  /// Active-set step control: zeroes the direction of every site that
+  /// admissibleStep() would stop before 1% of the trial step t — a site
+  /// pressed against the domain boundary — so that it does not block the
+  /// others; returns how many were frozen. Default: none.
+  virtual int freezeBlockedSites(
+    const Eigen::VectorXd& /*x*/, Eigen::VectorXd& /*d*/, double /*t*/) const
+  {
+    return 0;
+  }
+
   /// Maps a trial point back onto the constraint set; surface CVT projects
   /// each site to its nearest surface point (paper §6.1). Default: identity.
   virtual void retract(Eigen::VectorXd& /*x*/) const {}

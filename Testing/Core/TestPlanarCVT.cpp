@@ -1,0 +1,120 @@
+// Planar CVTs computed end to end (PlanarCVTObjective + optimizers) against
+// the oracles of DESIGN.md: exact grid CVTs stay put, Lloyd decreases F,
+// L-BFGS converges on the paper's Example 3 and reaches the hexagonal
+// optimum G_eff = 5 / (36 sqrt 3) for many sites.
+#include "Objective/PlanarCVTObjective.h"
+
+#include "Optimization/OptimizerFactory.h"
+#include "PlanarDomains.h"
+#include "Sampling/RandomSites.h"
+
+#include <gtest/gtest.h>
+
+namespace
+{
+using namespace cvt;
+using namespace cvt::testing;
+
+OptimizationResult solve(Method method, const PolygonDomain& domain, const Density& rho,
+  Eigen::VectorXd& x, int iterations = 1000, double tolerance = 1e-7)
+{
+  MethodParameters parameters;
+  parameters.MaximumIterations = iterations;
+  parameters.GradientTolerance = tolerance;
+  PlanarCVTObjective objective(domain, rho, x.size() / 2);
+  return makeOptimizer(method, parameters)->minimize(objective, x);
+}
+
+constexpr double HexagonalQuantizer = 5.0 / (36.0 * 1.7320508075688772); // 0.0801875
+} // namespace
+
+TEST(PlanarCVT, GridStaysAnExactCVTUnderLloydAndLBFGS)
+{
+  const int k = 8, n = k * k;
+  for (Method method : { Method::Lloyd, Method::LBFGS })
+  {
+    Eigen::VectorXd x = gridSites(k);
+    const Eigen::VectorXd start = x;
+    const OptimizationResult result = solve(method, unitSquare(), Density(), x);
+    EXPECT_EQ(result.Reason, StopReason::GradientTolerance) << toString(method);
+    EXPECT_EQ(result.final().Iteration, 0) << toString(method);
+    EXPECT_LT((x - start).norm(), 1e-15);
+    EXPECT_NEAR(result.final().Energy, 1.0 / (6.0 * n), 1e-16);
+  }
+}
+
+TEST(PlanarCVT, LloydDecreasesTheEnergyMonotonically)
+{
+  for (const PolygonDomain& domain : { exampleThreeOctagon(), squareWithTwoHoles(), comb() })
+  {
+    Eigen::VectorXd x = randomSites(domain, Density(), 300, 4);
+    const OptimizationResult result = solve(Method::Lloyd, domain, Density(), x, 60, 0.0);
+    ASSERT_EQ(result.History.size(), 61u);
+    for (std::size_t k = 1; k < result.History.size(); ++k)
+    {
+      EXPECT_LE(result.History[k].Energy, result.History[k - 1].Energy * (1.0 + 1e-14))
+        << "iteration " << k;
+    }
+    EXPECT_LT(result.final().Energy, 0.8 * result.History.front().Energy);
+    EXPECT_NO_THROW(checkSites(domain, x)); // still inside and distinct
+  }
+}
+
+TEST(PlanarCVT, LBFGSReachesTheToleranceOnExampleThree)
+{
+  // Paper Example 3: octagon of circumradius 2, rho = 1, 2000 sites;
+  // L-BFGS(7) reaches |grad F| <= 1e-7, F in the paper's range.
+  const PolygonDomain domain = exampleThreeOctagon();
+  Eigen::VectorXd x = randomSites(domain, Density(), 2000, 1);
+  const OptimizationResult result = solve(Method::LBFGS, domain, Density(), x);
+  EXPECT_EQ(result.Reason, StopReason::GradientTolerance) << result.Message;
+  EXPECT_LE(result.final().GradientNorm, 1e-7);
+  EXPECT_GT(result.final().Energy, 1.0355e-2);
+  EXPECT_LT(result.final().Energy, 1.0385e-2);
+  EXPECT_NO_THROW(checkSites(domain, x));
+}
+
+TEST(PlanarCVT, LBFGSKeepsSitesInsideANonConvexDomain)
+{
+  for (const PolygonDomain& domain : { comb(), squareWithTwoHoles() })
+  {
+    Eigen::VectorXd x = randomSites(domain, Density(), 200, 9);
+    const OptimizationResult result = solve(Method::LBFGS, domain, Density(), x, 2000, 1e-8);
+    EXPECT_EQ(result.Reason, StopReason::GradientTolerance) << result.Message;
+    EXPECT_NO_THROW(checkSites(domain, x));
+  }
+}
+
+TEST(PlanarCVT, ManySitesApproachTheHexagonalOptimum)
+{
+  // G_eff = F n / (2 A^2) tends to 5/(36 sqrt 3) (regular hexagons, Gersho's
+  // conjecture, proved in 2D by Fejes Tóth); boundary cells keep a finite
+  // domain slightly above it.
+  const int n = 5000;
+  const PolygonDomain domain = unitSquare();
+  Eigen::VectorXd x = randomSites(domain, Density(), n, 5);
+  const OptimizationResult result = solve(Method::LBFGS, domain, Density(), x, 3000, 1e-9);
+  const double g = result.final().Energy * n / 2.0;
+  EXPECT_GT(g, HexagonalQuantizer);
+  EXPECT_LT(g, 1.02 * HexagonalQuantizer) << "G_eff = " << g;
+}
+
+TEST(PlanarCVT, DensityConcentratesTheSites)
+{
+  // Example 4's density: after L-BFGS, a cell near the peak is much smaller
+  // than one in the background (cell size ~ rho^{-1/2} in 2D... by mass:
+  // masses equalise far less than areas do).
+  cvt::PolygonLoop hexagon = regularPolygonLoop(6, 2.0);
+  const PolygonDomain domain({ hexagon });
+  const Density rho = Density::function(exampleFourDensity, 1);
+  Eigen::VectorXd x = randomSites(domain, rho, 500, 3);
+  const OptimizationResult result = solve(Method::LBFGS, domain, rho, x, 400, 1e-7);
+  EXPECT_LT(result.final().GradientNorm, 1e-6) << result.Message;
+  int nearPeak = 0;
+  for (Eigen::Index i = 0; i < 500; ++i)
+  {
+    nearPeak += Eigen::Vector2d(x[2 * i], x[2 * i + 1]).norm() < 0.3;
+  }
+  // The peak disk holds ~2% of the area but far more of the sites.
+  EXPECT_GT(nearPeak, 50);
+}
