@@ -1,0 +1,137 @@
+#include "Domain/SurfaceProjection.h"
+
+#include "Common/Errors.h"
+
+#include <CGAL/AABB_segment_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <string>
+
+namespace cvt
+{
+namespace
+{
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using CPoint = Kernel::Point_3;
+using CTriangle = Kernel::Triangle_3;
+using CSegment = Kernel::Segment_3;
+
+using TriangleIterator = std::vector<CTriangle>::const_iterator;
+using TrianglePrimitive = CGAL::AABB_triangle_primitive<Kernel, TriangleIterator>;
+using TriangleTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, TrianglePrimitive>>;
+
+using SegmentIterator = std::vector<CSegment>::const_iterator;
+using SegmentPrimitive = CGAL::AABB_segment_primitive<Kernel, SegmentIterator>;
+using SegmentTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, SegmentPrimitive>>;
+
+CPoint toCgal(const Point3& p)
+{
+  return CPoint(p.x(), p.y(), p.z());
+}
+
+Point3 fromCgal(const CPoint& p)
+{
+  return Point3(p.x(), p.y(), p.z());
+}
+
+struct Loop
+{
+  std::vector<CSegment> Segments;
+  SegmentTree Tree;
+};
+} // namespace
+
+struct SurfaceProjection::Impl
+{
+  std::vector<CTriangle> Triangles;
+  TriangleTree Tree;
+  std::vector<std::unique_ptr<Loop>> Loops; // the trees point into Segments: never moved
+};
+
+SurfaceProjection::SurfaceProjection(const std::vector<Point3>& vertices,
+  const std::vector<Triangle>& triangles, const std::vector<std::vector<int>>& loops)
+  : Internals(new Impl)
+{
+  Impl& d = *Internals;
+  d.Triangles.reserve(triangles.size());
+  for (const Triangle& t : triangles)
+  {
+    d.Triangles.emplace_back(toCgal(vertices[t[0]]), toCgal(vertices[t[1]]), toCgal(vertices[t[2]]));
+  }
+  d.Tree.insert(d.Triangles.cbegin(), d.Triangles.cend());
+  d.Tree.build();
+  // The kd-tree that seeds hint-less queries is built lazily on the first
+  // query, which would race between threads: build it now.
+  d.Tree.accelerate_distance_queries();
+
+  for (const std::vector<int>& loop : loops)
+  {
+    auto l = std::make_unique<Loop>();
+    const std::size_t n = loop.size();
+    l->Segments.reserve(n);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      l->Segments.emplace_back(toCgal(vertices[loop[k]]), toCgal(vertices[loop[(k + 1) % n]]));
+    }
+    l->Tree.insert(l->Segments.cbegin(), l->Segments.cend());
+    l->Tree.build();
+    l->Tree.accelerate_distance_queries();
+    d.Loops.push_back(std::move(l));
+  }
+}
+
+SurfaceProjection::~SurfaceProjection() = default;
+
+SurfacePoint SurfaceProjection::closestPoint(const Point3& p, int hintFace) const
+{
+  const Impl& d = *Internals;
+  const CPoint query = toCgal(p);
+  TriangleTree::Point_and_primitive_id best;
+  if (hintFace >= 0 && hintFace < static_cast<int>(d.Triangles.size()))
+  {
+    const TriangleIterator hint = d.Triangles.cbegin() + hintFace;
+    const CPoint onHint = Kernel::Construct_projected_point_3()(*hint, query);
+    best = d.Tree.closest_point_and_primitive(query, TriangleTree::Point_and_primitive_id(onHint, hint));
+  }
+  else
+  {
+    best = d.Tree.closest_point_and_primitive(query);
+  }
+  SurfacePoint result;
+  result.Position = fromCgal(best.first);
+  result.Face = static_cast<int>(best.second - d.Triangles.cbegin());
+  return result;
+}
+
+BoundaryPoint SurfaceProjection::closestBoundaryPoint(
+  const Point3& p, int loop, int hintSegment) const
+{
+  const Impl& d = *Internals;
+  if (loop < 0 || loop >= static_cast<int>(d.Loops.size()))
+  {
+    throw InvalidArgumentError("no boundary loop " + std::to_string(loop));
+  }
+  const Loop& l = *d.Loops[static_cast<std::size_t>(loop)];
+  const CPoint query = toCgal(p);
+  SegmentTree::Point_and_primitive_id best;
+  if (hintSegment >= 0 && hintSegment < static_cast<int>(l.Segments.size()))
+  {
+    const SegmentIterator hint = l.Segments.cbegin() + hintSegment;
+    const CPoint onHint = Kernel::Construct_projected_point_3()(*hint, query);
+    best = l.Tree.closest_point_and_primitive(query, SegmentTree::Point_and_primitive_id(onHint, hint));
+  }
+  else
+  {
+    best = l.Tree.closest_point_and_primitive(query);
+  }
+  BoundaryPoint result;
+  result.Position = fromCgal(best.first);
+  result.Loop = loop;
+  result.Segment = static_cast<int>(best.second - l.Segments.cbegin());
+  return result;
+}
+
+} // namespace cvt

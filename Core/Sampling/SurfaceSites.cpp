@@ -1,0 +1,355 @@
+#include "Sampling/SurfaceSites.h"
+
+#include "Common/Errors.h"
+#include "Common/Random.h"
+#include "Integration/QuadratureRules.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+namespace cvt
+{
+namespace
+{
+// rho at a point p of triangle t.
+double densityAt(const SurfaceDomain& domain, const Density& density, int t, const Point3& p)
+{
+  switch (density.kind())
+  {
+    case Density::Kind::Constant:
+      return density.constantValue();
+    case Density::Kind::Function:
+      return density.evaluate(p);
+    case Density::Kind::PiecewiseLinear:
+      break;
+  }
+  // Barycentric interpolation of the vertex values.
+  const Triangle& tri = domain.triangles()[t];
+  const std::vector<Point3>& v = domain.vertices();
+  const Eigen::Vector3d& n = domain.normals()[t];
+  const double twiceArea = 2.0 * domain.areas()[t];
+  const double l0 = n.dot((v[tri[1]] - p).cross(v[tri[2]] - p)) / twiceArea;
+  const double l1 = n.dot((v[tri[2]] - p).cross(v[tri[0]] - p)) / twiceArea;
+  const std::vector<double>& values = density.vertexValues();
+  return l0 * values[tri[0]] + l1 * values[tri[1]] + (1.0 - l0 - l1) * values[tri[2]];
+}
+
+double densityAtVertex(const SurfaceDomain& domain, const Density& density, int vertex)
+{
+  switch (density.kind())
+  {
+    case Density::Kind::Constant:
+      return density.constantValue();
+    case Density::Kind::Function:
+      return density.evaluate(domain.vertices()[vertex]);
+    case Density::Kind::PiecewiseLinear:
+      break;
+  }
+  return density.vertexValues()[vertex];
+}
+
+// Mass of triangle t and the largest rho on it (exact for constant and
+// piecewise-linear rho; at the corners and quadrature points otherwise).
+void triangleMass(const SurfaceDomain& domain, const Density& density, int t, double& mass,
+  double& rhoMax, double& sqrtRhoMass)
+{
+  const Triangle& tri = domain.triangles()[t];
+  const std::vector<Point3>& v = domain.vertices();
+  const double area = domain.areas()[t];
+  double sum = 0.0, sqrtSum = 0.0;
+  rhoMax = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    rhoMax = std::max(rhoMax, densityAtVertex(domain, density, tri[k]));
+  }
+  for (const TriangleQuadraturePoint& qp : triangleQuadrature7())
+  {
+    const Point3 p = qp.L0 * v[tri[0]] + qp.L1 * v[tri[1]] + qp.L2 * v[tri[2]];
+    const double rho = densityAt(domain, density, t, p);
+    sum += qp.Weight * rho;
+    sqrtSum += qp.Weight * std::sqrt(rho);
+    rhoMax = std::max(rhoMax, rho);
+  }
+  mass = area * sum;
+  sqrtRhoMass = area * sqrtSum;
+}
+
+[[noreturn]] void throwCoincident(int a, int b, const Eigen::Vector3d& p)
+{
+  std::ostringstream msg;
+  msg << "sites " << std::min(a, b) << " and " << std::max(a, b) << " coincide at ("
+      << p.transpose() << ")";
+  throw InvalidSitesError(msg.str());
+}
+
+// The first pair of equal sites, or (-1, -1).
+std::pair<int, int> firstCoincidence(const Eigen::VectorXd& x)
+{
+  const int n = static_cast<int>(x.size() / 3);
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  const auto key = [&](int i) { return std::make_tuple(x[3 * i], x[3 * i + 1], x[3 * i + 2]); };
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b) || (key(a) == key(b) && a < b); });
+  for (int k = 1; k < n; ++k)
+  {
+    if (key(order[k - 1]) == key(order[k]))
+    {
+      return { order[k - 1], order[k] };
+    }
+  }
+  return { -1, -1 };
+}
+} // namespace
+
+SurfaceSites randomSurfaceSites(
+  const SurfaceDomain& domain, const Density& density, long long count, std::uint64_t seed)
+{
+  if (count < 1 || count > MaximumNumberOfSurfaceSites)
+  {
+    throw InvalidSitesError("the number of sites must be in [1, " +
+      std::to_string(MaximumNumberOfSurfaceSites) + "], got " + std::to_string(count));
+  }
+  density.checkVertexCount(domain.vertices().size());
+  const int nt = static_cast<int>(domain.numberOfTriangles());
+  std::vector<double> cumulative(nt), rhoMax(nt);
+  double sqrtRhoTotal = 0.0, total = 0.0;
+  for (int t = 0; t < nt; ++t)
+  {
+    double mass, sqrtMass;
+    triangleMass(domain, density, t, mass, rhoMax[t], sqrtMass);
+    total += mass;
+    cumulative[t] = total;
+    sqrtRhoTotal += sqrtMass;
+  }
+
+  // Boundary sites per loop (see the header): measure B_L = \int_L rho^(1/4),
+  // spacing h = sqrt(2 S / (sqrt 3 n_eff)), S = \int rho^(1/2), where
+  // boundary cells count as half cells: n_eff = count - K / 2.
+  const std::vector<std::vector<int>>& loops = domain.boundaryLoops();
+  const std::vector<Point3>& v = domain.vertices();
+  std::vector<std::vector<double>> measure(loops.size()); // cumulative at loop vertices
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    const std::vector<int>& loop = loops[l];
+    measure[l].assign(loop.size() + 1, 0.0);
+    for (std::size_t k = 0; k < loop.size(); ++k)
+    {
+      const int a = loop[k], b = loop[(k + 1) % loop.size()];
+      const double w = 0.5 *
+        (std::pow(densityAtVertex(domain, density, a), 0.25) +
+          std::pow(densityAtVertex(domain, density, b), 0.25));
+      measure[l][k + 1] = measure[l][k] + w * (v[b] - v[a]).norm();
+    }
+  }
+  std::vector<long long> perLoop(loops.size(), 0);
+  long long boundarySites = 0;
+  for (int iteration = 0; iteration < 4 && !loops.empty(); ++iteration)
+  {
+    const double effective = std::max(1.0, static_cast<double>(count) - 0.5 * boundarySites);
+    const double spacing = std::sqrt(2.0 * sqrtRhoTotal / (std::sqrt(3.0) * effective));
+    boundarySites = 0;
+    for (std::size_t l = 0; l < loops.size(); ++l)
+    {
+      perLoop[l] = std::max<long long>(3, std::llround(measure[l].back() / spacing));
+      boundarySites += perLoop[l];
+    }
+  }
+  if (boundarySites >= count)
+  {
+    std::ostringstream msg;
+    msg << "too few sites: the surface has " << loops.size()
+        << " boundary loop(s), which take " << boundarySites << " of the " << count
+        << " sites (at least 3 each) and leave none for the interior";
+    throw InvalidSitesError(msg.str());
+  }
+
+  RandomGenerator random(seed);
+  SurfaceSites sites;
+  sites.Positions.resize(3 * count);
+  sites.Loops.assign(static_cast<std::size_t>(count), -1);
+  long long next = 0;
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    const std::vector<int>& loop = loops[l];
+    const std::vector<double>& m = measure[l];
+    const double step = m.back() / static_cast<double>(perLoop[l]);
+    const double offset = random.uniform() * step;
+    std::size_t segment = 0;
+    for (long long k = 0; k < perLoop[l]; ++k)
+    {
+      const double u = offset + static_cast<double>(k) * step;
+      while (segment + 1 < loop.size() && m[segment + 1] < u)
+      {
+        ++segment;
+      }
+      const double width = m[segment + 1] - m[segment];
+      const double s = width > 0.0 ? std::clamp((u - m[segment]) / width, 0.0, 1.0) : 0.0;
+      const Point3& a = v[loop[segment]];
+      const Point3& b = v[loop[(segment + 1) % loop.size()]];
+      sites.Positions.segment<3>(3 * next) = (1.0 - s) * a + s * b;
+      sites.Loops[next] = static_cast<int>(l);
+      ++next;
+    }
+  }
+
+  const std::vector<Triangle>& triangles = domain.triangles();
+  const auto drawInterior = [&]() -> Point3 {
+    for (;;)
+    {
+      const double target = random.uniform() * total;
+      const int t = static_cast<int>(
+        std::min<std::ptrdiff_t>(nt - 1, std::upper_bound(cumulative.begin(), cumulative.end(), target) - cumulative.begin()));
+      const double r1 = std::sqrt(random.uniform()), r2 = random.uniform();
+      const Triangle& tri = triangles[t];
+      const Point3 p = (1.0 - r1) * v[tri[0]] + r1 * (1.0 - r2) * v[tri[1]] + r1 * r2 * v[tri[2]];
+      const double accept = random.uniform() * rhoMax[t];
+      if (density.isConstant() || accept < densityAt(domain, density, t, p))
+      {
+        return p;
+      }
+    }
+  };
+  const long long firstInterior = next;
+  for (; next < count; ++next)
+  {
+    sites.Positions.segment<3>(3 * next) = drawInterior();
+  }
+  // Coincident draws have probability ~0; redraw them if they happen.
+  for (int attempt = 0;; ++attempt)
+  {
+    const std::pair<int, int> pair = firstCoincidence(sites.Positions);
+    if (pair.first < 0)
+    {
+      break;
+    }
+    const int redraw = std::max(pair.first, pair.second);
+    if (redraw < firstInterior || attempt > 1000)
+    {
+      throwCoincident(pair.first, pair.second, sites.Positions.segment<3>(3 * pair.first));
+    }
+    sites.Positions.segment<3>(3 * redraw) = drawInterior();
+  }
+  return sites;
+}
+
+SurfaceSites vertexSurfaceSites(const SurfaceDomain& domain)
+{
+  const std::vector<Point3>& v = domain.vertices();
+  SurfaceSites sites;
+  sites.Positions.resize(3 * static_cast<Eigen::Index>(v.size()));
+  for (std::size_t i = 0; i < v.size(); ++i)
+  {
+    sites.Positions.segment<3>(3 * static_cast<Eigen::Index>(i)) = v[i];
+  }
+  sites.Loops.assign(v.size(), -1);
+  const std::vector<std::vector<int>>& loops = domain.boundaryLoops();
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    for (int vertex : loops[l])
+    {
+      sites.Loops[vertex] = static_cast<int>(l);
+    }
+  }
+  return sites;
+}
+
+SurfaceSites projectedSurfaceSites(const SurfaceDomain& domain, const Eigen::VectorXd& points)
+{
+  if (points.size() == 0 || points.size() % 3 != 0)
+  {
+    throw InvalidSitesError("site coordinates must come in (x, y, z) triples, got " +
+      std::to_string(points.size()) + " values");
+  }
+  const Eigen::Index n = points.size() / 3;
+  if (n > MaximumNumberOfSurfaceSites)
+  {
+    throw InvalidSitesError("too many sites: " + std::to_string(n));
+  }
+  // Loops through each vertex, to test only the loops near a point.
+  std::vector<int> vertexLoop(domain.vertices().size(), -1);
+  const std::vector<std::vector<int>>& loops = domain.boundaryLoops();
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    for (int vertex : loops[l])
+    {
+      vertexLoop[vertex] = static_cast<int>(l);
+    }
+  }
+  const double tolerance = 1e-12 * domain.diagonal();
+  SurfaceSites sites;
+  sites.Positions.resize(3 * n);
+  sites.Loops.assign(static_cast<std::size_t>(n), -1);
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    const Point3 p = points.segment<3>(3 * i);
+    if (!p.allFinite())
+    {
+      throw InvalidSitesError("site " + std::to_string(i) + " has a non-finite coordinate");
+    }
+    const SurfacePoint s = domain.closestPoint(p);
+    Point3 position = s.Position;
+    const Triangle& tri = domain.triangles()[s.Face];
+    for (int k = 0; k < 3; ++k)
+    {
+      const int l = vertexLoop[tri[k]];
+      if (l >= 0 && sites.Loops[i] != l)
+      {
+        const BoundaryPoint b = domain.closestBoundaryPoint(p, l);
+        if ((b.Position - s.Position).norm() <= tolerance)
+        {
+          position = b.Position;
+          sites.Loops[i] = l;
+          break;
+        }
+      }
+    }
+    sites.Positions.segment<3>(3 * i) = position;
+  }
+  const std::pair<int, int> pair = firstCoincidence(sites.Positions);
+  if (pair.first >= 0)
+  {
+    std::ostringstream msg;
+    msg << "sites " << std::min(pair.first, pair.second) << " and "
+        << std::max(pair.first, pair.second) << " coincide on the surface at ("
+        << sites.Positions.segment<3>(3 * pair.first).transpose() << ")";
+    throw InvalidSitesError(msg.str());
+  }
+  return sites;
+}
+
+void checkSurfaceSites(const SurfaceDomain& domain, const SurfaceSites& sites)
+{
+  if (sites.Positions.size() == 0 || sites.Positions.size() % 3 != 0)
+  {
+    throw InvalidSitesError("site coordinates must come in (x, y, z) triples, got " +
+      std::to_string(sites.Positions.size()) + " values");
+  }
+  const Eigen::Index n = sites.size();
+  if (static_cast<Eigen::Index>(sites.Loops.size()) != n)
+  {
+    throw InvalidSitesError("got " + std::to_string(sites.Loops.size()) +
+      " site constraints for " + std::to_string(n) + " sites");
+  }
+  const int loops = static_cast<int>(domain.boundaryLoops().size());
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    if (!sites.Positions.segment<3>(3 * i).allFinite())
+    {
+      throw InvalidSitesError("site " + std::to_string(i) + " has a non-finite coordinate");
+    }
+    if (sites.Loops[i] < -1 || sites.Loops[i] >= loops)
+    {
+      throw InvalidSitesError("site " + std::to_string(i) + " is constrained to boundary loop " +
+        std::to_string(sites.Loops[i]) + ", but the surface has " + std::to_string(loops));
+    }
+  }
+  const std::pair<int, int> pair = firstCoincidence(sites.Positions);
+  if (pair.first >= 0)
+  {
+    throwCoincident(pair.first, pair.second, sites.Positions.segment<3>(3 * pair.first));
+  }
+}
+
+} // namespace cvt
