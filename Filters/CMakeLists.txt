@@ -4,8 +4,15 @@
 set(classes
   vtkCVTFilter)
 
+set(private_sources
+  vtkCVTConversion.cxx)
+set(private_headers
+  vtkCVTConversion.h)
+
 vtk_module_add_module(vtkCVT::FiltersCVT
-  CLASSES ${classes})
+  CLASSES ${classes}
+  SOURCES ${private_sources}
+  PRIVATE_HEADERS ${private_headers})
 vtk_module_link(vtkCVT::FiltersCVT PRIVATE cvtcore)
 vtk_module_compile_options(vtkCVT::FiltersCVT PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wno-unused-parameter>)

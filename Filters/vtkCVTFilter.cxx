@@ -1,5 +1,12 @@
 #include "vtkCVTFilter.h"
 
+#include "vtkCVTConversion.h"
+
+#include "Common/Errors.h"
+#include "Objective/PlanarCVTObjective.h"
+#include "Optimization/OptimizerFactory.h"
+#include "Sampling/RandomSites.h"
+
 #include "vtkDataObject.h"
 #include "vtkImplicitFunction.h"
 #include "vtkInformation.h"
@@ -9,8 +16,8 @@
 #include "vtkPolyData.h"
 #include "vtkTable.h"
 
-#include <algorithm>
-
+#include <exception>
+#include <new>
 
 vtkStandardNewMacro(vtkCVTFilter);
 vtkCxxSetObjectMacro(vtkCVTFilter, DensityFunction, vtkImplicitFunction);
@@ -163,6 +170,90 @@ int vtkCVTFilter::RequestDataObject(
   ensure(CellsPort, "vtkPolyData", [] { return vtkPolyData::New(); });
   ensure(SitesPort, "vtkPolyData", [] { return vtkPolyData::New(); });
   ensure(HistoryPort, "vtkTable", [] { return vtkTable::New(); });
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkCVTFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPointSet* initialSites = vtkPointSet::GetData(inputVector[1], 0);
+  vtkPolyData* cells = vtkPolyData::GetData(outputVector, CellsPort);
+  vtkPolyData* sites = vtkPolyData::GetData(outputVector, SitesPort);
+  vtkTable* history = vtkTable::GetData(outputVector, HistoryPort);
+  if (!cells || !sites || !history)
+  {
+    vtkErrorMacro("the outputs were not created");
+    return 0;
+  }
+
+  auto fail = [&](const char* what) {
+    vtkErrorMacro(<< what);
+    cells->Initialize();
+    sites->Initialize();
+    history->Initialize();
+    return 0;
+  };
+
+  try
+  {
+    if (!initialSites && this->NumberOfSites < 1)
+    {
+      throw cvt::InvalidSitesError(
+        "NumberOfSites must be >= 1, got " + std::to_string(this->NumberOfSites));
+    }
+
+    const bool densityOnMesh = this->DensityArrayName && *this->DensityArrayName;
+    const vtkCVTConversion::PlanarDomain domain =
+      vtkCVTConversion::convertPlanarDomain(input, densityOnMesh);
+    const cvt::Density density = vtkCVTConversion::convertDensity(input, domain,
+      this->DensityArrayName, this->DensityFunction, this->DensitySubdivisions);
+
+    Eigen::VectorXd x = initialSites
+      ? vtkCVTConversion::convertSites(initialSites, domain)
+      : cvt::randomSites(*domain.Domain, density, this->NumberOfSites, this->RandomSeed);
+
+    cvt::MethodParameters parameters;
+    parameters.LBFGSMemory = this->LBFGSMemory;
+    parameters.MaximumIterations = this->MaximumNumberOfIterations;
+    parameters.GradientTolerance = this->GradientTolerance;
+    std::unique_ptr<cvt::Optimizer> optimizer =
+      cvt::makeOptimizer(static_cast<cvt::Method>(this->Method), parameters);
+
+    const int maximum = this->MaximumNumberOfIterations;
+    optimizer->setIterationCallback([this, maximum](const cvt::IterationRecord& row) {
+      this->UpdateProgress(maximum > 0 ? static_cast<double>(row.Iteration) / maximum : 1.0);
+      return this->GetAbortExecute() == 0;
+    });
+
+    cvt::PlanarCVTObjective objective(*domain.Domain, density, x.size() / 2);
+    const cvt::OptimizationResult result = optimizer->minimize(objective, x);
+
+    // One evaluation at the returned sites, so that every output describes
+    // exactly them (the optimizer's last evaluation may be a trial point).
+    Eigen::VectorXd gradient;
+    const double energy = objective.evaluate(x, gradient);
+
+    vtkCVTConversion::fillCells(objective.diagram().cellPieces(), domain.Frame, cells);
+    vtkCVTConversion::fillSites(x, objective.masses(), gradient, domain.Frame, sites);
+    vtkCVTConversion::fillHistory(result.History, history);
+    vtkCVTConversion::addSummary(
+      energy, gradient.norm(), result, optimizer->name().c_str(), cells->GetFieldData());
+    this->UpdateProgress(1.0);
+  }
+  catch (const cvt::Error& e)
+  {
+    return fail(e.what());
+  }
+  catch (const std::bad_alloc&)
+  {
+    return fail("out of memory (is NumberOfSites sensible?)");
+  }
+  catch (const std::exception& e)
+  {
+    return fail((std::string("unexpected error: ") + e.what()).c_str());
+  }
   return 1;
 }
 

@@ -1,0 +1,14 @@
+# The demo (README's first command): Example 3 of the paper through the VTK
+# pipeline, results as .vtp, .csv and a PNG rendered offscreen.
+if (VTKCVT_BUILD_FILTERS AND TARGET VTK::RenderingOpenGL2 AND TARGET VTK::IOXML
+    AND TARGET VTK::IOImage AND TARGET VTK::RenderingAnnotation)
+  add_executable(cvt_demo CVTDemo.cxx)
+  target_link_libraries(cvt_demo PRIVATE
+    vtkCVT::FiltersCVT VTK::IOXML VTK::IOImage VTK::RenderingCore
+    VTK::RenderingOpenGL2 VTK::RenderingAnnotation VTK::RenderingFreeType)
+  # Registers the OpenGL and FreeType implementations with VTK's factories.
+  vtk_module_autoinit(TARGETS cvt_demo
+    MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)
+  set_target_properties(cvt_demo PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+endif ()

@@ -1,0 +1,666 @@
+#include "vtkCVTConversion.h"
+
+#include "Common/Errors.h"
+#include "Sampling/RandomSites.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImplicitFunction.h"
+#include "vtkIntArray.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkTypeInt64Array.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+#include <utility>
+
+namespace vtkCVTConversion
+{
+
+namespace
+{
+
+// Relative planarity tolerance: distances from the fitted plane up to this
+// fraction of the bounding-box diagonal are rounding (float coordinates
+// carry about 6e-8 relative error), anything more is a non-planar domain.
+constexpr double PlanarityTolerance = 1e-6;
+
+Eigen::Vector3d pointOf(vtkPoints* points, vtkIdType id)
+{
+  double p[3];
+  points->GetPoint(id, p);
+  return Eigen::Vector3d(p[0], p[1], p[2]);
+}
+
+std::string describe(const Eigen::Vector3d& p)
+{
+  std::ostringstream s;
+  s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return s.str();
+}
+
+// The ids of the points the domain's cells use, ascending.
+std::vector<vtkIdType> usedPoints(vtkPolyData* input)
+{
+  std::vector<char> used(static_cast<std::size_t>(input->GetNumberOfPoints()), 0);
+  for (vtkCellArray* cells : { input->GetPolys(), input->GetLines() })
+  {
+    auto it = vtk::TakeSmartPointer(cells->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      it->GetCurrentCell(n, ids);
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        used[static_cast<std::size_t>(ids[k])] = 1;
+      }
+    }
+  }
+  std::vector<vtkIdType> result;
+  for (std::size_t i = 0; i < used.size(); ++i)
+  {
+    if (used[i])
+    {
+      result.push_back(static_cast<vtkIdType>(i));
+    }
+  }
+  return result;
+}
+
+// Least-squares plane of the used points (principal axes of their
+// covariance; the normal is the axis of least variance).
+PlaneFrame fitPlane(vtkPoints* points, const std::vector<vtkIdType>& ids)
+{
+  PlaneFrame frame;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(HUGE_VAL);
+  Eigen::Vector3d hi = -lo;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  bool sameZ = true;
+  const double z0 = pointOf(points, ids.front()).z();
+  for (vtkIdType id : ids)
+  {
+    const Eigen::Vector3d p = pointOf(points, id);
+    if (!p.allFinite())
+    {
+      throw cvt::InvalidDomainError(
+        "domain point " + std::to_string(id) + " has a non-finite coordinate " + describe(p));
+    }
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+    mean += p;
+    sameZ = sameZ && p.z() == z0;
+  }
+  mean /= static_cast<double>(ids.size());
+  frame.Tolerance = PlanarityTolerance * (hi - lo).norm();
+
+  if (sameZ)
+  {
+    frame.Origin = Eigen::Vector3d(0.0, 0.0, z0);
+    return frame; // identity on (x, y)
+  }
+
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (vtkIdType id : ids)
+  {
+    const Eigen::Vector3d d = pointOf(points, id) - mean;
+    covariance += d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+  frame.IsAxisAligned = false;
+  frame.Origin = mean;
+  frame.Normal = eigen.eigenvectors().col(0).normalized(); // eigenvalues ascend
+  frame.U = eigen.eigenvectors().col(2).normalized();
+  frame.V = frame.Normal.cross(frame.U).normalized();
+
+  for (vtkIdType id : ids)
+  {
+    const Eigen::Vector3d p = pointOf(points, id);
+    const double d = frame.distance(p);
+    if (d > frame.Tolerance)
+    {
+      std::ostringstream msg;
+      msg << "the domain is not planar: point " << id << " " << describe(p) << " is " << d
+          << " away from the best-fit plane (tolerance " << frame.Tolerance << ")";
+      throw cvt::InvalidDomainError(msg.str());
+    }
+  }
+  return frame;
+}
+
+using Edge = std::pair<vtkIdType, vtkIdType>;
+
+Edge makeEdge(vtkIdType a, vtkIdType b)
+{
+  return a < b ? Edge(a, b) : Edge(b, a);
+}
+
+// Chains undirected segments into closed loops of point ids; every point must
+// end exactly two segments. Deterministic: loops start at their smallest id.
+std::vector<std::vector<vtkIdType>> chainLoops(const std::vector<Edge>& segments, const char* what)
+{
+  std::map<vtkIdType, std::vector<vtkIdType>> neighbors;
+  for (const Edge& e : segments)
+  {
+    neighbors[e.first].push_back(e.second);
+    neighbors[e.second].push_back(e.first);
+  }
+  for (const auto& entry : neighbors)
+  {
+    if (entry.second.size() != 2)
+    {
+      std::ostringstream msg;
+      msg << "the domain's " << what << " do not form closed loops: point " << entry.first
+          << " ends " << entry.second.size() << " segments (each point must end exactly 2)";
+      throw cvt::InvalidDomainError(msg.str());
+    }
+  }
+  std::vector<std::vector<vtkIdType>> loops;
+  std::set<vtkIdType> visited;
+  for (const auto& entry : neighbors)
+  {
+    if (visited.count(entry.first))
+    {
+      continue;
+    }
+    std::vector<vtkIdType> loop;
+    vtkIdType previous = -1;
+    vtkIdType current = entry.first;
+    while (!visited.count(current))
+    {
+      visited.insert(current);
+      loop.push_back(current);
+      const std::vector<vtkIdType>& next = neighbors[current];
+      const vtkIdType forward = (next[0] != previous || next[0] == next[1]) ? next[0] : next[1];
+      previous = current;
+      current = forward;
+    }
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+cvt::PolygonLoop toPlaneLoop(vtkPoints* points, const std::vector<vtkIdType>& ids,
+  const PlaneFrame& frame)
+{
+  cvt::PolygonLoop loop;
+  loop.reserve(ids.size());
+  for (vtkIdType id : ids)
+  {
+    loop.push_back(frame.toPlane(pointOf(points, id)));
+  }
+  return loop;
+}
+
+// Exact coordinates as a hash key (the plane coordinates are computed once
+// per input point, and the Core copies them, so equality is exact).
+struct PointKeyHash
+{
+  std::size_t operator()(const std::pair<double, double>& k) const
+  {
+    const std::size_t a = std::hash<double>()(k.first);
+    const std::size_t b = std::hash<double>()(k.second);
+    return a ^ (b + 0x9e3779b97f4a7c15ULL + (a << 6) + (a >> 2));
+  }
+};
+
+} // namespace
+
+cvt::Point2 PlaneFrame::toPlane(const Eigen::Vector3d& p) const
+{
+  if (IsAxisAligned)
+  {
+    return cvt::Point2(p.x(), p.y());
+  }
+  const Eigen::Vector3d d = p - Origin;
+  return cvt::Point2(d.dot(U), d.dot(V));
+}
+
+Eigen::Vector3d PlaneFrame::toSpace(const cvt::Point2& q) const
+{
+  if (IsAxisAligned)
+  {
+    return Eigen::Vector3d(q.x(), q.y(), Origin.z());
+  }
+  return Origin + q.x() * U + q.y() * V;
+}
+
+Eigen::Vector3d PlaneFrame::vectorToSpace(const cvt::Point2& v) const
+{
+  if (IsAxisAligned)
+  {
+    return Eigen::Vector3d(v.x(), v.y(), 0.0);
+  }
+  return v.x() * U + v.y() * V;
+}
+
+double PlaneFrame::distance(const Eigen::Vector3d& p) const
+{
+  return std::abs((p - Origin).dot(Normal));
+}
+
+PlanarDomain convertPlanarDomain(vtkPolyData* input, bool keepTriangulation)
+{
+  if (!input || input->GetNumberOfPoints() == 0 ||
+    input->GetNumberOfPolys() + input->GetNumberOfLines() == 0)
+  {
+    throw cvt::InvalidDomainError(
+      "the domain is empty: it needs polygons or closed polyline loops");
+  }
+  if (input->GetNumberOfStrips() > 0)
+  {
+    throw cvt::InvalidDomainError(
+      "the domain has triangle strips, which are not supported (apply vtkTriangleFilter)");
+  }
+  vtkPoints* points = input->GetPoints();
+  const std::vector<vtkIdType> ids = usedPoints(input);
+  if (ids.empty())
+  {
+    throw cvt::InvalidDomainError("the domain's cells have no points");
+  }
+
+  PlanarDomain result;
+  result.Frame = fitPlane(points, ids);
+
+  // A polygon mesh shares edges between polygons; boundary loops never do.
+  std::map<Edge, int> edgeUse;
+  bool allTriangles = true;
+  {
+    auto it = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType n;
+      const vtkIdType* cell;
+      it->GetCurrentCell(n, cell);
+      allTriangles = allTriangles && n == 3;
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        ++edgeUse[makeEdge(cell[k], cell[(k + 1) % n])];
+      }
+    }
+  }
+  result.FromMesh = std::any_of(
+    edgeUse.begin(), edgeUse.end(), [](const std::pair<const Edge, int>& e) { return e.second > 1; });
+
+  if (result.FromMesh)
+  {
+    if (input->GetNumberOfLines() > 0)
+    {
+      throw cvt::InvalidDomainError(
+        "the domain mixes a polygon mesh with line loops; give one or the other");
+    }
+    std::vector<Edge> boundary;
+    for (const auto& e : edgeUse)
+    {
+      if (e.second > 2)
+      {
+        std::ostringstream msg;
+        msg << "the domain mesh is not manifold: edge (" << e.first.first << ", "
+            << e.first.second << ") is shared by " << e.second << " polygons";
+        throw cvt::InvalidDomainError(msg.str());
+      }
+      if (e.second == 1)
+      {
+        boundary.push_back(e.first);
+      }
+    }
+    if (keepTriangulation)
+    {
+      if (!allTriangles)
+      {
+        throw cvt::InvalidDomainError("a density array on a polygon mesh needs triangles; "
+                                      "the domain has other polygons (apply vtkTriangleFilter)");
+      }
+      // Compact the used points; the mesh becomes the domain's triangulation.
+      std::unordered_map<vtkIdType, int> index;
+      std::vector<cvt::Point2> planePoints;
+      for (vtkIdType id : ids)
+      {
+        index[id] = static_cast<int>(planePoints.size());
+        planePoints.push_back(result.Frame.toPlane(pointOf(points, id)));
+      }
+      std::vector<std::array<int, 3>> triangles;
+      auto it = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
+      for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+      {
+        vtkIdType n;
+        const vtkIdType* cell;
+        it->GetCurrentCell(n, cell);
+        triangles.push_back({ index[cell[0]], index[cell[1]], index[cell[2]] });
+      }
+      result.Domain = std::make_unique<cvt::PolygonDomain>(
+        cvt::PolygonDomain::fromTriangulation(planePoints, triangles));
+      return result;
+    }
+    std::vector<cvt::PolygonLoop> loops;
+    for (const std::vector<vtkIdType>& loop : chainLoops(boundary, "mesh boundary edges"))
+    {
+      loops.push_back(toPlaneLoop(points, loop, result.Frame));
+    }
+    result.Domain = std::make_unique<cvt::PolygonDomain>(loops);
+    return result;
+  }
+
+  // Loops: every polygon is one; a polyline whose ends coincide is one; the
+  // segments of open polylines are chained into loops.
+  std::vector<cvt::PolygonLoop> loops;
+  auto polyIt = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
+  for (polyIt->GoToFirstCell(); !polyIt->IsDoneWithTraversal(); polyIt->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* cell;
+    polyIt->GetCurrentCell(n, cell);
+    loops.push_back(toPlaneLoop(points, std::vector<vtkIdType>(cell, cell + n), result.Frame));
+  }
+  std::vector<Edge> segments;
+  auto lineIt = vtk::TakeSmartPointer(input->GetLines()->NewIterator());
+  for (lineIt->GoToFirstCell(); !lineIt->IsDoneWithTraversal(); lineIt->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* cell;
+    lineIt->GetCurrentCell(n, cell);
+    if (n >= 2 &&
+      (cell[0] == cell[n - 1] || pointOf(points, cell[0]) == pointOf(points, cell[n - 1])))
+    {
+      loops.push_back(
+        toPlaneLoop(points, std::vector<vtkIdType>(cell, cell + n - 1), result.Frame));
+      continue;
+    }
+    for (vtkIdType k = 0; k + 1 < n; ++k)
+    {
+      if (cell[k] != cell[k + 1])
+      {
+        segments.push_back(makeEdge(cell[k], cell[k + 1]));
+      }
+    }
+  }
+  if (!segments.empty())
+  {
+    for (const std::vector<vtkIdType>& loop : chainLoops(segments, "lines"))
+    {
+      loops.push_back(toPlaneLoop(points, loop, result.Frame));
+    }
+  }
+  result.Domain = std::make_unique<cvt::PolygonDomain>(loops);
+  return result;
+}
+
+cvt::Density convertDensity(vtkPolyData* input, const PlanarDomain& domain,
+  const char* arrayName, vtkImplicitFunction* function, int subdivisions)
+{
+  const bool hasArray = arrayName && *arrayName;
+  if (hasArray && function)
+  {
+    throw cvt::InvalidDensityError(
+      "both DensityFunction and DensityArrayName are set; choose one density");
+  }
+  if (function)
+  {
+    const PlaneFrame frame = domain.Frame;
+    // The Core passes plane points (x, y, 0); rho is evaluated in space.
+    return cvt::Density::function(
+      [function, frame](const Eigen::Vector3d& q) {
+        Eigen::Vector3d p = frame.toSpace(cvt::Point2(q.x(), q.y()));
+        return function->EvaluateFunction(p.data());
+      },
+      subdivisions, /*threadSafe=*/false);
+  }
+  if (!hasArray)
+  {
+    return cvt::Density();
+  }
+
+  vtkDataArray* values = input->GetPointData()->GetArray(arrayName);
+  if (!values)
+  {
+    throw cvt::InvalidDensityError(std::string("the domain has no numeric point array named '") +
+      arrayName + "' (DensityArrayName)");
+  }
+  if (values->GetNumberOfComponents() != 1)
+  {
+    throw cvt::InvalidDensityError(std::string("the density array '") + arrayName + "' has " +
+      std::to_string(values->GetNumberOfComponents()) + " components; it needs 1");
+  }
+  // The domain's triangulation vertices are input points (no Steiner points):
+  // find each by its exact plane coordinates.
+  std::unordered_map<std::pair<double, double>, vtkIdType, PointKeyHash> idOf;
+  vtkPoints* points = input->GetPoints();
+  for (vtkIdType id : usedPoints(input))
+  {
+    const cvt::Point2 q = domain.Frame.toPlane(pointOf(points, id));
+    idOf.emplace(std::make_pair(q.x(), q.y()), id);
+  }
+  const std::vector<cvt::Point2>& vertices = domain.Domain->triangulationVertices();
+  std::vector<double> vertexValues;
+  vertexValues.reserve(vertices.size());
+  for (std::size_t k = 0; k < vertices.size(); ++k)
+  {
+    auto found = idOf.find(std::make_pair(vertices[k].x(), vertices[k].y()));
+    if (found == idOf.end())
+    {
+      throw cvt::InvalidDensityError("the density array cannot be used: the domain's "
+                                     "triangulation has a vertex that is no input point");
+    }
+    const double rho = values->GetTuple1(found->second);
+    if (!std::isfinite(rho) || rho <= 0.0)
+    {
+      std::ostringstream msg;
+      msg << "density array '" << arrayName << "' must be finite and > 0, got " << rho
+          << " at point " << found->second;
+      throw cvt::InvalidDensityError(msg.str());
+    }
+    vertexValues.push_back(rho);
+  }
+  cvt::Density density = cvt::Density::piecewiseLinear(std::move(vertexValues));
+  density.checkVertexCount(vertices.size());
+  return density;
+}
+
+Eigen::VectorXd convertSites(vtkPointSet* sites, const PlanarDomain& domain)
+{
+  const vtkIdType n = sites ? sites->GetNumberOfPoints() : 0;
+  if (n == 0)
+  {
+    throw cvt::InvalidSitesError("the initial sites (input 1) have no points");
+  }
+  Eigen::VectorXd x(2 * n);
+  vtkPoints* points = sites->GetPoints();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const Eigen::Vector3d p = pointOf(points, i);
+    if (!p.allFinite())
+    {
+      throw cvt::InvalidSitesError(
+        "initial site " + std::to_string(i) + " has a non-finite coordinate " + describe(p));
+    }
+    const double d = domain.Frame.distance(p);
+    if (d > domain.Frame.Tolerance)
+    {
+      std::ostringstream msg;
+      msg << "initial site " << i << " " << describe(p) << " is " << d
+          << " away from the domain's plane (tolerance " << domain.Frame.Tolerance << ")";
+      throw cvt::InvalidSitesError(msg.str());
+    }
+    x.segment<2>(2 * i) = domain.Frame.toPlane(p);
+  }
+  cvt::checkSites(*domain.Domain, x);
+  return x;
+}
+
+void fillCells(const std::vector<cvt::RestrictedVoronoi2D::CellPiece>& pieces,
+  const PlaneFrame& frame, vtkPolyData* cells)
+{
+  vtkIdType numberOfPoints = 0;
+  for (const auto& piece : pieces)
+  {
+    numberOfPoints += static_cast<vtkIdType>(piece.Vertices.size());
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(numberOfPoints);
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateExact(static_cast<vtkIdType>(pieces.size()), numberOfPoints);
+
+  const vtkIdType n = static_cast<vtkIdType>(pieces.size());
+  vtkNew<vtkIdTypeArray> siteIds;
+  siteIds->SetName("SiteId");
+  siteIds->SetNumberOfTuples(n);
+  vtkNew<vtkDoubleArray> masses;
+  masses->SetName("Mass");
+  masses->SetNumberOfTuples(n);
+  vtkNew<vtkDoubleArray> centroids;
+  centroids->SetName("Centroid");
+  centroids->SetNumberOfComponents(3);
+  centroids->SetNumberOfTuples(n);
+  vtkNew<vtkDoubleArray> energies;
+  energies->SetName("Energy");
+  energies->SetNumberOfTuples(n);
+
+  std::vector<vtkIdType> ids;
+  vtkIdType next = 0;
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    const auto& piece = pieces[static_cast<std::size_t>(c)];
+    ids.clear();
+    for (const cvt::Point2& q : piece.Vertices)
+    {
+      const Eigen::Vector3d p = frame.toSpace(q);
+      points->SetPoint(next, p.data());
+      ids.push_back(next++);
+    }
+    polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    siteIds->SetValue(c, piece.Site);
+    masses->SetValue(c, piece.Mass);
+    const Eigen::Vector3d centroid = frame.toSpace(piece.Centroid);
+    centroids->SetTuple(c, centroid.data());
+    energies->SetValue(c, piece.Energy);
+  }
+  cells->SetPoints(points);
+  cells->SetPolys(polys);
+  cells->GetCellData()->AddArray(siteIds);
+  cells->GetCellData()->AddArray(masses);
+  cells->GetCellData()->AddArray(centroids);
+  cells->GetCellData()->AddArray(energies);
+  cells->GetCellData()->SetActiveScalars("Mass");
+}
+
+void fillSites(const Eigen::VectorXd& sites, const Eigen::VectorXd& masses,
+  const Eigen::VectorXd& gradient, const PlaneFrame& frame, vtkPolyData* output)
+{
+  const vtkIdType n = static_cast<vtkIdType>(sites.size() / 2);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  vtkNew<vtkCellArray> verts;
+  verts->AllocateExact(n, n);
+  vtkNew<vtkDoubleArray> mass;
+  mass->SetName("Mass");
+  mass->SetNumberOfTuples(n);
+  vtkNew<vtkDoubleArray> grad;
+  grad->SetName("Gradient");
+  grad->SetNumberOfComponents(3);
+  grad->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const Eigen::Vector3d p = frame.toSpace(sites.segment<2>(2 * i));
+    points->SetPoint(i, p.data());
+    verts->InsertNextCell(1, &i);
+    mass->SetValue(i, masses[i]);
+    const Eigen::Vector3d g = frame.vectorToSpace(gradient.segment<2>(2 * i));
+    grad->SetTuple(i, g.data());
+  }
+  output->SetPoints(points);
+  output->SetVerts(verts);
+  output->GetPointData()->AddArray(mass);
+  output->GetPointData()->AddArray(grad);
+  output->GetPointData()->SetActiveScalars("Mass");
+  output->GetPointData()->SetActiveVectors("Gradient");
+}
+
+void fillHistory(const std::vector<cvt::IterationRecord>& history, vtkTable* table)
+{
+  const vtkIdType rows = static_cast<vtkIdType>(history.size());
+  vtkNew<vtkIntArray> iteration;
+  iteration->SetName("Iteration");
+  iteration->SetNumberOfTuples(rows);
+  vtkNew<vtkDoubleArray> energy;
+  energy->SetName("Energy");
+  energy->SetNumberOfTuples(rows);
+  vtkNew<vtkDoubleArray> gradientNorm;
+  gradientNorm->SetName("GradientNorm");
+  gradientNorm->SetNumberOfTuples(rows);
+  vtkNew<vtkTypeInt64Array> evaluations;
+  evaluations->SetName("Evaluations");
+  evaluations->SetNumberOfTuples(rows);
+  vtkNew<vtkDoubleArray> seconds;
+  seconds->SetName("Seconds");
+  seconds->SetNumberOfTuples(rows);
+  for (vtkIdType r = 0; r < rows; ++r)
+  {
+    const cvt::IterationRecord& row = history[static_cast<std::size_t>(r)];
+    iteration->SetValue(r, row.Iteration);
+    energy->SetValue(r, row.Energy);
+    gradientNorm->SetValue(r, row.GradientNorm);
+    evaluations->SetValue(r, row.Evaluations);
+    seconds->SetValue(r, row.Seconds);
+  }
+  table->AddColumn(iteration);
+  table->AddColumn(energy);
+  table->AddColumn(gradientNorm);
+  table->AddColumn(evaluations);
+  table->AddColumn(seconds);
+}
+
+void addSummary(double energy, double gradientNorm, const cvt::OptimizationResult& result,
+  const char* optimizerName, vtkFieldData* fieldData)
+{
+  auto addNumber = [fieldData](const char* name, double value) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->InsertNextValue(value);
+    fieldData->AddArray(a);
+  };
+  auto addString = [fieldData](const char* name, const std::string& value) {
+    vtkNew<vtkStringArray> a;
+    a->SetName(name);
+    a->InsertNextValue(value);
+    fieldData->AddArray(a);
+  };
+  addNumber("Energy", energy);
+  addNumber("GradientNorm", gradientNorm);
+  {
+    vtkNew<vtkIntArray> a;
+    a->SetName("Iterations");
+    a->InsertNextValue(result.History.empty() ? 0 : result.final().Iteration);
+    fieldData->AddArray(a);
+  }
+  {
+    vtkNew<vtkTypeInt64Array> a;
+    a->SetName("Evaluations");
+    a->InsertNextValue(result.History.empty() ? 0 : result.final().Evaluations);
+    fieldData->AddArray(a);
+  }
+  addString("StopReason", cvt::toString(result.Reason));
+  addString("StopMessage", result.Message);
+  addString("Optimizer", optimizerName);
+}
+
+} // namespace vtkCVTConversion
