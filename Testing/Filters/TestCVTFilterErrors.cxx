@@ -113,8 +113,10 @@ TEST(CVTFilterErrors, ThreeCollinearPointsInSpace)
 
 TEST(CVTFilterErrors, SelfIntersectingLoop)
 {
-  // A bow tie.
-  expectFailure(filterFor(polygons({ { { 0, 0 }, { 1, 1 }, { 1, 0 }, { 0, 1 } } })),
+  // The edge (4,3)-(1,-1) crosses the edge (0,0)-(4,0); the signed area is
+  // not zero, so only the intersection check can catch it.
+  expectFailure(
+    filterFor(polygons({ { { 0, 0 }, { 4, 0 }, { 4, 3 }, { 1, -1 }, { 0, 3 } } })),
     { "intersect" });
 }
 
