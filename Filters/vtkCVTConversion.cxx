@@ -60,7 +60,8 @@ std::string describe(const Eigen::Vector3d& p)
 // The ids of the points the domain's cells use, ascending.
 std::vector<vtkIdType> usedPoints(vtkPolyData* input)
 {
-  std::vector<char> used(static_cast<std::size_t>(input->GetNumberOfPoints()), 0);
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  std::vector<char> used(static_cast<std::size_t>(numberOfPoints), 0);
   for (vtkCellArray* cells : { input->GetPolys(), input->GetLines() })
   {
     auto it = vtk::TakeSmartPointer(cells->NewIterator());
@@ -71,6 +72,12 @@ std::vector<vtkIdType> usedPoints(vtkPolyData* input)
       it->GetCurrentCell(n, ids);
       for (vtkIdType k = 0; k < n; ++k)
       {
+        if (ids[k] < 0 || ids[k] >= numberOfPoints)
+        {
+          throw cvt::InvalidDomainError("domain cell " + std::to_string(it->GetCurrentCellId()) +
+            " refers to point " + std::to_string(ids[k]) + ", but there are only " +
+            std::to_string(numberOfPoints) + " points");
+        }
         used[static_cast<std::size_t>(ids[k])] = 1;
       }
     }

@@ -240,7 +240,6 @@ int vtkCVTFilter::RequestData(
     vtkCVTConversion::fillHistory(result.History, history);
     vtkCVTConversion::addSummary(
       energy, gradient.norm(), result, optimizer->name().c_str(), cells->GetFieldData());
-    this->UpdateProgress(1.0);
   }
   catch (const cvt::Error& e)
   {

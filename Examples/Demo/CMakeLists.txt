@@ -12,3 +12,13 @@ if (VTKCVT_BUILD_FILTERS AND TARGET VTK::RenderingOpenGL2 AND TARGET VTK::IOXML
   set_target_properties(cvt_demo PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 endif ()
+
+# The demo as a smoke test: it must finish and write its four files
+# (its numbers are checked by the paper-reproduction tests).
+find_program(VTKCVT_XVFB_RUN xvfb-run)
+if (TARGET cvt_demo AND VTKCVT_BUILD_TESTING AND VTKCVT_XVFB_RUN)
+  add_test(NAME demo_example3
+    COMMAND "${VTKCVT_XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
+      "$<TARGET_FILE:cvt_demo>" "${CMAKE_CURRENT_BINARY_DIR}/demo-out")
+  set_tests_properties(demo_example3 PROPERTIES TIMEOUT 300)
+endif ()

@@ -155,6 +155,8 @@ bool renderPNG(vtkPolyData* cells, vtkPolyData* sites, const std::string& path)
   camera->SetParallelScale(2.1);
   camera->SetFocalPoint(0.35, 0.0, 0.0); // leave room for the scalar bar
   camera->SetPosition(0.35, 0.0, 10.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  renderer->ResetCameraClippingRange();
   window->Render();
 
   vtkNew<vtkWindowToImageFilter> grab;

@@ -296,3 +296,13 @@ TEST(CVTFilterErrors, FilterRecoversAfterAnError)
                     ->GetArray("Mass")),
     1.0, 1e-12);
 }
+
+TEST(CVTFilterErrors, CellReferringToAMissingPoint)
+{
+  vtkSmartPointer<vtkPolyData> domain = points({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 } });
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType ids[4] = { 0, 1, 2, 7 };
+  polys->InsertNextCell(4, ids);
+  domain->SetPolys(polys);
+  expectFailure(filterFor(domain), { "point 7" });
+}
