@@ -205,6 +205,10 @@ std::vector<std::vector<vtkIdType>> chainLoops(const std::vector<Edge>& segments
   return loops;
 }
 
+// Appends the loop through the points `ids` to `loops`, remembering the ids.
+void addLoop(vtkPoints* points, std::vector<vtkIdType> ids, PlanarDomain& domain,
+  std::vector<cvt::PolygonLoop>& loops);
+
 cvt::PolygonLoop toPlaneLoop(vtkPoints* points, const std::vector<vtkIdType>& ids,
   const PlaneFrame& frame)
 {
@@ -217,17 +221,12 @@ cvt::PolygonLoop toPlaneLoop(vtkPoints* points, const std::vector<vtkIdType>& id
   return loop;
 }
 
-// Exact coordinates as a hash key (the plane coordinates are computed once
-// per input point, and the Core copies them, so equality is exact).
-struct PointKeyHash
+void addLoop(vtkPoints* points, std::vector<vtkIdType> ids, PlanarDomain& domain,
+  std::vector<cvt::PolygonLoop>& loops)
 {
-  std::size_t operator()(const std::pair<double, double>& k) const
-  {
-    const std::size_t a = std::hash<double>()(k.first);
-    const std::size_t b = std::hash<double>()(k.second);
-    return a ^ (b + 0x9e3779b97f4a7c15ULL + (a << 6) + (a >> 2));
-  }
-};
+  loops.push_back(toPlaneLoop(points, ids, domain.Frame));
+  domain.LoopPointIds.push_back(std::move(ids));
+}
 
 } // namespace
 
@@ -344,6 +343,7 @@ PlanarDomain convertPlanarDomain(vtkPolyData* input, bool keepTriangulation)
         index[id] = static_cast<int>(planePoints.size());
         planePoints.push_back(result.Frame.toPlane(pointOf(points, id)));
       }
+      result.MeshPointIds = ids;
       std::vector<std::array<int, 3>> triangles;
       auto it = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
       for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
@@ -358,9 +358,9 @@ PlanarDomain convertPlanarDomain(vtkPolyData* input, bool keepTriangulation)
       return result;
     }
     std::vector<cvt::PolygonLoop> loops;
-    for (const std::vector<vtkIdType>& loop : chainLoops(boundary, "mesh boundary edges"))
+    for (std::vector<vtkIdType>& loop : chainLoops(boundary, "mesh boundary edges"))
     {
-      loops.push_back(toPlaneLoop(points, loop, result.Frame));
+      addLoop(points, std::move(loop), result, loops);
     }
     result.Domain = std::make_unique<cvt::PolygonDomain>(loops);
     return result;
@@ -375,7 +375,7 @@ PlanarDomain convertPlanarDomain(vtkPolyData* input, bool keepTriangulation)
     vtkIdType n;
     const vtkIdType* cell;
     polyIt->GetCurrentCell(n, cell);
-    loops.push_back(toPlaneLoop(points, std::vector<vtkIdType>(cell, cell + n), result.Frame));
+    addLoop(points, std::vector<vtkIdType>(cell, cell + n), result, loops);
   }
   std::vector<Edge> segments;
   auto lineIt = vtk::TakeSmartPointer(input->GetLines()->NewIterator());
@@ -387,8 +387,7 @@ PlanarDomain convertPlanarDomain(vtkPolyData* input, bool keepTriangulation)
     if (n >= 2 &&
       (cell[0] == cell[n - 1] || pointOf(points, cell[0]) == pointOf(points, cell[n - 1])))
     {
-      loops.push_back(
-        toPlaneLoop(points, std::vector<vtkIdType>(cell, cell + n - 1), result.Frame));
+      addLoop(points, std::vector<vtkIdType>(cell, cell + n - 1), result, loops);
       continue;
     }
     for (vtkIdType k = 0; k + 1 < n; ++k)
@@ -401,9 +400,9 @@ PlanarDomain convertPlanarDomain(vtkPolyData* input, bool keepTriangulation)
   }
   if (!segments.empty())
   {
-    for (const std::vector<vtkIdType>& loop : chainLoops(segments, "lines"))
+    for (std::vector<vtkIdType>& loop : chainLoops(segments, "lines"))
     {
-      loops.push_back(toPlaneLoop(points, loop, result.Frame));
+      addLoop(points, std::move(loop), result, loops);
     }
   }
   result.Domain = std::make_unique<cvt::PolygonDomain>(loops);
@@ -446,32 +445,49 @@ cvt::Density convertDensity(vtkPolyData* input, const PlanarDomain& domain,
     throw cvt::InvalidDensityError(std::string("the density array '") + arrayName + "' has " +
       std::to_string(values->GetNumberOfComponents()) + " components; it needs 1");
   }
-  // The domain's triangulation vertices are input points (no Steiner points):
-  // find each by its exact plane coordinates.
-  std::unordered_map<std::pair<double, double>, vtkIdType, PointKeyHash> idOf;
-  vtkPoints* points = input->GetPoints();
-  for (vtkIdType id : usedPoints(input))
-  {
-    const cvt::Point2 q = domain.Frame.toPlane(pointOf(points, id));
-    idOf.emplace(std::make_pair(q.x(), q.y()), id);
-  }
+  // Every triangulation vertex is an input point (no Steiner points); the
+  // Core says which loop vertex or mesh point it came from.
   const std::vector<cvt::Point2>& vertices = domain.Domain->triangulationVertices();
+  const std::vector<cvt::PolygonDomain::VertexSource>& sources =
+    domain.Domain->triangulationVertexSources();
+  if (sources.size() != vertices.size())
+  {
+    throw cvt::InvalidDensityError("the domain triangulation does not say where its vertices "
+                                   "come from; cannot place the density array");
+  }
+  auto inputPointOf = [&domain](const cvt::PolygonDomain::VertexSource& source) -> vtkIdType {
+    if (source.Loop < 0)
+    {
+      return source.Vertex >= 0 &&
+          source.Vertex < static_cast<int>(domain.MeshPointIds.size())
+        ? domain.MeshPointIds[static_cast<std::size_t>(source.Vertex)]
+        : -1;
+    }
+    if (source.Loop >= static_cast<int>(domain.LoopPointIds.size()))
+    {
+      return -1;
+    }
+    const std::vector<vtkIdType>& loop = domain.LoopPointIds[static_cast<std::size_t>(source.Loop)];
+    return source.Vertex >= 0 && source.Vertex < static_cast<int>(loop.size())
+      ? loop[static_cast<std::size_t>(source.Vertex)]
+      : -1;
+  };
   std::vector<double> vertexValues;
   vertexValues.reserve(vertices.size());
   for (std::size_t k = 0; k < vertices.size(); ++k)
   {
-    auto found = idOf.find(std::make_pair(vertices[k].x(), vertices[k].y()));
-    if (found == idOf.end())
+    const vtkIdType id = inputPointOf(sources[k]);
+    if (id < 0)
     {
-      throw cvt::InvalidDensityError("the density array cannot be used: the domain's "
-                                     "triangulation has a vertex that is no input point");
+      throw cvt::InvalidDensityError("the density array cannot be placed: triangulation vertex " +
+        std::to_string(k) + " has no input point");
     }
-    const double rho = values->GetTuple1(found->second);
+    const double rho = values->GetTuple1(id);
     if (!std::isfinite(rho) || rho <= 0.0)
     {
       std::ostringstream msg;
       msg << "density array '" << arrayName << "' must be finite and > 0, got " << rho
-          << " at point " << found->second;
+          << " at point " << id;
       throw cvt::InvalidDensityError(msg.str());
     }
     vertexValues.push_back(rho);

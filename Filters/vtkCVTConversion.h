@@ -14,6 +14,8 @@
 #include "Optimization/OptimizationResult.h"
 #include "Voronoi/RestrictedVoronoi2D.h"
 
+#include "vtkType.h"
+
 #include <Eigen/Core>
 
 #include <memory>
@@ -56,6 +58,12 @@ struct PlanarDomain
   /// True when the input was a polygon mesh (polygons sharing edges); false
   /// for polygon / polyline loops.
   bool FromMesh = false;
+  /// The input point id of every vertex of the loops given to the Core
+  /// (LoopPointIds[loop][vertex]), or of every point given to
+  /// PolygonDomain::fromTriangulation (MeshPointIds[k]): how per-point data
+  /// reaches the domain's triangulation vertices.
+  std::vector<std::vector<vtkIdType>> LoopPointIds;
+  std::vector<vtkIdType> MeshPointIds;
 };
 
 /// Reads the domain: fits its plane (throws InvalidDomainError when the

@@ -146,7 +146,7 @@ TEST(CVTFilterErrors, DuplicateInitialSites)
 {
   vtkSmartPointer<vtkCVTFilter> f = filterFor(polygons({ square(0, 0, 1) }));
   f->SetInitialSitesData(points({ { 0.2, 0.2, 0 }, { 0.7, 0.4, 0 }, { 0.2, 0.2, 0 } }));
-  expectFailure(f, { "same", "duplicate", "coincid" });
+  expectFailure(f, { "same", "duplicate", "coincid", "both at" });
 }
 
 TEST(CVTFilterErrors, InitialSitesOutside)
