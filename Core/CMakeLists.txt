@@ -20,3 +20,21 @@ target_link_libraries(cvtcore
   PRIVATE CGAL::CGAL TBB::tbb)
 target_compile_options(cvtcore PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wno-unused-parameter>)
+
+# TetGen (Debian libtet1.5-dev, AGPL-3.0+) tetrahedralises non-convex surface
+# domains once (Domain/SurfaceTetrahedralization.cpp). Optional: without it,
+# non-convex surfaces are rejected with a clear error; tet meshes still work.
+option(VTKCVT_USE_TETGEN "Tetrahedralise non-convex surface domains with TetGen" ON)
+if (VTKCVT_USE_TETGEN)
+  find_path(TETGEN_INCLUDE_DIR tetgen.h)
+  find_library(TETGEN_LIBRARY NAMES tet)
+  if (TETGEN_INCLUDE_DIR AND TETGEN_LIBRARY)
+    message(STATUS "TetGen: ${TETGEN_LIBRARY}")
+    target_include_directories(cvtcore PRIVATE "${TETGEN_INCLUDE_DIR}")
+    target_link_libraries(cvtcore PRIVATE "${TETGEN_LIBRARY}")
+    target_compile_definitions(cvtcore PRIVATE CVT_HAVE_TETGEN)
+  else ()
+    message(WARNING "TetGen not found (apt-get install libtet1.5-dev): non-convex surface "
+      "domains will be rejected")
+  endif ()
+endif ()

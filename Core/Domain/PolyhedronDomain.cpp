@@ -1,0 +1,1037 @@
+#include "Domain/PolyhedronDomain.h"
+
+#include "Common/Errors.h"
+#include "Domain/SurfaceSelfIntersection.h"
+#include "Domain/SurfaceTetrahedralization.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <string>
+
+namespace cvt
+{
+namespace
+{
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using CPoint = Kernel::Point_3;
+
+CPoint toCGAL(const Point3& p)
+{
+  return CPoint(p.x(), p.y(), p.z());
+}
+
+// Exact sign of det(b - a, c - a, p - a): POSITIVE when p is on the side
+// the normal (b - a) x (c - a) points to.
+CGAL::Orientation orient(const Point3& a, const Point3& b, const Point3& c, const Point3& p)
+{
+  return CGAL::orientation(toCGAL(a), toCGAL(b), toCGAL(c), toCGAL(p));
+}
+
+[[noreturn]] void fail(const std::string& message)
+{
+  throw InvalidDomainError(message);
+}
+
+// Disjoint-set forest (union by size, path halving).
+struct UnionFind
+{
+  explicit UnionFind(std::size_t n) : Parent(n), Size(n, 1)
+  {
+    std::iota(Parent.begin(), Parent.end(), 0);
+  }
+  int find(int x)
+  {
+    while (Parent[x] != x)
+    {
+      Parent[x] = Parent[Parent[x]];
+      x = Parent[x];
+    }
+    return x;
+  }
+  void unite(int a, int b)
+  {
+    a = find(a);
+    b = find(b);
+    if (a == b)
+    {
+      return;
+    }
+    if (Size[a] < Size[b])
+    {
+      std::swap(a, b);
+    }
+    Parent[b] = a;
+    Size[a] += Size[b];
+  }
+  std::vector<int> Parent, Size;
+};
+
+// A uniform grid over axis-aligned boxes: each item is listed in every grid
+// cell its box overlaps. Queries are const and thread-safe.
+class BoxGrid
+{
+public:
+  void build(const std::vector<Eigen::AlignedBox3d>& boxes, const Point3& lo, const Point3& hi)
+  {
+    Lower = lo;
+    const Eigen::Vector3d extent = (hi - lo).cwiseMax(1e-300);
+    // About one item per grid cell, cells roughly cubic.
+    const double cellVolume =
+      extent.prod() / std::max<double>(1.0, static_cast<double>(boxes.size()));
+    const double side = std::cbrt(cellVolume);
+    for (int k = 0; k < 3; ++k)
+    {
+      Cells[k] = std::clamp(static_cast<int>(std::ceil(extent[k] / side)), 1, 256);
+      InverseSize[k] = Cells[k] / extent[k];
+    }
+    std::vector<int> counts(static_cast<std::size_t>(Cells[0]) * Cells[1] * Cells[2] + 1, 0);
+    for (const auto& box : boxes)
+    {
+      forCells(box.min(), box.max(), [&](int c) { ++counts[c + 1]; });
+    }
+    std::partial_sum(counts.begin(), counts.end(), counts.begin());
+    Offsets = counts;
+    Items.resize(Offsets.back());
+    for (std::size_t i = 0; i < boxes.size(); ++i)
+    {
+      forCells(boxes[i].min(), boxes[i].max(),
+        [&](int c) { Items[counts[c]++] = static_cast<int>(i); });
+    }
+  }
+
+  // Calls visit(item) for the items of every grid cell [lo, hi] overlaps
+  // (an item can be visited more than once).
+  template <typename Visit>
+  void query(const Point3& lo, const Point3& hi, Visit&& visit) const
+  {
+    if (Items.empty())
+    {
+      return;
+    }
+    forCells(lo, hi,
+      [&](int c)
+      {
+        for (int k = Offsets[c]; k < Offsets[c + 1]; ++k)
+        {
+          visit(Items[k]);
+        }
+      });
+  }
+
+private:
+  template <typename Visit>
+  void forCells(const Point3& lo, const Point3& hi, Visit&& visit) const
+  {
+    int a[3], b[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      a[k] = cellIndex(lo[k], k);
+      b[k] = cellIndex(hi[k], k);
+    }
+    for (int i = a[0]; i <= b[0]; ++i)
+    {
+      for (int j = a[1]; j <= b[1]; ++j)
+      {
+        for (int l = a[2]; l <= b[2]; ++l)
+        {
+          visit((i * Cells[1] + j) * Cells[2] + l);
+        }
+      }
+    }
+  }
+
+  int cellIndex(double x, int axis) const
+  {
+    const double c = std::floor((x - Lower[axis]) * InverseSize[axis]);
+    if (!(c >= 0.0))
+    {
+      return 0;
+    }
+    return std::min(static_cast<int>(std::min(c, 1e9)), Cells[axis] - 1);
+  }
+
+  Point3 Lower = Point3::Zero();
+  Eigen::Vector3d InverseSize = Eigen::Vector3d::Ones();
+  int Cells[3] = { 1, 1, 1 };
+  std::vector<int> Offsets, Items;
+};
+
+// Closest point to p on the triangle (a, b, c) (Voronoi regions of the
+// triangle's features, after Ericson, Real-Time Collision Detection 5.1.5).
+Point3 closestPointOnTriangle(const Point3& p, const Point3& a, const Point3& b, const Point3& c)
+{
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0)
+  {
+    return a;
+  }
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3)
+  {
+    return b;
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0)
+  {
+    return a + (d1 / (d1 - d3)) * ab;
+  }
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6)
+  {
+    return c;
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0)
+  {
+    return a + (d2 / (d2 - d6)) * ac;
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+  {
+    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  }
+  const double denominator = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denominator) + ac * (vc * denominator);
+}
+
+} // namespace
+
+struct PolyhedronDomain::Impl
+{
+  std::vector<Point3> Vertices;
+  std::vector<Tetrahedron> Tetrahedra;
+  std::vector<Triangle> Boundary;
+  std::vector<Plane> Planes;
+  std::vector<Triangle> PlaneTriangles; // a boundary triangle on each plane (exact tests)
+  double Volume = 0.0;
+  Point3 Lower = Point3::Zero(), Upper = Point3::Zero();
+  bool Convex = false;
+  bool UserTetrahedra = false;
+  BoxGrid TetrahedronGrid, BoundaryGrid;
+
+  bool inTetrahedron(int t, const Point3& p) const
+  {
+    const Tetrahedron& v = Tetrahedra[t];
+    const Point3 &a = Vertices[v[0]], &b = Vertices[v[1]], &c = Vertices[v[2]],
+                 &d = Vertices[v[3]];
+    // Outward faces of a positive tetrahedron (see fromTetrahedra).
+    return orient(b, c, d, p) != CGAL::POSITIVE && orient(a, d, c, p) != CGAL::POSITIVE &&
+      orient(a, b, d, p) != CGAL::POSITIVE && orient(a, c, b, p) != CGAL::POSITIVE;
+  }
+
+  // Bounding box, convexity, planes and the search grids, from Vertices,
+  // Boundary and Tetrahedra.
+  void finish();
+  void detectConvexity();
+};
+
+namespace
+{
+
+// The outward faces of the positive tetrahedron (0, 1, 2, 3), face k
+// opposite vertex k: orientation(face, vertex k) is NEGATIVE for each.
+constexpr int OutwardFaces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
+
+} // namespace
+
+void PolyhedronDomain::Impl::detectConvexity()
+{
+  Convex = false;
+  Planes.clear();
+  PlaneTriangles.clear();
+  std::vector<char> used(Vertices.size(), 0);
+  for (const Triangle& t : Boundary)
+  {
+    for (int v : t)
+    {
+      used[v] = 1;
+    }
+  }
+  std::vector<int> boundaryVertices;
+  for (std::size_t v = 0; v < used.size(); ++v)
+  {
+    if (used[v])
+    {
+      boundaryVertices.push_back(static_cast<int>(v));
+    }
+  }
+  // Exact test: no boundary vertex strictly outside any face plane.
+  for (const Triangle& t : Boundary)
+  {
+    const Point3 &a = Vertices[t[0]], &b = Vertices[t[1]], &c = Vertices[t[2]];
+    for (int v : boundaryVertices)
+    {
+      if (orient(a, b, c, Vertices[v]) == CGAL::POSITIVE)
+      {
+        return;
+      }
+    }
+  }
+  Convex = true;
+  // Distinct planes: coplanar triangles (exactly) share the first one's.
+  for (const Triangle& t : Boundary)
+  {
+    bool known = false;
+    for (const Triangle& r : PlaneTriangles)
+    {
+      const Point3 &a = Vertices[r[0]], &b = Vertices[r[1]], &c = Vertices[r[2]];
+      if (orient(a, b, c, Vertices[t[0]]) == CGAL::COPLANAR &&
+        orient(a, b, c, Vertices[t[1]]) == CGAL::COPLANAR &&
+        orient(a, b, c, Vertices[t[2]]) == CGAL::COPLANAR)
+      {
+        known = true;
+        break;
+      }
+    }
+    if (!known)
+    {
+      PlaneTriangles.push_back(t);
+    }
+  }
+  for (const Triangle& t : PlaneTriangles)
+  {
+    const Point3 &a = Vertices[t[0]], &b = Vertices[t[1]], &c = Vertices[t[2]];
+    Plane plane;
+    plane.Normal = (b - a).cross(c - a).normalized();
+    plane.Offset = plane.Normal.dot((a + b + c) / 3.0);
+    Planes.push_back(plane);
+  }
+}
+
+void PolyhedronDomain::Impl::finish()
+{
+  Lower = Point3::Constant(std::numeric_limits<double>::infinity());
+  Upper = -Lower;
+  for (const Triangle& t : Boundary)
+  {
+    for (int v : t)
+    {
+      Lower = Lower.cwiseMin(Vertices[v]);
+      Upper = Upper.cwiseMax(Vertices[v]);
+    }
+  }
+  detectConvexity();
+
+  std::vector<Eigen::AlignedBox3d> boxes;
+  boxes.reserve(Tetrahedra.size());
+  for (const Tetrahedron& t : Tetrahedra)
+  {
+    Eigen::AlignedBox3d box(Vertices[t[0]]);
+    for (int k = 1; k < 4; ++k)
+    {
+      box.extend(Vertices[t[k]]);
+    }
+    boxes.push_back(box);
+  }
+  TetrahedronGrid.build(boxes, Lower, Upper);
+  boxes.clear();
+  for (const Triangle& t : Boundary)
+  {
+    Eigen::AlignedBox3d box(Vertices[t[0]]);
+    box.extend(Vertices[t[1]]);
+    box.extend(Vertices[t[2]]);
+    boxes.push_back(box);
+  }
+  BoundaryGrid.build(boxes, Lower, Upper);
+}
+
+PolyhedronDomain::PolyhedronDomain() : Internals(std::make_unique<Impl>()) {}
+PolyhedronDomain::PolyhedronDomain(const PolyhedronDomain& other)
+  : Internals(std::make_unique<Impl>(*other.Internals))
+{
+}
+PolyhedronDomain::PolyhedronDomain(PolyhedronDomain&&) noexcept = default;
+PolyhedronDomain& PolyhedronDomain::operator=(const PolyhedronDomain& other)
+{
+  if (this != &other)
+  {
+    Internals = std::make_unique<Impl>(*other.Internals);
+  }
+  return *this;
+}
+PolyhedronDomain& PolyhedronDomain::operator=(PolyhedronDomain&&) noexcept = default;
+PolyhedronDomain::~PolyhedronDomain() = default;
+
+bool PolyhedronDomain::canTetrahedralize()
+{
+  return detail::haveTetrahedralizer();
+}
+
+namespace
+{
+
+void checkPoints(const std::vector<Point3>& points)
+{
+  if (points.empty())
+  {
+    fail("the domain has no points");
+  }
+  std::size_t bad = 0, first = 0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    if (!points[i].allFinite())
+    {
+      if (bad++ == 0)
+      {
+        first = i;
+      }
+    }
+  }
+  if (bad > 0)
+  {
+    std::ostringstream msg;
+    msg << bad << " domain point(s) have non-finite coordinates, the first is point " << first;
+    fail(msg.str());
+  }
+}
+
+template <std::size_t N>
+void checkIndices(const std::vector<std::array<int, N>>& elements, std::size_t numberOfPoints,
+  const char* what)
+{
+  for (std::size_t e = 0; e < elements.size(); ++e)
+  {
+    for (int v : elements[e])
+    {
+      if (v < 0 || static_cast<std::size_t>(v) >= numberOfPoints)
+      {
+        std::ostringstream msg;
+        msg << what << " " << e << " refers to point " << v << ", but there are "
+            << numberOfPoints << " points";
+        fail(msg.str());
+      }
+    }
+  }
+}
+
+} // namespace
+
+PolyhedronDomain PolyhedronDomain::fromSurface(
+  const std::vector<Point3>& points, const std::vector<Triangle>& triangles)
+{
+  checkPoints(points);
+  if (triangles.empty())
+  {
+    fail("the surface has no triangles");
+  }
+  checkIndices(triangles, points.size(), "triangle");
+
+  // Degenerate triangles: repeated vertex or (exactly) collinear corners.
+  {
+    std::size_t bad = 0, first = 0;
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+    {
+      const Triangle& v = triangles[t];
+      const bool degenerate = v[0] == v[1] || v[1] == v[2] || v[0] == v[2] ||
+        CGAL::collinear(toCGAL(points[v[0]]), toCGAL(points[v[1]]), toCGAL(points[v[2]]));
+      if (degenerate && bad++ == 0)
+      {
+        first = t;
+      }
+    }
+    if (bad > 0)
+    {
+      std::ostringstream msg;
+      msg << "the surface has " << bad << " degenerate (zero-area) triangle(s), the first is "
+          << "triangle " << first << " (" << triangles[first][0] << ", " << triangles[first][1]
+          << ", " << triangles[first][2] << ")";
+      fail(msg.str());
+    }
+  }
+
+  // Edges: (min, max, triangle, corner) sorted, so equal edges are adjacent.
+  struct EdgeUse
+  {
+    int A, B, TriangleIndex;
+    bool Forward; // the triangle traverses the edge from A to B
+  };
+  std::vector<EdgeUse> uses;
+  uses.reserve(3 * triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+      uses.push_back({ std::min(a, b), std::max(a, b), static_cast<int>(t), a < b });
+    }
+  }
+  std::sort(uses.begin(), uses.end(),
+    [](const EdgeUse& x, const EdgeUse& y)
+    {
+      return x.A != y.A ? x.A < y.A : x.B != y.B ? x.B < y.B : x.TriangleIndex < y.TriangleIndex;
+    });
+  std::size_t boundaryEdges = 0, nonManifoldEdges = 0;
+  const EdgeUse* firstBoundary = nullptr;
+  const EdgeUse* firstNonManifold = nullptr;
+  std::size_t firstNonManifoldCount = 0;
+  // Manifold edges as pairs of uses, for the orientation and vertex checks.
+  std::vector<std::pair<const EdgeUse*, const EdgeUse*>> edges;
+  for (std::size_t i = 0; i < uses.size();)
+  {
+    std::size_t j = i;
+    while (j < uses.size() && uses[j].A == uses[i].A && uses[j].B == uses[i].B)
+    {
+      ++j;
+    }
+    const std::size_t count = j - i;
+    if (count == 1)
+    {
+      if (boundaryEdges++ == 0)
+      {
+        firstBoundary = &uses[i];
+      }
+    }
+    else if (count > 2)
+    {
+      if (nonManifoldEdges++ == 0)
+      {
+        firstNonManifold = &uses[i];
+        firstNonManifoldCount = count;
+      }
+    }
+    else
+    {
+      edges.emplace_back(&uses[i], &uses[i + 1]);
+    }
+    i = j;
+  }
+  if (boundaryEdges > 0)
+  {
+    std::ostringstream msg;
+    msg << "the surface is not closed: " << boundaryEdges << " boundary edge(s) (used by one "
+        << "triangle only), the first is edge (" << firstBoundary->A << ", " << firstBoundary->B
+        << ") of triangle " << firstBoundary->TriangleIndex;
+    fail(msg.str());
+  }
+  if (nonManifoldEdges > 0)
+  {
+    std::ostringstream msg;
+    msg << "the surface is not manifold: " << nonManifoldEdges << " edge(s) shared by more "
+        << "than two triangles, the first is edge (" << firstNonManifold->A << ", "
+        << firstNonManifold->B << ") shared by " << firstNonManifoldCount << " triangles";
+    fail(msg.str());
+  }
+
+  // Non-manifold vertices: the corners at a vertex must form one fan, i.e.
+  // be connected through the edges incident to it.
+  {
+    auto corner = [&](int t, int v)
+    {
+      const Triangle& tri = triangles[t];
+      return 3 * t + (tri[0] == v ? 0 : tri[1] == v ? 1 : 2);
+    };
+    UnionFind fans(3 * triangles.size());
+    for (const auto& e : edges)
+    {
+      for (int v : { e.first->A, e.first->B })
+      {
+        fans.unite(corner(e.first->TriangleIndex, v), corner(e.second->TriangleIndex, v));
+      }
+    }
+    std::vector<int> fanOf(points.size(), -1);
+    std::size_t bad = 0;
+    int first = -1;
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const int v = triangles[t][k];
+        const int fan = fans.find(static_cast<int>(3 * t + k));
+        if (fanOf[v] < 0)
+        {
+          fanOf[v] = fan;
+        }
+        else if (fanOf[v] != fan && fanOf[v] != -2)
+        {
+          fanOf[v] = -2; // reported once
+          if (bad++ == 0)
+          {
+            first = v;
+          }
+        }
+      }
+    }
+    if (bad > 0)
+    {
+      std::ostringstream msg;
+      msg << "the surface is not manifold: " << bad << " vertex(es) where separate sheets "
+          << "meet, the first is point " << first;
+      fail(msg.str());
+    }
+  }
+
+  // Consistent orientation and connectivity: breadth-first over triangles,
+  // flipping a neighbour that traverses the shared edge in the same direction.
+  std::vector<std::vector<std::pair<int, bool>>> adjacency(triangles.size());
+  for (const auto& e : edges)
+  {
+    const bool same = e.first->Forward == e.second->Forward; // same direction: inconsistent
+    adjacency[e.first->TriangleIndex].emplace_back(e.second->TriangleIndex, same);
+    adjacency[e.second->TriangleIndex].emplace_back(e.first->TriangleIndex, same);
+  }
+  std::vector<signed char> flip(triangles.size(), -1);
+  std::vector<int> queue{ 0 };
+  flip[0] = 0;
+  for (std::size_t q = 0; q < queue.size(); ++q)
+  {
+    const int t = queue[q];
+    for (const auto& [n, same] : adjacency[t])
+    {
+      const signed char wanted = static_cast<signed char>(flip[t] ^ (same ? 1 : 0));
+      if (flip[n] < 0)
+      {
+        flip[n] = wanted;
+        queue.push_back(n);
+      }
+      else if (flip[n] != wanted)
+      {
+        std::ostringstream msg;
+        msg << "the surface is not orientable (triangles " << t << " and " << n
+            << " cannot be oriented consistently)";
+        fail(msg.str());
+      }
+    }
+  }
+  if (queue.size() != triangles.size())
+  {
+    std::ostringstream msg;
+    msg << "the surface has more than one connected component (triangle 0 reaches "
+        << queue.size() << " of " << triangles.size() << " triangles); a domain with cavities "
+        << "or several parts must be given as a tetrahedral mesh";
+    fail(msg.str());
+  }
+
+  PolyhedronDomain domain;
+  Impl& d = *domain.Internals;
+  d.Vertices = points;
+  d.Boundary = triangles;
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    if (flip[t])
+    {
+      std::swap(d.Boundary[t][1], d.Boundary[t][2]);
+    }
+  }
+
+  // Volume by the divergence theorem, about a point near the surface so
+  // that the terms stay small; outward normals give a positive volume.
+  Point3 origin = Point3::Zero();
+  Point3 lo = points[triangles[0][0]], hi = lo;
+  for (const Triangle& t : triangles)
+  {
+    for (int v : t)
+    {
+      lo = lo.cwiseMin(points[v]);
+      hi = hi.cwiseMax(points[v]);
+    }
+  }
+  origin = 0.5 * (lo + hi);
+  double volume = 0.0;
+  for (const Triangle& t : d.Boundary)
+  {
+    volume += (points[t[0]] - origin).dot((points[t[1]] - origin).cross(points[t[2]] - origin));
+  }
+  volume /= 6.0;
+  const double scale = (hi - lo).norm();
+  if (!(std::abs(volume) > 1e-12 * scale * scale * scale))
+  {
+    std::ostringstream msg;
+    msg << "the surface encloses zero volume (" << volume << ")";
+    fail(msg.str());
+  }
+  if (volume < 0.0)
+  {
+    for (Triangle& t : d.Boundary)
+    {
+      std::swap(t[1], t[2]);
+    }
+    volume = -volume;
+  }
+  d.Volume = volume;
+
+  {
+    std::pair<int, int> first;
+    const std::size_t count = detail::countSelfIntersections(points, d.Boundary, first);
+    if (count > 0)
+    {
+      std::ostringstream msg;
+      msg << "the surface intersects itself: " << count << " pair(s) of intersecting "
+          << "triangles, the first is triangles " << first.first << " and " << first.second;
+      fail(msg.str());
+    }
+  }
+
+  d.UserTetrahedra = false;
+  d.finish();
+
+  if (d.Convex)
+  {
+    // A fan from one boundary vertex covers a convex solid exactly; faces
+    // coplanar with that vertex give no tetrahedron.
+    const int apex = d.Boundary[0][0];
+    for (const Triangle& t : d.Boundary)
+    {
+      const Point3 &a = points[t[0]], &b = points[t[1]], &c = points[t[2]];
+      if (orient(a, b, c, points[apex]) == CGAL::NEGATIVE)
+      {
+        d.Tetrahedra.push_back({ apex, t[0], t[1], t[2] });
+      }
+    }
+  }
+  else
+  {
+    std::string error;
+    std::vector<Point3> vertices;
+    std::vector<Tetrahedron> tets;
+    if (!detail::tetrahedralizeSurface(points, d.Boundary, vertices, tets, error))
+    {
+      fail("cannot tetrahedralise the non-convex surface: " + error);
+    }
+    d.Vertices = std::move(vertices);
+    for (Tetrahedron& t : tets)
+    {
+      const auto o = CGAL::orientation(toCGAL(d.Vertices[t[0]]), toCGAL(d.Vertices[t[1]]),
+        toCGAL(d.Vertices[t[2]]), toCGAL(d.Vertices[t[3]]));
+      if (o == CGAL::COPLANAR)
+      {
+        continue; // a flat tetrahedron covers nothing
+      }
+      if (o == CGAL::NEGATIVE)
+      {
+        std::swap(t[2], t[3]);
+      }
+      d.Tetrahedra.push_back(t);
+    }
+  }
+  // The grids depend on the tetrahedra: rebuild them now that they exist.
+  d.finish();
+  return domain;
+}
+
+PolyhedronDomain PolyhedronDomain::fromTetrahedra(
+  const std::vector<Point3>& points, const std::vector<Tetrahedron>& tetrahedra)
+{
+  checkPoints(points);
+  if (tetrahedra.empty())
+  {
+    fail("the tetrahedral mesh has no tetrahedra");
+  }
+  checkIndices(tetrahedra, points.size(), "tetrahedron");
+
+  PolyhedronDomain domain;
+  Impl& d = *domain.Internals;
+  d.Vertices = points;
+  d.Tetrahedra = tetrahedra;
+  d.UserTetrahedra = true;
+
+  std::size_t degenerate = 0, reoriented = 0, firstDegenerate = 0;
+  double volume = 0.0;
+  for (std::size_t t = 0; t < d.Tetrahedra.size(); ++t)
+  {
+    Tetrahedron& v = d.Tetrahedra[t];
+    const auto o = CGAL::orientation(
+      toCGAL(points[v[0]]), toCGAL(points[v[1]]), toCGAL(points[v[2]]), toCGAL(points[v[3]]));
+    if (o == CGAL::COPLANAR)
+    {
+      if (degenerate++ == 0)
+      {
+        firstDegenerate = t;
+      }
+      continue;
+    }
+    if (o == CGAL::NEGATIVE)
+    {
+      std::swap(v[2], v[3]);
+      ++reoriented;
+    }
+    volume += (points[v[1]] - points[v[0]])
+                .cross(points[v[2]] - points[v[0]])
+                .dot(points[v[3]] - points[v[0]]) /
+      6.0;
+  }
+  if (degenerate > 0)
+  {
+    const Tetrahedron& v = tetrahedra[firstDegenerate];
+    std::ostringstream msg;
+    msg << "the tetrahedral mesh has " << degenerate << " degenerate (zero-volume) "
+        << "tetrahedra, the first is tetrahedron " << firstDegenerate << " (" << v[0] << ", "
+        << v[1] << ", " << v[2] << ", " << v[3] << ")";
+    fail(msg.str());
+  }
+  (void)reoriented;
+  d.Volume = volume;
+
+  // Conformity: every face shared by at most two tetrahedra; faces used
+  // once form the boundary (oriented outward).
+  struct FaceUse
+  {
+    std::array<int, 3> Key;
+    int TetrahedronIndex, Face;
+  };
+  std::vector<FaceUse> faces;
+  faces.reserve(4 * d.Tetrahedra.size());
+  for (std::size_t t = 0; t < d.Tetrahedra.size(); ++t)
+  {
+    for (int f = 0; f < 4; ++f)
+    {
+      std::array<int, 3> key = { d.Tetrahedra[t][OutwardFaces[f][0]],
+        d.Tetrahedra[t][OutwardFaces[f][1]], d.Tetrahedra[t][OutwardFaces[f][2]] };
+      std::sort(key.begin(), key.end());
+      faces.push_back({ key, static_cast<int>(t), f });
+    }
+  }
+  std::sort(faces.begin(), faces.end(),
+    [](const FaceUse& a, const FaceUse& b)
+    { return a.Key != b.Key ? a.Key < b.Key : a.TetrahedronIndex < b.TetrahedronIndex; });
+  for (std::size_t i = 0; i < faces.size();)
+  {
+    std::size_t j = i;
+    while (j < faces.size() && faces[j].Key == faces[i].Key)
+    {
+      ++j;
+    }
+    if (j - i > 2)
+    {
+      std::ostringstream msg;
+      msg << "the tetrahedral mesh is not conforming: face (" << faces[i].Key[0] << ", "
+          << faces[i].Key[1] << ", " << faces[i].Key[2] << ") is shared by " << (j - i)
+          << " tetrahedra (the first are " << faces[i].TetrahedronIndex << " and "
+          << faces[i + 1].TetrahedronIndex << ")";
+      fail(msg.str());
+    }
+    if (j - i == 1)
+    {
+      const Tetrahedron& v = d.Tetrahedra[faces[i].TetrahedronIndex];
+      const int* f = OutwardFaces[faces[i].Face];
+      d.Boundary.push_back({ v[f[0]], v[f[1]], v[f[2]] });
+    }
+    i = j;
+  }
+  d.finish();
+  return domain;
+}
+
+double PolyhedronDomain::volume() const
+{
+  return Internals->Volume;
+}
+const Point3& PolyhedronDomain::lowerCorner() const
+{
+  return Internals->Lower;
+}
+const Point3& PolyhedronDomain::upperCorner() const
+{
+  return Internals->Upper;
+}
+bool PolyhedronDomain::isConvex() const
+{
+  return Internals->Convex;
+}
+bool PolyhedronDomain::hasUserTetrahedra() const
+{
+  return Internals->UserTetrahedra;
+}
+const std::vector<Point3>& PolyhedronDomain::vertices() const
+{
+  return Internals->Vertices;
+}
+const std::vector<Tetrahedron>& PolyhedronDomain::tetrahedra() const
+{
+  return Internals->Tetrahedra;
+}
+const std::vector<Triangle>& PolyhedronDomain::boundaryTriangles() const
+{
+  return Internals->Boundary;
+}
+const std::vector<PolyhedronDomain::Plane>& PolyhedronDomain::facePlanes() const
+{
+  return Internals->Planes;
+}
+
+bool PolyhedronDomain::contains(const Point3& p) const
+{
+  const Impl& d = *Internals;
+  if (!p.allFinite())
+  {
+    return false;
+  }
+  if (d.Convex)
+  {
+    for (const Triangle& t : d.PlaneTriangles)
+    {
+      if (orient(d.Vertices[t[0]], d.Vertices[t[1]], d.Vertices[t[2]], p) == CGAL::POSITIVE)
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+  return locateTetrahedron(p) >= 0;
+}
+
+int PolyhedronDomain::locateTetrahedron(const Point3& p) const
+{
+  const Impl& d = *Internals;
+  if (!p.allFinite() || (p.array() < d.Lower.array()).any() ||
+    (p.array() > d.Upper.array()).any())
+  {
+    return -1;
+  }
+  int found = -1;
+  d.TetrahedronGrid.query(p, p,
+    [&](int t)
+    {
+      if ((found < 0 || t < found) && d.inTetrahedron(t, p))
+      {
+        found = t;
+      }
+    });
+  return found;
+}
+
+void PolyhedronDomain::tetrahedraOverlapping(
+  const Point3& lo, const Point3& hi, std::vector<int>& result) const
+{
+  const Impl& d = *Internals;
+  result.clear();
+  d.TetrahedronGrid.query(lo, hi,
+    [&](int t)
+    {
+      const Tetrahedron& v = d.Tetrahedra[t];
+      Point3 a = d.Vertices[v[0]], b = a;
+      for (int k = 1; k < 4; ++k)
+      {
+        a = a.cwiseMin(d.Vertices[v[k]]);
+        b = b.cwiseMax(d.Vertices[v[k]]);
+      }
+      if ((a.array() <= hi.array()).all() && (b.array() >= lo.array()).all())
+      {
+        result.push_back(t);
+      }
+    });
+  std::sort(result.begin(), result.end());
+  result.erase(std::unique(result.begin(), result.end()), result.end());
+}
+
+bool PolyhedronDomain::boundaryMayMeet(const Point3& lo, const Point3& hi) const
+{
+  const Impl& d = *Internals;
+  bool meets = false;
+  d.BoundaryGrid.query(lo, hi,
+    [&](int t)
+    {
+      if (meets)
+      {
+        return;
+      }
+      const Triangle& v = d.Boundary[t];
+      const Point3 a = d.Vertices[v[0]].cwiseMin(d.Vertices[v[1]]).cwiseMin(d.Vertices[v[2]]);
+      const Point3 b = d.Vertices[v[0]].cwiseMax(d.Vertices[v[1]]).cwiseMax(d.Vertices[v[2]]);
+      meets = (a.array() <= hi.array()).all() && (b.array() >= lo.array()).all();
+    });
+  return meets;
+}
+
+double PolyhedronDomain::admissibleStep(const Point3& x, const Point3& d, double tMax) const
+{
+  const Impl& m = *Internals;
+  if (!(tMax > 0.0) || d.squaredNorm() == 0.0)
+  {
+    return std::max(0.0, tMax);
+  }
+  double t = tMax;
+  if (m.Convex)
+  {
+    for (const Plane& plane : m.Planes)
+    {
+      const double nd = plane.Normal.dot(d);
+      if (nd > 0.0)
+      {
+        t = std::min(t, (plane.Offset - plane.Normal.dot(x)) / nd);
+      }
+    }
+  }
+  else
+  {
+    // First exit through a boundary triangle along the segment (triangles
+    // the segment enters through are ignored: x is inside).
+    const Point3 end = x + tMax * d;
+    m.BoundaryGrid.query(x.cwiseMin(end), x.cwiseMax(end),
+      [&](int k)
+      {
+        const Triangle& v = m.Boundary[k];
+        const Point3 &a = m.Vertices[v[0]], &b = m.Vertices[v[1]], &c = m.Vertices[v[2]];
+        const Eigen::Vector3d e1 = b - a, e2 = c - a, n = e1.cross(e2);
+        const double nd = n.dot(d);
+        if (!(nd > 0.0))
+        {
+          return;
+        }
+        // Moller-Trumbore with a small tolerance so that edges are not missed.
+        const Eigen::Vector3d pv = d.cross(e2);
+        const double det = e1.dot(pv);
+        if (det == 0.0)
+        {
+          return;
+        }
+        const Eigen::Vector3d tv = x - a;
+        const double u = tv.dot(pv) / det;
+        const Eigen::Vector3d qv = tv.cross(e1);
+        const double w = d.dot(qv) / det;
+        const double tol = 1e-12;
+        if (u < -tol || w < -tol || u + w > 1.0 + tol)
+        {
+          return;
+        }
+        const double hit = e2.dot(qv) / det;
+        t = std::min(t, std::max(0.0, hit));
+      });
+  }
+  t = std::clamp(t, 0.0, tMax);
+  // The floating-point step can overshoot the plane by rounding: back off
+  // until the end point is inside (exactly), giving up after a few tries.
+  for (int attempt = 0; attempt < 60 && t > 0.0; ++attempt)
+  {
+    if (contains(x + t * d))
+    {
+      return t;
+    }
+    t *= attempt < 4 ? 1.0 - 1e-12 * std::pow(1000.0, attempt) : 0.5;
+  }
+  return 0.0;
+}
+
+Point3 PolyhedronDomain::closestPoint(const Point3& p) const
+{
+  if (contains(p))
+  {
+    return p;
+  }
+  const Impl& d = *Internals;
+  Point3 best = p;
+  double bestDistance = std::numeric_limits<double>::infinity();
+  for (const Triangle& t : d.Boundary)
+  {
+    const Point3 q = closestPointOnTriangle(p, d.Vertices[t[0]], d.Vertices[t[1]], d.Vertices[t[2]]);
+    const double distance = (q - p).squaredNorm();
+    if (distance < bestDistance)
+    {
+      bestDistance = distance;
+      best = q;
+    }
+  }
+  return best;
+}
+
+} // namespace cvt

@@ -1,0 +1,393 @@
+// PolyhedronDomain: validation of surfaces and tetrahedral meshes, exact
+// convexity, tetrahedralisation (sum of tetrahedron volumes = enclosed
+// volume, also for the Stanford bunny), containment, step control; and the
+// random sites in a volume.
+#include "Common/Errors.h"
+#include "Domain/PolyhedronDomain.h"
+#include "Integration/TetrahedronIntegrals.h"
+#include "Sampling/RandomSitesInVolume.h"
+
+#include "VolumeTestShapes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+using cvt::InvalidDomainError;
+using cvt::InvalidSitesError;
+using cvt::Point3;
+using cvt::PolyhedronDomain;
+using namespace cvt::testing;
+
+namespace
+{
+
+double tetrahedraVolume(const PolyhedronDomain& d)
+{
+  double sum = 0.0;
+  for (const auto& t : d.tetrahedra())
+  {
+    const auto& v = d.vertices();
+    const double volume = cvt::tetrahedronVolume(v[t[0]], v[t[1]], v[t[2]], v[t[3]]);
+    EXPECT_GT(volume, 0.0);
+    sum += volume;
+  }
+  return sum;
+}
+
+// Expects `make` to throw InvalidDomainError whose message contains `text`.
+template <typename Make>
+void expectDomainError(Make&& make, const std::string& text)
+{
+  try
+  {
+    make();
+    ADD_FAILURE() << "no error, expected one containing '" << text << "'";
+  }
+  catch (const InvalidDomainError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+  }
+}
+
+template <typename Make>
+void expectSitesError(Make&& make, const std::string& text)
+{
+  try
+  {
+    make();
+    ADD_FAILURE() << "no error, expected one containing '" << text << "'";
+  }
+  catch (const InvalidSitesError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+  }
+}
+
+void expectOutwardNormals(const PolyhedronDomain& d, const Point3& inside)
+{
+  // For a star-shaped domain around `inside`, every outward normal points away.
+  for (const auto& t : d.boundaryTriangles())
+  {
+    const auto& v = d.vertices();
+    const Eigen::Vector3d n = (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]);
+    EXPECT_GT(n.dot(v[t[0]] - inside), 0.0);
+  }
+}
+
+} // namespace
+
+TEST(PolyhedronDomain, ConvexBoxSurface)
+{
+  const Surface s = boxSurface(Point3(-1, 0, 0), Point3(2, 1, 0.5));
+  const auto d = PolyhedronDomain::fromSurface(s.Points, s.Triangles);
+  EXPECT_NEAR(d.volume(), 1.5, 1e-14);
+  EXPECT_TRUE(d.isConvex());
+  EXPECT_EQ(d.facePlanes().size(), 6u);
+  EXPECT_NEAR(tetrahedraVolume(d), 1.5, 1e-14);
+  EXPECT_EQ(d.lowerCorner(), Point3(-1, 0, 0));
+  EXPECT_EQ(d.upperCorner(), Point3(2, 1, 0.5));
+  EXPECT_TRUE(d.contains(Point3(0, 0.5, 0.25)));
+  EXPECT_TRUE(d.contains(Point3(2, 1, 0.5)));  // a corner: closed domain
+  EXPECT_TRUE(d.contains(Point3(0, 0, 0.2)));  // on a face
+  EXPECT_FALSE(d.contains(Point3(0, 0, 0.5000000000000001)));
+  EXPECT_FALSE(d.contains(Point3(0, -1e-300, 0.2)));
+  for (const auto& plane : d.facePlanes())
+  {
+    EXPECT_NEAR(plane.Normal.norm(), 1.0, 1e-15);
+    EXPECT_LT(plane.Normal.dot(Point3(0, 0.5, 0.25)), plane.Offset);
+  }
+  expectOutwardNormals(d, Point3(0.5, 0.5, 0.25));
+}
+
+TEST(PolyhedronDomain, OrientationIsNormalised)
+{
+  Surface s = boxSurface(Point3(0, 0, 0), Point3(1, 1, 1));
+  // All inward, then some flipped back: inconsistent input.
+  for (std::size_t t = 0; t < s.Triangles.size(); ++t)
+  {
+    if (t % 3 != 1)
+    {
+      std::swap(s.Triangles[t][1], s.Triangles[t][2]);
+    }
+  }
+  const auto d = PolyhedronDomain::fromSurface(s.Points, s.Triangles);
+  EXPECT_NEAR(d.volume(), 1.0, 1e-15);
+  expectOutwardNormals(d, Point3(0.5, 0.5, 0.5));
+}
+
+TEST(PolyhedronDomain, NonConvexLShapedPrism)
+{
+  const Surface s = lShapedPrism(0.5);
+  const auto d = PolyhedronDomain::fromSurface(s.Points, s.Triangles);
+  EXPECT_FALSE(d.isConvex());
+  EXPECT_TRUE(d.facePlanes().empty());
+  EXPECT_NEAR(d.volume(), 1.5, 1e-14);
+  EXPECT_NEAR(tetrahedraVolume(d), 1.5, 1e-14);
+  EXPECT_TRUE(d.contains(Point3(0.5, 1.5, 0.25)));
+  EXPECT_TRUE(d.contains(Point3(1.5, 0.5, 0.25)));
+  EXPECT_TRUE(d.contains(Point3(1, 1, 0.25))); // the reflex edge
+  EXPECT_FALSE(d.contains(Point3(1.5, 1.5, 0.25)));
+  EXPECT_FALSE(d.contains(Point3(0.5, 0.5, 0.6)));
+}
+
+TEST(PolyhedronDomain, StanfordBunnyIsTetrahedralisedExactly)
+{
+  const Surface s = bunny();
+  ASSERT_EQ(s.Points.size(), 1839u);
+  ASSERT_EQ(s.Triangles.size(), 3674u);
+  const auto d = PolyhedronDomain::fromSurface(s.Points, s.Triangles);
+  EXPECT_FALSE(d.isConvex());
+  EXPECT_NEAR(d.volume(), 194.288, 5e-4);
+  EXPECT_NEAR(tetrahedraVolume(d), d.volume(), 1e-11 * d.volume());
+  // Surface points keep their indices; the boundary is the input surface.
+  for (std::size_t i = 0; i < s.Points.size(); ++i)
+  {
+    ASSERT_EQ(d.vertices()[i], s.Points[i]);
+  }
+  EXPECT_EQ(d.boundaryTriangles().size(), s.Triangles.size());
+}
+
+TEST(PolyhedronDomain, BadSurfaces)
+{
+  const Surface box = boxSurface(Point3(0, 0, 0), Point3(1, 1, 1));
+  expectDomainError([] { PolyhedronDomain::fromSurface({}, {}); }, "no points");
+  expectDomainError([&] { PolyhedronDomain::fromSurface(box.Points, {}); }, "no triangles");
+  {
+    Surface s = box;
+    s.Points[3].y() = std::nan("");
+    expectDomainError(
+      [&] { PolyhedronDomain::fromSurface(s.Points, s.Triangles); }, "non-finite coordinates, the first is point 3");
+  }
+  {
+    Surface s = box;
+    s.Triangles[4][1] = 8;
+    expectDomainError([&] { PolyhedronDomain::fromSurface(s.Points, s.Triangles); }, "refers to point 8");
+  }
+  {
+    Surface s = box;
+    s.Triangles.erase(s.Triangles.begin() + 5);
+    expectDomainError([&] { PolyhedronDomain::fromSurface(s.Points, s.Triangles); },
+      "not closed: 3 boundary edge(s)");
+  }
+  {
+    Surface s = box;
+    s.Triangles[2] = { 0, 0, 5 };
+    expectDomainError([&] { PolyhedronDomain::fromSurface(s.Points, s.Triangles); },
+      "1 degenerate (zero-area) triangle(s), the first is triangle 2");
+  }
+  {
+    // Collinear corners without a repeated index.
+    Surface s = box;
+    s.Points.emplace_back(0.5, 0, 0);
+    s.Triangles.push_back({ 0, 8, 1 });
+    expectDomainError([&] { PolyhedronDomain::fromSurface(s.Points, s.Triangles); }, "degenerate");
+  }
+  {
+    // Two tetrahedra glued along the edge (0, 1): four triangles share it.
+    const std::vector<Point3> p = { Point3(0, 0, 0), Point3(1, 0, 0), Point3(0.5, 1, 0),
+      Point3(0.5, 0.5, 1), Point3(0.5, -1, 0), Point3(0.5, -0.5, -1) };
+    const std::vector<cvt::Triangle> t = { { 0, 2, 1 }, { 0, 1, 3 }, { 1, 2, 3 }, { 0, 3, 2 },
+      { 0, 1, 4 }, { 0, 5, 1 }, { 1, 5, 4 }, { 0, 4, 5 } };
+    expectDomainError([&] { PolyhedronDomain::fromSurface(p, t); }, "edge(s) shared by more than two triangles");
+  }
+  {
+    // Two tetrahedra touching at vertex 0 only.
+    const std::vector<Point3> p = { Point3(0, 0, 0), Point3(1, 0, 0), Point3(0, 1, 0),
+      Point3(0, 0, 1), Point3(-1, 0, 0), Point3(0, -1, 0), Point3(0, 0, -1) };
+    const std::vector<cvt::Triangle> t = { { 0, 2, 1 }, { 0, 1, 3 }, { 1, 2, 3 }, { 0, 3, 2 },
+      { 0, 4, 5 }, { 0, 6, 4 }, { 4, 6, 5 }, { 0, 5, 6 } };
+    expectDomainError([&] { PolyhedronDomain::fromSurface(p, t); }, "vertex(es) where separate sheets meet, the first is point 0");
+  }
+  {
+    // Two disjoint boxes.
+    Surface s = box;
+    const Surface other = boxSurface(Point3(2, 0, 0), Point3(3, 1, 1));
+    for (auto t : other.Triangles)
+    {
+      s.Triangles.push_back({ t[0] + 8, t[1] + 8, t[2] + 8 });
+    }
+    s.Points.insert(s.Points.end(), other.Points.begin(), other.Points.end());
+    expectDomainError([&] { PolyhedronDomain::fromSurface(s.Points, s.Triangles); }, "more than one connected component");
+  }
+  {
+    // A flat double-sided triangle encloses nothing.
+    const std::vector<Point3> p = { Point3(0, 0, 0), Point3(1, 0, 0), Point3(0, 1, 0) };
+    expectDomainError([&] { PolyhedronDomain::fromSurface(p, { { 0, 1, 2 }, { 0, 2, 1 } }); }, "zero volume");
+  }
+  {
+    // A box corner pushed through the opposite face.
+    Surface s = box;
+    s.Points[7] = Point3(0.6, 0.7, -0.5);
+    expectDomainError([&] { PolyhedronDomain::fromSurface(s.Points, s.Triangles); }, "intersects itself");
+  }
+  {
+    // The bunny with one vertex pulled through the body.
+    Surface s = bunny();
+    s.Points[100] = Point3(0, 0, 0) + 3.0 * (Point3(-0.3, 1.0, 0.6) - s.Points[100]);
+    expectDomainError([&] { PolyhedronDomain::fromSurface(s.Points, s.Triangles); }, "intersects itself");
+  }
+}
+
+TEST(PolyhedronDomain, TetrahedralMesh)
+{
+  TetrahedralMesh m = boxTetrahedra(Point3(0, 0, 0), Point3(2, 1, 1), 2);
+  // Invert every other tetrahedron: they must be re-oriented.
+  for (std::size_t t = 0; t < m.Tetrahedra.size(); t += 2)
+  {
+    std::swap(m.Tetrahedra[t][0], m.Tetrahedra[t][1]);
+  }
+  const auto d = PolyhedronDomain::fromTetrahedra(m.Points, m.Tetrahedra);
+  EXPECT_TRUE(d.hasUserTetrahedra());
+  EXPECT_TRUE(d.isConvex());
+  EXPECT_EQ(d.facePlanes().size(), 6u);
+  EXPECT_NEAR(d.volume(), 2.0, 1e-14);
+  EXPECT_NEAR(tetrahedraVolume(d), 2.0, 1e-14);
+  EXPECT_EQ(d.tetrahedra().size(), m.Tetrahedra.size());
+  EXPECT_EQ(d.boundaryTriangles().size(), 6u * 2u * 4u);
+  expectOutwardNormals(d, Point3(1, 0.5, 0.5));
+  EXPECT_TRUE(d.contains(Point3(1.9, 0.1, 0.9)));
+  EXPECT_FALSE(d.contains(Point3(2.1, 0.1, 0.9)));
+  const int t = d.locateTetrahedron(Point3(0.3, 0.2, 0.1));
+  ASSERT_GE(t, 0);
+  std::vector<int> near;
+  d.tetrahedraOverlapping(Point3(0.3, 0.2, 0.1), Point3(0.3, 0.2, 0.1), near);
+  EXPECT_NE(std::find(near.begin(), near.end(), t), near.end());
+
+  // Non-convex tet mesh: the L-shaped prism as its user tetrahedra.
+  const Surface l = lShapedPrism();
+  const auto fromSurface = PolyhedronDomain::fromSurface(l.Points, l.Triangles);
+  const auto fromTets =
+    PolyhedronDomain::fromTetrahedra(fromSurface.vertices(), fromSurface.tetrahedra());
+  EXPECT_FALSE(fromTets.isConvex());
+  EXPECT_NEAR(fromTets.volume(), 3.0, 1e-14);
+  EXPECT_FALSE(fromTets.contains(Point3(1.5, 1.5, 0.5)));
+  EXPECT_TRUE(fromTets.contains(Point3(0.5, 1.5, 0.5)));
+}
+
+TEST(PolyhedronDomain, BadTetrahedralMeshes)
+{
+  const TetrahedralMesh m = boxTetrahedra(Point3(0, 0, 0), Point3(1, 1, 1));
+  expectDomainError([&] { PolyhedronDomain::fromTetrahedra(m.Points, {}); }, "no tetrahedra");
+  {
+    auto tets = m.Tetrahedra;
+    tets[3][2] = -1;
+    expectDomainError([&] { PolyhedronDomain::fromTetrahedra(m.Points, tets); }, "tetrahedron 3 refers to point -1");
+  }
+  {
+    auto points = m.Points;
+    points.emplace_back(0.5, 0.5, 0.0); // coplanar with 0, 1, 2 (z = 0)
+    auto tets = m.Tetrahedra;
+    tets.push_back({ 0, 1, 2, 8 });
+    expectDomainError([&] { PolyhedronDomain::fromTetrahedra(points, tets); },
+      "1 degenerate (zero-volume) tetrahedra, the first is tetrahedron 6");
+  }
+  {
+    auto tets = m.Tetrahedra;
+    tets.push_back(tets[0]);
+    tets.push_back(tets[0]);
+    expectDomainError([&] { PolyhedronDomain::fromTetrahedra(m.Points, tets); }, "not conforming");
+  }
+  {
+    auto points = m.Points;
+    points[0].x() = INFINITY;
+    expectDomainError([&] { PolyhedronDomain::fromTetrahedra(points, m.Tetrahedra); }, "non-finite");
+  }
+}
+
+TEST(PolyhedronDomain, AdmissibleStep)
+{
+  const Surface box = boxSurface(Point3(0, 0, 0), Point3(1, 1, 1));
+  const auto cube = PolyhedronDomain::fromSurface(box.Points, box.Triangles);
+  const Point3 c(0.5, 0.5, 0.5);
+  const double t = cube.admissibleStep(c, Point3(1, 0, 0), 10.0);
+  EXPECT_NEAR(t, 0.5, 1e-12);
+  EXPECT_TRUE(cube.contains(c + t * Point3(1, 0, 0)));
+  EXPECT_EQ(cube.admissibleStep(c, Point3(0.1, 0, 0), 1.0), 1.0);
+  EXPECT_EQ(cube.admissibleStep(Point3(1, 0.5, 0.5), Point3(1, 0, 0), 1.0), 0.0);
+
+  const Surface l = lShapedPrism();
+  const auto ell = PolyhedronDomain::fromSurface(l.Points, l.Triangles);
+  const Point3 start(0.5, 0.5, 0.5), d(1.0, 0.5, 0.0);
+  const double s = ell.admissibleStep(start, d, 5.0);
+  EXPECT_NEAR(s, 1.0, 1e-9); // leaves through y = 1 at x = 1.5
+  EXPECT_TRUE(ell.contains(start + s * d));
+  EXPECT_NEAR(ell.admissibleStep(start, Point3(0, 1, 0), 5.0), 1.5, 1e-9);
+  EXPECT_EQ(ell.closestPoint(Point3(0.5, 0.5, 0.5)), Point3(0.5, 0.5, 0.5));
+  EXPECT_NEAR((ell.closestPoint(Point3(1.5, 1.25, 0.5)) - Point3(1.5, 1.0, 0.5)).norm(), 0.0, 1e-14);
+}
+
+TEST(RandomSitesInVolume, UniformAndDeterministic)
+{
+  const Surface l = lShapedPrism();
+  const auto d = PolyhedronDomain::fromSurface(l.Points, l.Triangles);
+  const Eigen::VectorXd a = cvt::randomSitesInVolume(d, cvt::Density(), 3000, 42);
+  const Eigen::VectorXd b = cvt::randomSitesInVolume(d, cvt::Density(), 3000, 42);
+  const Eigen::VectorXd c = cvt::randomSitesInVolume(d, cvt::Density(), 3000, 43);
+  ASSERT_EQ(a.size(), 9000);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  EXPECT_NO_THROW(cvt::checkSitesInVolume(d, a));
+  // Uniform in the L: 1/3 of the volume in each unit square column.
+  int upperArm = 0;
+  for (Eigen::Index i = 0; i < 3000; ++i)
+  {
+    upperArm += a[3 * i + 1] > 1.0;
+  }
+  EXPECT_NEAR(upperArm / 3000.0, 1.0 / 3.0, 0.03);
+}
+
+TEST(RandomSitesInVolume, FollowsTheDensity)
+{
+  const Surface box = boxSurface(Point3(0, 0, 0), Point3(1, 1, 1));
+  const auto cube = PolyhedronDomain::fromSurface(box.Points, box.Triangles);
+  // rho = 1 + 10 z: E[z] = (1/2 + 10/3) / 6 = 23/36.
+  const auto rho = cvt::Density::function([](const Point3& x) { return 1.0 + 10.0 * x.z(); });
+  const Eigen::VectorXd s = cvt::randomSitesInVolume(cube, rho, 20000, 7);
+  double mean = 0.0;
+  for (Eigen::Index i = 0; i < 20000; ++i)
+  {
+    mean += s[3 * i + 2] / 20000.0;
+  }
+  EXPECT_NEAR(mean, 23.0 / 36.0, 0.01);
+
+  // The same density, piecewise linear on a tetrahedral mesh.
+  const TetrahedralMesh m = boxTetrahedra(Point3(0, 0, 0), Point3(1, 1, 1), 2);
+  std::vector<double> values;
+  for (const auto& p : m.Points)
+  {
+    values.push_back(1.0 + 10.0 * p.z());
+  }
+  const auto mesh = PolyhedronDomain::fromTetrahedra(m.Points, m.Tetrahedra);
+  const Eigen::VectorXd t =
+    cvt::randomSitesInVolume(mesh, cvt::Density::piecewiseLinear(values), 20000, 7);
+  mean = 0.0;
+  for (Eigen::Index i = 0; i < 20000; ++i)
+  {
+    mean += t[3 * i + 2] / 20000.0;
+  }
+  EXPECT_NEAR(mean, 23.0 / 36.0, 0.01);
+  EXPECT_THROW(cvt::randomSitesInVolume(cube, cvt::Density::piecewiseLinear(values), 10, 1),
+    cvt::InvalidDensityError);
+}
+
+TEST(RandomSitesInVolume, BadSites)
+{
+  const Surface box = boxSurface(Point3(0, 0, 0), Point3(1, 1, 1));
+  const auto cube = PolyhedronDomain::fromSurface(box.Points, box.Triangles);
+  expectSitesError([&] { cvt::randomSitesInVolume(cube, cvt::Density(), 0, 1); }, "number of sites");
+  Eigen::VectorXd s(9);
+  s << 0.1, 0.2, 0.3, 0.5, 0.5, 0.5, 0.9, 0.9, 0.9;
+  EXPECT_NO_THROW(cvt::checkSitesInVolume(cube, s));
+  Eigen::VectorXd outside = s;
+  outside[4] = 1.5;
+  expectSitesError([&] { cvt::checkSitesInVolume(cube, outside); }, "1 site(s) lie outside the domain, the first is site 1");
+  Eigen::VectorXd twice = s;
+  twice.segment<3>(6) = s.segment<3>(0);
+  expectSitesError([&] { cvt::checkSitesInVolume(cube, twice); }, "sites 0 and 2 coincide");
+  Eigen::VectorXd nan = s;
+  nan[8] = std::nan("");
+  expectSitesError([&] { cvt::checkSitesInVolume(cube, nan); }, "site 2 has a non-finite coordinate");
+  expectSitesError([&] { cvt::checkSitesInVolume(cube, Eigen::VectorXd(4)); }, "triples");
+}
