@@ -9,6 +9,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <algorithm>
+#include <climits>
 #include <sstream>
 
 namespace cvt
@@ -327,19 +328,95 @@ void Delaunay3D::exportTopology()
   }
 
   d.numberCells();
-  // One ring per undirected edge; each endpoint lists the edge.
-  std::vector<std::array<int, 2>> edgeEnds;
-  edgeEnds.reserve(d.T.number_of_finite_edges());
+  // CGAL's iteration orders depend on memory addresses (handles compare by
+  // address), so everything exported is put in a canonical order that
+  // depends only on the triangulation: cells sorted by their sorted sites,
+  // each cell starting at its smallest site (an even permutation keeps the
+  // orientation), edges sorted by neighbour, rings starting at their
+  // smallest cell and turning towards the smaller of its two neighbours.
+  const int cellCount = d.FiniteCells;
+  std::vector<std::array<int, 4>> keys(cellCount);
+  for (int c = 0; c < cellCount; ++c)
+  {
+    keys[c] = d.CellSites[c];
+    std::sort(keys[c].begin(), keys[c].end());
+  }
+  std::vector<int> order(cellCount), rank(cellCount);
+  for (int c = 0; c < cellCount; ++c)
+  {
+    order[c] = c;
+  }
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return keys[a] < keys[b]; });
+  std::vector<std::array<int, 4>> canonical(cellCount);
+  for (int r = 0; r < cellCount; ++r)
+  {
+    rank[order[r]] = r;
+    std::array<int, 4> v = d.CellSites[order[r]];
+    // Even permutations: rotate the smallest site to the front, keeping
+    // the parity with a 3-cycle of the others.
+    const int smallest = static_cast<int>(std::min_element(v.begin(), v.end()) - v.begin());
+    static constexpr int evenToFront[4][4] = { { 0, 1, 2, 3 }, { 1, 0, 3, 2 }, { 2, 3, 0, 1 },
+      { 3, 2, 1, 0 } };
+    const std::array<int, 4> w = { v[evenToFront[smallest][0]], v[evenToFront[smallest][1]],
+      v[evenToFront[smallest][2]], v[evenToFront[smallest][3]] };
+    canonical[r] = w;
+  }
+  d.CellSites = std::move(canonical);
+  std::vector<CellHandle> cellsByRank(d.Cells.size());
+  for (int c = 0; c < cellCount; ++c)
+  {
+    cellsByRank[rank[c]] = d.Cells[c];
+    d.Cells[c]->info() = rank[c];
+  }
+  for (std::size_t c = cellCount; c < d.Cells.size(); ++c)
+  {
+    cellsByRank[c] = d.Cells[c];
+  }
+  d.Cells = std::move(cellsByRank);
+
+  // Edges with their rings, then sorted per site by neighbour.
+  struct EdgeRecord
+  {
+    int A, B, Ring;
+  };
+  std::vector<EdgeRecord> records;
+  records.reserve(d.T.number_of_finite_edges());
+  std::vector<int> ring;
   for (const auto& e : d.T.finite_edges())
   {
     const int a = e.first->vertex(e.second)->info(), b = e.first->vertex(e.third)->info();
-    edgeEnds.push_back({ a, b });
+    ring.clear();
     auto circulator = d.T.incident_cells(e), done = circulator;
     do
     {
       const int c = circulator->info();
-      RingCells.push_back(c < d.FiniteCells ? c : -1);
+      ring.push_back(c < cellCount ? c : -1);
     } while (++circulator != done);
+    // Canonical start: the smallest finite cell; direction: towards its
+    // smaller neighbour (infinite cells count as the largest).
+    int start = -1;
+    for (std::size_t k = 0; k < ring.size(); ++k)
+    {
+      if (ring[k] >= 0 && (start < 0 || ring[k] < ring[start]))
+      {
+        start = static_cast<int>(k);
+      }
+    }
+    const int m = static_cast<int>(ring.size());
+    bool backwards = false;
+    if (start >= 0 && m > 2)
+    {
+      const int next = ring[(start + 1) % m], previous = ring[(start + m - 1) % m];
+      // Infinite (-1) neighbours compare as larger than any cell.
+      const auto key = [](int c) { return c < 0 ? INT_MAX : c; };
+      backwards = key(previous) < key(next);
+    }
+    records.push_back({ a, b, static_cast<int>(RingOffsets.size()) - 1 });
+    for (int k = 0; k < m; ++k)
+    {
+      const int s0 = start < 0 ? 0 : start;
+      RingCells.push_back(ring[((backwards ? s0 - k : s0 + k) % m + m) % m]);
+    }
     RingOffsets.push_back(static_cast<int>(RingCells.size()));
     ++EdgeOffsets[a + 1];
     ++EdgeOffsets[b + 1];
@@ -351,13 +428,27 @@ void Delaunay3D::exportTopology()
   EdgeNeighbors.assign(EdgeOffsets[n], -1);
   EdgeRings.assign(EdgeOffsets[n], -1);
   std::vector<int> fill(EdgeOffsets.begin(), EdgeOffsets.end() - 1);
-  for (std::size_t r = 0; r < edgeEnds.size(); ++r)
+  for (const EdgeRecord& r : records)
   {
-    const int a = edgeEnds[r][0], b = edgeEnds[r][1];
-    EdgeNeighbors[fill[a]] = b;
-    EdgeRings[fill[a]++] = static_cast<int>(r);
-    EdgeNeighbors[fill[b]] = a;
-    EdgeRings[fill[b]++] = static_cast<int>(r);
+    EdgeNeighbors[fill[r.A]] = r.B;
+    EdgeRings[fill[r.A]++] = r.Ring;
+    EdgeNeighbors[fill[r.B]] = r.A;
+    EdgeRings[fill[r.B]++] = r.Ring;
+  }
+  std::vector<std::pair<int, int>> local;
+  for (int i = 0; i < n; ++i)
+  {
+    local.clear();
+    for (int e = EdgeOffsets[i]; e < EdgeOffsets[i + 1]; ++e)
+    {
+      local.emplace_back(EdgeNeighbors[e], EdgeRings[e]);
+    }
+    std::sort(local.begin(), local.end());
+    for (int e = EdgeOffsets[i]; e < EdgeOffsets[i + 1]; ++e)
+    {
+      EdgeNeighbors[e] = local[e - EdgeOffsets[i]].first;
+      EdgeRings[e] = local[e - EdgeOffsets[i]].second;
+    }
   }
 }
 

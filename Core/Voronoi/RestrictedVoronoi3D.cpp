@@ -1,0 +1,640 @@
+#include "Voronoi/RestrictedVoronoi3D.h"
+
+#include "Common/Errors.h"
+#include "Delaunay/Delaunay3D.h"
+#include "Integration/TetrahedronIntegrals.h"
+#include "Integration/TriangleMoments3D.h"
+#include "Voronoi/ConvexPolytope.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace cvt
+{
+namespace
+{
+
+using Triplet = Eigen::Triplet<double>;
+
+// Circumcentre of the tetrahedron (a, b, c, d) (not degenerate: Delaunay
+// cells are positively oriented).
+Eigen::Vector3d circumcentre(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+  const Eigen::Vector3d& c, const Eigen::Vector3d& d)
+{
+  const Eigen::Vector3d u = b - a, v = c - a, w = d - a;
+  const Eigen::Vector3d vw = v.cross(w), wu = w.cross(u), uv = u.cross(v);
+  const double denominator = 2.0 * u.dot(vw);
+  return a + (u.squaredNorm() * vw + v.squaredNorm() * wu + w.squaredNorm() * uv) / denominator;
+}
+
+// rho = Offset + Gradient . x on one tetrahedron of the domain mesh.
+struct LinearPiece
+{
+  Eigen::Vector3d Gradient = Eigen::Vector3d::Zero();
+  double Offset = 0.0;
+  double operator()(const Eigen::Vector3d& x) const { return Offset + Gradient.dot(x); }
+};
+
+// Receives the pieces when the cells are wanted as polyhedra.
+struct PieceSink
+{
+  std::vector<RestrictedVoronoi3D::CellPiece> Pieces;
+};
+
+struct Scratch
+{
+  ConvexPolytope Cell, Piece;
+  std::vector<std::pair<int, int>> LocalVertex; // (Delaunay cell, polytope vertex)
+  std::vector<int> Face, Tetrahedra;
+};
+
+} // namespace
+
+struct RestrictedVoronoi3D::Impl
+{
+  const PolyhedronDomain& Domain;
+  Density Rho;
+  bool ConvexMode = false; // clip by face planes; else by tetrahedra
+  double Scale = 1.0;      // domain diameter
+
+  ConvexPolytope DomainPolytope;                 // convex mode
+  std::vector<std::array<Eigen::Vector4d, 4>> TetrahedronPlanes; // tet mode: (n, offset)
+  std::vector<LinearPiece> LinearRho;           // piecewise-linear density per tet
+
+  Delaunay3D Triangulation;
+  Eigen::VectorXd Sites, Masses, Centroids, Energies, FirstMoments;
+  double Energy = 0.0;
+  std::vector<Eigen::Vector3d> Circumcentres;
+  std::vector<char> CircumcentreInside, Interior;
+  Eigen::SparseMatrix<double> Hessian;
+  std::vector<std::vector<Triplet>> SiteTriplets;
+  tbb::enumerable_thread_specific<Scratch> Scratches;
+
+  Impl(const PolyhedronDomain& domain, const Density& density) : Domain(domain), Rho(density)
+  {
+    Scale = (domain.upperCorner() - domain.lowerCorner()).norm();
+    const auto& vertices = domain.vertices();
+    const auto& tets = domain.tetrahedra();
+    if (density.kind() == Density::Kind::PiecewiseLinear)
+    {
+      if (!domain.hasUserTetrahedra())
+      {
+        throw InvalidDensityError("a piecewise-linear density needs a tetrahedral-mesh domain "
+                                  "(values at its vertices)");
+      }
+      density.checkVertexCount(vertices.size());
+      LinearRho.resize(tets.size());
+      for (std::size_t t = 0; t < tets.size(); ++t)
+      {
+        const auto& v = tets[t];
+        const auto& r = density.vertexValues();
+        Eigen::Matrix3d a;
+        Eigen::Vector3d b;
+        for (int k = 0; k < 3; ++k)
+        {
+          a.row(k) = (vertices[v[k + 1]] - vertices[v[0]]).transpose();
+          b[k] = r[v[k + 1]] - r[v[0]];
+        }
+        LinearRho[t].Gradient = a.partialPivLu().solve(b);
+        LinearRho[t].Offset = r[v[0]] - LinearRho[t].Gradient.dot(vertices[v[0]]);
+      }
+    }
+    ConvexMode = domain.isConvex() && density.kind() != Density::Kind::PiecewiseLinear;
+    if (ConvexMode)
+    {
+      std::vector<int> local(vertices.size(), -1);
+      for (const auto& t : domain.boundaryTriangles())
+      {
+        int face[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          if (local[t[k]] < 0)
+          {
+            local[t[k]] = DomainPolytope.addVertex(vertices[t[k]]);
+          }
+          face[k] = local[t[k]];
+        }
+        DomainPolytope.addFace(face, 3, -1);
+      }
+    }
+    else
+    {
+      static constexpr int faces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
+      TetrahedronPlanes.resize(tets.size());
+      for (std::size_t t = 0; t < tets.size(); ++t)
+      {
+        for (int f = 0; f < 4; ++f)
+        {
+          const Eigen::Vector3d& a = vertices[tets[t][faces[f][0]]];
+          const Eigen::Vector3d& b = vertices[tets[t][faces[f][1]]];
+          const Eigen::Vector3d& c = vertices[tets[t][faces[f][2]]];
+          const Eigen::Vector3d n = (b - a).cross(c - a);
+          TetrahedronPlanes[t][f] << n, n.dot(a);
+        }
+      }
+    }
+  }
+
+  Eigen::Vector3d site(int i) const { return Sites.segment<3>(3 * i); }
+
+  // Adds the tetrahedron (r, a, b, c) to the moments about p; `tet` is the
+  // domain tetrahedron it lies in (piecewise-linear rho), or -1.
+  void addTetrahedron(const Eigen::Vector3d& r, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+    const Eigen::Vector3d& c, const Eigen::Vector3d& p, int tet, CellMoments& m) const
+  {
+    switch (Rho.kind())
+    {
+      case Density::Kind::Constant:
+        addConstantDensityTetrahedron(r - p, a - p, b - p, c - p,
+          std::abs(tetrahedronVolume(r, a, b, c)), Rho.constantValue(), m);
+        return;
+      case Density::Kind::PiecewiseLinear:
+      {
+        const LinearPiece& rho = LinearRho[tet];
+        const Eigen::Vector3d u[4] = { r - p, a - p, b - p, c - p };
+        const double values[4] = { rho(r), rho(a), rho(b), rho(c) };
+        addLinearDensityTetrahedron(u, values, std::abs(tetrahedronVolume(r, a, b, c)), m);
+        return;
+      }
+      case Density::Kind::Function:
+      {
+        const Eigen::Vector3d v[4] = { r, a, b, c };
+        addFunctionDensityTetrahedron(v, p, Rho, Rho.subdivisions(), m);
+        return;
+      }
+    }
+  }
+
+  // Adds the face triangle (a, b, c) between sites i and j to the Hessian
+  // blocks: H_ij += (2/L)(M2 - M1 D^T), H_ii -= (2/L) M2 (moments about x_i).
+  void addFaceTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+    int i, int j, int tet, Eigen::Matrix3d& hii, std::vector<Triplet>& triplets) const
+  {
+    const Eigen::Vector3d xi = site(i), d = site(j) - xi;
+    TriangleMoments3D m;
+    switch (Rho.kind())
+    {
+      case Density::Kind::Constant:
+        addConstantDensityTriangle(a - xi, b - xi, c - xi, Rho.constantValue(), m);
+        break;
+      case Density::Kind::PiecewiseLinear:
+      {
+        const LinearPiece& rho = LinearRho[tet];
+        const Eigen::Vector3d u[3] = { a - xi, b - xi, c - xi };
+        const double values[3] = { rho(a), rho(b), rho(c) };
+        addLinearDensityTriangle(u, values, m);
+        break;
+      }
+      case Density::Kind::Function:
+      {
+        const Eigen::Vector3d v[3] = { a, b, c };
+        addFunctionDensityTriangle(v, xi, Rho, Rho.subdivisions(), m);
+        break;
+      }
+    }
+    if (m.Mass == 0.0)
+    {
+      return;
+    }
+    const double factor = 2.0 / d.norm();
+    hii -= factor * m.SecondMoment;
+    const Eigen::Matrix3d hij = factor * (m.SecondMoment - m.FirstMoment * d.transpose());
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int l = 0; l < 3; ++l)
+      {
+        triplets.emplace_back(3 * i + k, 3 * j + l, hij(k, l));
+      }
+    }
+  }
+
+  // Integrates a convex piece of cell i (fan tetrahedra from its vertex
+  // mean) into m, and its Voronoi faces into the Hessian blocks.
+  void addPiece(const ConvexPolytope& p, int i, int tet, CellMoments& m, bool hessian,
+    Eigen::Matrix3d& hii, std::vector<Triplet>& triplets) const
+  {
+    const Eigen::Vector3d xi = site(i), r = p.vertexMean();
+    for (int f = 0; f < p.numberOfFaces(); ++f)
+    {
+      const int begin = p.faceBegin(f), end = p.faceEnd(f);
+      const Eigen::Vector3d& a = p.vertex(p.faceVertex(begin));
+      const int j = p.faceLabel(f);
+      for (int k = begin + 1; k + 1 < end; ++k)
+      {
+        const Eigen::Vector3d& b = p.vertex(p.faceVertex(k));
+        const Eigen::Vector3d& c = p.vertex(p.faceVertex(k + 1));
+        addTetrahedron(r, a, b, c, xi, tet, m);
+        if (hessian && j >= 0)
+        {
+          addFaceTriangle(a, b, c, i, j, tet, hii, triplets);
+        }
+      }
+    }
+  }
+
+  // The Voronoi cell of site i as a polytope: the dual of its Delaunay star
+  // when bounded, else the start shape cut by the neighbours' bisectors.
+  void buildCell(int i, bool bounded, Scratch& s) const
+  {
+    ConvexPolytope& cell = s.Cell;
+    const Delaunay3D& dt = Triangulation;
+    const Eigen::Vector3d xi = site(i);
+    if (bounded)
+    {
+      cell.clear();
+      s.LocalVertex.clear();
+      const auto local = [&](int c)
+      {
+        for (const auto& lv : s.LocalVertex)
+        {
+          if (lv.first == c)
+          {
+            return lv.second;
+          }
+        }
+        const int v = cell.addVertex(Circumcentres[c]);
+        s.LocalVertex.emplace_back(c, v);
+        return v;
+      };
+      for (int e = dt.edgeBegin(i); e < dt.edgeBegin(i + 1); ++e)
+      {
+        s.Face.clear();
+        for (int r = dt.ringBegin(e); r < dt.ringEnd(e); ++r)
+        {
+          s.Face.push_back(local(dt.ringCells()[r]));
+        }
+        cell.addFace(s.Face.data(), static_cast<int>(s.Face.size()), dt.edgeNeighbor(e));
+      }
+      return;
+    }
+    if (ConvexMode)
+    {
+      cell = DomainPolytope;
+    }
+    else
+    {
+      const Eigen::Vector3d margin = Eigen::Vector3d::Constant(0.01 * Scale);
+      cell.setBox(Domain.lowerCorner() - margin, Domain.upperCorner() + margin, -1);
+    }
+    for (int e = dt.edgeBegin(i); e < dt.edgeBegin(i + 1) && !cell.empty(); ++e)
+    {
+      const int j = dt.edgeNeighbor(e);
+      const Eigen::Vector3d xj = site(j), n = xj - xi;
+      cell.clip(n, n.dot(0.5 * (xi + xj)), j);
+    }
+  }
+
+  // Computes cell i: moments into the per-site arrays, Hessian blocks into
+  // SiteTriplets[i] when asked, pieces into `sink` when given.
+  void computeSite(int i, Scratch& s, bool hessian, PieceSink* sink)
+  {
+    const Delaunay3D& dt = Triangulation;
+    const Eigen::Vector3d xi = site(i);
+    CellMoments m;
+    Eigen::Matrix3d hii = Eigen::Matrix3d::Zero();
+    std::vector<Triplet> ignored;
+    std::vector<Triplet>& triplets = hessian ? SiteTriplets[i] : ignored;
+    triplets.clear();
+
+    bool bounded = dt.dimension() == 3;
+    Eigen::Vector3d lo = xi, hi = xi;
+    bool allInside = true;
+    for (int e = dt.edgeBegin(i); e < dt.edgeBegin(i + 1) && bounded; ++e)
+    {
+      if (dt.ringEnd(e) - dt.ringBegin(e) < 3)
+      {
+        bounded = false;
+      }
+      for (int r = dt.ringBegin(e); r < dt.ringEnd(e); ++r)
+      {
+        const int c = dt.ringCells()[r];
+        if (c < 0)
+        {
+          bounded = false;
+          break;
+        }
+        lo = lo.cwiseMin(Circumcentres[c]);
+        hi = hi.cwiseMax(Circumcentres[c]);
+        allInside = allInside && CircumcentreInside[c];
+      }
+    }
+    bool interior = false;
+    if (bounded)
+    {
+      if (ConvexMode)
+      {
+        interior = allInside;
+      }
+      else if (Rho.kind() != Density::Kind::PiecewiseLinear)
+      {
+        const Eigen::Vector3d margin = Eigen::Vector3d::Constant(1e-9 * Scale);
+        interior = !Domain.boundaryMayMeet(lo - margin, hi + margin) && Domain.contains(xi);
+      }
+    }
+    Interior[i] = interior;
+
+    const auto emit = [&](const ConvexPolytope& p, int tet)
+    {
+      CellMoments pieceMoments;
+      addPiece(p, i, tet, pieceMoments, hessian, hii, triplets);
+      m += pieceMoments;
+      if (sink)
+      {
+        sink->Pieces.push_back(makePiece(p, i, pieceMoments));
+      }
+    };
+
+    if (interior && !sink)
+    {
+      // Cone decomposition from the site over the dual faces.
+      for (int e = dt.edgeBegin(i); e < dt.edgeBegin(i + 1); ++e)
+      {
+        const int j = dt.edgeNeighbor(e);
+        const int begin = dt.ringBegin(e), end = dt.ringEnd(e);
+        const Eigen::Vector3d& a = Circumcentres[dt.ringCells()[begin]];
+        for (int r = begin + 1; r + 1 < end; ++r)
+        {
+          const Eigen::Vector3d& b = Circumcentres[dt.ringCells()[r]];
+          const Eigen::Vector3d& c = Circumcentres[dt.ringCells()[r + 1]];
+          addTetrahedron(xi, a, b, c, xi, -1, m);
+          if (hessian)
+          {
+            addFaceTriangle(a, b, c, i, j, -1, hii, triplets);
+          }
+        }
+      }
+    }
+    else
+    {
+      buildCell(i, bounded, s);
+      if (!s.Cell.empty())
+      {
+        if (interior || (ConvexMode && !bounded))
+        {
+          emit(s.Cell, -1);
+        }
+        else if (ConvexMode)
+        {
+          for (const auto& plane : Domain.facePlanes())
+          {
+            if (!s.Cell.clip(plane.Normal, plane.Offset, -1))
+            {
+              break;
+            }
+          }
+          if (!s.Cell.empty())
+          {
+            emit(s.Cell, -1);
+          }
+        }
+        else
+        {
+          s.Cell.bounds(lo, hi);
+          Domain.tetrahedraOverlapping(lo, hi, s.Tetrahedra);
+          for (int t : s.Tetrahedra)
+          {
+            s.Piece = s.Cell;
+            bool nonEmpty = true;
+            for (int f = 0; f < 4 && nonEmpty; ++f)
+            {
+              const Eigen::Vector4d& plane = TetrahedronPlanes[t][f];
+              nonEmpty = s.Piece.clip(plane.head<3>(), plane[3], -1);
+            }
+            if (nonEmpty)
+            {
+              emit(s.Piece, t);
+            }
+          }
+        }
+      }
+    }
+
+    Masses[i] = m.Mass;
+    FirstMoments.segment<3>(3 * i) = m.FirstMoment;
+    Energies[i] = m.SecondMoment;
+    if (hessian)
+    {
+      hii += 2.0 * m.Mass * Eigen::Matrix3d::Identity();
+      for (int k = 0; k < 3; ++k)
+      {
+        for (int l = 0; l < 3; ++l)
+        {
+          triplets.emplace_back(3 * i + k, 3 * i + l, hii(k, l));
+        }
+      }
+    }
+  }
+
+  // A piece as an output polyhedron: faces oriented outward.
+  CellPiece makePiece(const ConvexPolytope& p, int i, const CellMoments& m) const
+  {
+    CellPiece piece;
+    piece.Site = i;
+    piece.Vertices = p.vertices();
+    const Eigen::Vector3d centre = p.vertexMean();
+    for (int f = 0; f < p.numberOfFaces(); ++f)
+    {
+      std::vector<int> face(
+        p.numberOfVertices() ? p.faceEnd(f) - p.faceBegin(f) : 0);
+      Eigen::Vector3d normal = Eigen::Vector3d::Zero(), faceCentre = Eigen::Vector3d::Zero();
+      for (int k = p.faceBegin(f); k < p.faceEnd(f); ++k)
+      {
+        face[k - p.faceBegin(f)] = p.faceVertex(k);
+        const Eigen::Vector3d& a = p.vertex(p.faceVertex(k));
+        const Eigen::Vector3d& b =
+          p.vertex(p.faceVertex(k + 1 < p.faceEnd(f) ? k + 1 : p.faceBegin(f)));
+        normal += a.cross(b); // Newell
+        faceCentre += a;
+      }
+      faceCentre /= static_cast<double>(face.size());
+      if (normal.dot(faceCentre - centre) < 0.0)
+      {
+        std::reverse(face.begin(), face.end());
+      }
+      piece.Faces.push_back(std::move(face));
+      piece.FaceNeighbors.push_back(p.faceLabel(f));
+    }
+    piece.Mass = m.Mass;
+    piece.Centroid = m.Mass > 0.0 ? Eigen::Vector3d(site(i) + m.FirstMoment / m.Mass) : site(i);
+    piece.Energy = m.SecondMoment;
+    return piece;
+  }
+
+  void run(bool hessian, PieceSink* sink)
+  {
+    const int n = static_cast<int>(Sites.size() / 3);
+    const auto& cells = Triangulation.cells();
+    Circumcentres.resize(cells.size());
+    CircumcentreInside.assign(cells.size(), 0);
+    const double margin = 1e-10 * Scale;
+    for (std::size_t c = 0; c < cells.size(); ++c)
+    {
+      const auto& v = cells[c];
+      Circumcentres[c] = circumcentre(site(v[0]), site(v[1]), site(v[2]), site(v[3]));
+      if (ConvexMode)
+      {
+        bool inside = Circumcentres[c].allFinite();
+        for (const auto& plane : Domain.facePlanes())
+        {
+          inside = inside && plane.Normal.dot(Circumcentres[c]) <= plane.Offset - margin;
+        }
+        CircumcentreInside[c] = inside;
+      }
+    }
+    Masses.resize(n);
+    FirstMoments.resize(3 * n);
+    Energies.resize(n);
+    Interior.assign(n, 0);
+    if (hessian)
+    {
+      SiteTriplets.resize(n);
+    }
+    if (sink || (Rho.kind() == Density::Kind::Function && !Rho.threadSafe()))
+    {
+      Scratch& s = Scratches.local();
+      for (int i = 0; i < n; ++i)
+      {
+        computeSite(i, s, hessian, sink);
+      }
+    }
+    else
+    {
+      tbb::parallel_for(tbb::blocked_range<int>(0, n, 16),
+        [&](const tbb::blocked_range<int>& range)
+        {
+          Scratch& s = Scratches.local();
+          for (int i = range.begin(); i < range.end(); ++i)
+          {
+            computeSite(i, s, hessian, nullptr);
+          }
+        });
+    }
+  }
+};
+
+RestrictedVoronoi3D::RestrictedVoronoi3D(const PolyhedronDomain& domain, const Density& density)
+  : Internals(std::make_unique<Impl>(domain, density))
+{
+}
+
+RestrictedVoronoi3D::~RestrictedVoronoi3D() = default;
+
+void RestrictedVoronoi3D::compute(const Eigen::VectorXd& sites, bool withHessian)
+{
+  Impl& d = *Internals;
+  d.Triangulation.update(sites);
+  d.Sites = sites;
+  d.run(withHessian, nullptr);
+  const Eigen::Index n = sites.size() / 3;
+  d.Centroids.resize(3 * n);
+  d.Energy = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    d.Energy += d.Energies[i];
+    d.Centroids.segment<3>(3 * i) = d.Masses[i] > 0.0
+      ? Eigen::Vector3d(sites.segment<3>(3 * i) + d.FirstMoments.segment<3>(3 * i) / d.Masses[i])
+      : Eigen::Vector3d(sites.segment<3>(3 * i));
+  }
+  if (!std::isfinite(d.Energy))
+  {
+    throw NumericalError("the CVT energy is not finite");
+  }
+  if (withHessian)
+  {
+    std::size_t total = 0;
+    for (const auto& t : d.SiteTriplets)
+    {
+      total += t.size();
+    }
+    std::vector<Triplet> all;
+    all.reserve(total);
+    for (const auto& t : d.SiteTriplets)
+    {
+      all.insert(all.end(), t.begin(), t.end());
+    }
+    d.Hessian.resize(3 * n, 3 * n);
+    d.Hessian.setFromTriplets(all.begin(), all.end());
+  }
+}
+
+Eigen::Index RestrictedVoronoi3D::numberOfSites() const
+{
+  return Internals->Sites.size() / 3;
+}
+double RestrictedVoronoi3D::energy() const
+{
+  return Internals->Energy;
+}
+const Eigen::VectorXd& RestrictedVoronoi3D::masses() const
+{
+  return Internals->Masses;
+}
+const Eigen::VectorXd& RestrictedVoronoi3D::centroids() const
+{
+  return Internals->Centroids;
+}
+const Eigen::VectorXd& RestrictedVoronoi3D::energies() const
+{
+  return Internals->Energies;
+}
+void RestrictedVoronoi3D::gradient(Eigen::VectorXd& g) const
+{
+  g = -2.0 * Internals->FirstMoments;
+}
+const Eigen::SparseMatrix<double>& RestrictedVoronoi3D::hessian() const
+{
+  return Internals->Hessian;
+}
+
+std::vector<RestrictedVoronoi3D::CellPiece> RestrictedVoronoi3D::cellPieces() const
+{
+  // Recomputes the cells with the same code, collecting their geometry
+  // (the per-site results are identical, so overwriting them is harmless).
+  Impl& d = *Internals;
+  PieceSink sink;
+  const Eigen::VectorXd masses = d.Masses, first = d.FirstMoments, energies = d.Energies;
+  d.run(false, &sink);
+  d.Masses = masses;
+  d.FirstMoments = first;
+  d.Energies = energies;
+  return std::move(sink.Pieces);
+}
+
+std::vector<std::vector<int>> RestrictedVoronoi3D::neighbors() const
+{
+  const Delaunay3D& dt = Internals->Triangulation;
+  std::vector<std::vector<int>> result(dt.numberOfSites());
+  for (Eigen::Index i = 0; i < dt.numberOfSites(); ++i)
+  {
+    for (int e = dt.edgeBegin(i); e < dt.edgeBegin(i + 1); ++e)
+    {
+      result[i].push_back(dt.edgeNeighbor(e));
+    }
+    std::sort(result[i].begin(), result[i].end());
+  }
+  return result;
+}
+
+RestrictedVoronoi3D::Statistics RestrictedVoronoi3D::statistics() const
+{
+  const Impl& d = *Internals;
+  Statistics s;
+  s.Builds = d.Triangulation.statistics().Builds;
+  s.Kept = d.Triangulation.statistics().Kept;
+  s.Repairs = d.Triangulation.statistics().Repairs;
+  for (char interior : d.Interior)
+  {
+    s.InteriorCells += interior != 0;
+  }
+  s.ClippedCells = static_cast<long long>(d.Interior.size()) - s.InteriorCells;
+  return s;
+}
+
+} // namespace cvt

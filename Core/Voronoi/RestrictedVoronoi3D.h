@@ -1,0 +1,101 @@
+// The Voronoi diagram of sites in space restricted to a polyhedral domain.
+//
+// Cell i is Omega_i = {x in Omega : |x - x_i| <= |x - x_j| for all j}. The
+// Voronoi cell is the dual of the Delaunay triangulation (Delaunay3D, kept
+// between calls): its vertices are the circumcentres of the incident
+// Delaunay cells (computed once per cell per call), its faces the duals of
+// the incident Delaunay edges. Then, per site:
+//  - interior cells (all Voronoi vertices inside a convex domain, or a cell
+//    whose bounding box meets no boundary triangle of a non-convex one) are
+//    integrated directly by the cone decomposition from the site: one
+//    tetrahedron (x_i, a, b, c) per fan triangle of each face;
+//  - other cells are clipped exactly: by the face planes of a convex domain,
+//    or against every overlapping tetrahedron of a non-convex domain (or of
+//    a piecewise-linear density's mesh), all pieces counted;
+//  - unbounded cells (sites on the convex hull of the sites) start from the
+//    domain (or its box) cut by the bisectors of the Delaunay neighbours.
+// Per site: mass m_i, centroid c_i, energy F_i = \int rho |x - x_i|^2 —
+// closed forms for constant and piecewise-linear rho, degree-5 quadrature
+// for a density function. With the Hessian (paper §4.3, Iri et al.):
+//   d2F/dx_i dx_j = (2 / |x_j - x_i|) \int_{face ij} rho (x_i - x)(x_j - x)^T
+//   d2F/dx_i^2    = 2 m_i I - sum_j (2 / |x_j - x_i|) \int_{face ij} rho (x_i - x)(x_i - x)^T
+// Cells are computed in parallel (TBB) into per-site slots; sums run in site
+// order, so results do not depend on the number of threads.
+#ifndef CVT_VORONOI_RESTRICTEDVORONOI3D_H
+#define CVT_VORONOI_RESTRICTEDVORONOI3D_H
+
+#include "Density/Density.h"
+#include "Domain/PolyhedronDomain.h"
+
+#include <Eigen/SparseCore>
+
+#include <memory>
+#include <vector>
+
+namespace cvt
+{
+
+class RestrictedVoronoi3D
+{
+public:
+  /// Throws InvalidDensityError for a piecewise-linear density on a domain
+  /// without user tetrahedra or with the wrong number of values.
+  RestrictedVoronoi3D(const PolyhedronDomain& domain, const Density& density);
+  ~RestrictedVoronoi3D();
+
+  /// Computes the diagram of `sites` (stacked x_0, y_0, z_0, x_1, ...).
+  /// Throws InvalidSitesError for non-finite or coincident sites.
+  void compute(const Eigen::VectorXd& sites, bool withHessian = false);
+
+  Eigen::Index numberOfSites() const;
+
+  /// Results of the last compute().
+  double energy() const;
+  const Eigen::VectorXd& masses() const;
+  /// c_i; a site with an empty cell (m_i = 0) gets its own position.
+  const Eigen::VectorXd& centroids() const;
+  const Eigen::VectorXd& energies() const;
+  /// dF/dx_i = 2 m_i (x_i - c_i) = -2 \int rho (x - x_i).
+  void gradient(Eigen::VectorXd& g) const;
+  /// Exact Hessian (paper §4.3); valid after compute(sites, true).
+  const Eigen::SparseMatrix<double>& hessian() const;
+
+  /// One convex piece of a cell: Omega_i ∩ (the domain, or one of its
+  /// tetrahedra). Faces are vertex cycles, counter-clockwise seen from
+  /// outside; FaceNeighbors[f] is the site across face f, -1 on the domain
+  /// boundary or an internal tetrahedron face.
+  struct CellPiece
+  {
+    int Site = -1;
+    std::vector<Point3> Vertices;
+    std::vector<std::vector<int>> Faces;
+    std::vector<int> FaceNeighbors;
+    double Mass = 0.0;
+    Point3 Centroid = Point3::Zero();
+    double Energy = 0.0;
+  };
+
+  /// The pieces of every cell of the last compute(), in site order.
+  std::vector<CellPiece> cellPieces() const;
+
+  /// Delaunay neighbours of each site (the Hessian's sparsity pattern).
+  std::vector<std::vector<int>> neighbors() const;
+
+  struct Statistics
+  {
+    long long Builds = 0;   ///< full Delaunay constructions so far
+    long long Kept = 0;     ///< evaluations that kept the triangulation
+    long long Repairs = 0;  ///< evaluations that repaired it
+    long long InteriorCells = 0; ///< in the last compute(): cells not clipped
+    long long ClippedCells = 0;  ///< in the last compute(): cells clipped
+  };
+  Statistics statistics() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> Internals;
+};
+
+} // namespace cvt
+
+#endif
