@@ -9,6 +9,8 @@ packages=(
   cmake g++ make
   # libraries: VTK 9.1 (pulls python3-vtk9), CGAL 5.5, Eigen, TBB, Spectra
   libvtk9-dev libcgal-dev libeigen3-dev libtbb-dev libspectra-dev
+  # TetGen: boundary-conforming tetrahedralisation of non-convex 3D domains
+  libtet1.5-dev
   # tests and benchmarks
   libgtest-dev libbenchmark-dev
   # the demo's offscreen picture needs an X server (Debian's VTK renders through GLX)

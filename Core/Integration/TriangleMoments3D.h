@@ -9,17 +9,18 @@
 //    \int rho = A sum r_k / 3,   \int rho u = A sum r_k (u_k + s) / 12
 //    \int rho u u^T = A sum_k r_k (s s^T + Q + s u_k^T + u_k s^T + 2 u_k u_k^T) / 60,
 //                     Q = sum_l u_l u_l^T
-// A Function density uses the 7-point degree-5 rule (Radon), on 4^s
+// A Function density uses the 7-point degree-5 rule (Radon,
+// QuadratureRules.h), on 4^s
 // sub-triangles (midpoint subdivision).
 #ifndef CVT_INTEGRATION_TRIANGLEMOMENTS3D_H
 #define CVT_INTEGRATION_TRIANGLEMOMENTS3D_H
 
 #include "Density/Density.h"
+#include "Integration/QuadratureRules.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include <cmath>
 
 namespace cvt
 {
@@ -90,22 +91,15 @@ inline void addFunctionDensityTriangle(const Eigen::Vector3d* v, const Eigen::Ve
     }
     return;
   }
-  static const double r15 = std::sqrt(15.0);
-  static const double a1 = (6.0 - r15) / 21.0, a2 = (6.0 + r15) / 21.0;
-  static const double w1 = (155.0 - r15) / 1200.0, w2 = (155.0 + r15) / 1200.0;
-  static const double points[7][3] = { { 1.0 / 3, 1.0 / 3, 1.0 / 3 }, { 1 - 2 * a1, a1, a1 },
-    { a1, 1 - 2 * a1, a1 }, { a1, a1, 1 - 2 * a1 }, { 1 - 2 * a2, a2, a2 },
-    { a2, 1 - 2 * a2, a2 }, { a2, a2, 1 - 2 * a2 } };
-  static const double weights[7] = { 0.225, w1, w1, w1, w2, w2, w2 };
   const double area = 0.5 * (v[1] - v[0]).cross(v[2] - v[0]).norm();
   if (area == 0.0)
   {
     return;
   }
-  for (int q = 0; q < 7; ++q)
+  for (const TriangleQuadraturePoint& q : triangleQuadrature7())
   {
-    const Eigen::Vector3d x = points[q][0] * v[0] + points[q][1] * v[1] + points[q][2] * v[2];
-    const double w = weights[q] * area * density.evaluate(x);
+    const Eigen::Vector3d x = q.L0 * v[0] + q.L1 * v[1] + q.L2 * v[2];
+    const double w = q.Weight * area * density.evaluate(x);
     const Eigen::Vector3d u = x - p;
     m.Mass += w;
     m.FirstMoment += w * u;

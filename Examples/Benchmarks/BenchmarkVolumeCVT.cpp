@@ -1,0 +1,153 @@
+// Times one energy + gradient evaluation of the 3D CVT in the unit cube
+// (rho = 1, uniform random sites) in the situations an optimizer meets:
+//   scratch  - a new diagram: Delaunay construction + all cells;
+//   same     - the same sites again: the triangulation is kept (check only);
+//   moved    - every site moved by 1e-3 of the mean spacing (near
+//              convergence: the check passes or a few vertices are repaired);
+//   lbfgs    - the mean cost per evaluation over an L-BFGS(7) run of 50
+//              iterations from the random sites (includes the optimizer).
+// Usage: cvt_benchmark_volumecvt [sites...] [--threads T] [--repeat R]
+// Prints a table: sites, threads, case, milliseconds per evaluation (the
+// median over R repetitions), and the Delaunay update counts.
+#include "Domain/PolyhedronDomain.h"
+#include "Objective/VolumeCVTObjective.h"
+#include "Optimization/LBFGSOptimizer.h"
+#include "Sampling/RandomSitesInVolume.h"
+#include "Voronoi/RestrictedVoronoi3D.h"
+
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+using Clock = std::chrono::steady_clock;
+
+double milliseconds(Clock::time_point a, Clock::time_point b)
+{
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+double median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+cvt::PolyhedronDomain unitCube()
+{
+  std::vector<cvt::Point3> p;
+  for (int k = 0; k < 8; ++k)
+  {
+    p.emplace_back(k & 1, (k >> 1) & 1, (k >> 2) & 1);
+  }
+  const std::vector<cvt::Triangle> t = { { 0, 2, 3 }, { 0, 3, 1 }, { 4, 5, 7 }, { 4, 7, 6 },
+    { 0, 1, 5 }, { 0, 5, 4 }, { 2, 6, 7 }, { 2, 7, 3 }, { 0, 4, 6 }, { 0, 6, 2 }, { 1, 3, 7 },
+    { 1, 7, 5 } };
+  return cvt::PolyhedronDomain::fromSurface(p, t);
+}
+
+void row(long n, int threads, const char* what, double ms, const cvt::RestrictedVoronoi3D::Statistics& s)
+{
+  std::printf("| %7ld | %7d | %-8s | %10.3f | %6lld | %6lld | %7lld |\n", n, threads, what, ms,
+    s.Builds, s.Kept, s.Repairs);
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::vector<long> sizes;
+  int threads = 1, repeat = 11;
+  for (int a = 1; a < argc; ++a)
+  {
+    if (!std::strcmp(argv[a], "--threads") && a + 1 < argc)
+    {
+      threads = std::atoi(argv[++a]);
+    }
+    else if (!std::strcmp(argv[a], "--repeat") && a + 1 < argc)
+    {
+      repeat = std::atoi(argv[++a]);
+    }
+    else
+    {
+      sizes.push_back(std::atol(argv[a]));
+    }
+  }
+  if (sizes.empty())
+  {
+    sizes = { 2000, 100000 };
+  }
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  const cvt::PolyhedronDomain cube = unitCube();
+
+  std::printf("| sites   | threads | case     | ms / eval  | builds | kept   | repairs |\n");
+  std::printf("|---------|---------|----------|------------|--------|--------|---------|\n");
+  for (long n : sizes)
+  {
+    const Eigen::VectorXd x = cvt::randomSitesInVolume(cube, cvt::Density(), n, 1);
+    const int r = n > 20000 ? std::max(3, repeat / 3) : repeat;
+    Eigen::VectorXd g;
+
+    std::vector<double> times;
+    cvt::RestrictedVoronoi3D::Statistics stats;
+    for (int k = 0; k < r; ++k)
+    {
+      cvt::RestrictedVoronoi3D rvd(cube, cvt::Density());
+      const auto t0 = Clock::now();
+      rvd.compute(x);
+      rvd.gradient(g);
+      times.push_back(milliseconds(t0, Clock::now()));
+      stats = rvd.statistics();
+    }
+    row(n, threads, "scratch", median(times), stats);
+
+    cvt::RestrictedVoronoi3D rvd(cube, cvt::Density());
+    rvd.compute(x);
+    times.clear();
+    for (int k = 0; k < r; ++k)
+    {
+      const auto t0 = Clock::now();
+      rvd.compute(x);
+      rvd.gradient(g);
+      times.push_back(milliseconds(t0, Clock::now()));
+    }
+    row(n, threads, "same", median(times), rvd.statistics());
+
+    // Moves towards the centroids by a small fraction (stays inside).
+    times.clear();
+    Eigen::VectorXd y = x;
+    for (int k = 0; k < r; ++k)
+    {
+      const Eigen::VectorXd c = rvd.centroids();
+      y += 1e-3 * (c - y);
+      const auto t0 = Clock::now();
+      rvd.compute(y);
+      rvd.gradient(g);
+      times.push_back(milliseconds(t0, Clock::now()));
+    }
+    row(n, threads, "moved", median(times), rvd.statistics());
+
+    if (n <= 20000)
+    {
+      cvt::VolumeCVTObjective objective(cube, cvt::Density(), n);
+      cvt::LBFGSOptimizer lbfgs(7);
+      lbfgs.setMaximumIterations(50);
+      Eigen::VectorXd z = x;
+      const auto t0 = Clock::now();
+      const auto result = lbfgs.minimize(objective, z);
+      const double total = milliseconds(t0, Clock::now());
+      row(n, threads, "lbfgs", total / static_cast<double>(result.final().Evaluations),
+        objective.diagram().statistics());
+    }
+  }
+  return 0;
+}
