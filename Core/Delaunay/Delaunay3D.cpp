@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <cstdint>
 #include <sstream>
 
 namespace cvt
@@ -47,7 +48,13 @@ struct Delaunay3D::Impl
   std::vector<VertexHandle> Vertices;  // by site
   std::vector<CellHandle> Cells;       // finite cells first; index = info
   int FiniteCells = 0;
-  std::vector<std::array<int, 4>> CellSites;
+  std::vector<std::array<int, 4>> CellSites; // finite cells, canonical
+  // Flat copy of the combinatorics (all cells; site -1 is the infinite
+  // vertex) and the facet tests of the Delaunay check, so that the check
+  // and the ring export run over arrays instead of CGAL handles.
+  std::vector<std::array<int, 4>> CellVertices, CellNeighbors;
+  std::vector<std::array<int, 2>> SphereTests;  // (finite cell, opposite site)
+  std::vector<std::array<int, 4>> HullTests;    // (a, b, c, d): d not outside plane abc
   Eigen::VectorXd Sites;
   bool Valid = false;
 
@@ -92,77 +99,30 @@ struct Delaunay3D::Impl
     }
   }
 
-  // The exact Delaunay check at the current vertex positions. For each
-  // failing cell or facet, the vertex that moved farthest since `previous`
-  // is returned (re-inserting it is the likeliest repair).
-  std::vector<int> failingSites(const Eigen::VectorXd& previous) const
-  {
-    std::vector<int> failing;
-    const auto displacement = [&](VertexHandle v)
-    {
-      const int s = v->info();
-      const CPoint& p = v->point();
-      return (Eigen::Vector3d(p.x(), p.y(), p.z()) - previous.segment<3>(3 * s)).squaredNorm();
-    };
-    const auto blame = [&](CellHandle c, VertexHandle extra)
-    {
-      VertexHandle worst = extra;
-      double largest = extra == VertexHandle() ? -1.0 : displacement(extra);
-      for (int k = 0; k < 4; ++k)
-      {
-        const VertexHandle v = c->vertex(k);
-        if (!T.is_infinite(v) && displacement(v) > largest)
-        {
-          largest = displacement(v);
-          worst = v;
-        }
-      }
-      failing.push_back(worst->info());
-    };
-    for (CellHandle c : Cells)
-    {
-      const int a = c->info();
-      const bool finite = a < FiniteCells;
-      if (finite &&
-        CGAL::orientation(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(),
-          c->vertex(3)->point()) != CGAL::POSITIVE)
-      {
-        blame(c, VertexHandle());
-        continue;
-      }
-      for (int i = 0; i < 4; ++i)
-      {
-        const CellHandle n = c->neighbor(i);
-        const int b = n->info();
-        // Each facet once; finite-infinite pairs are covered by the
-        // orientation of the finite cell.
-        if (b < a || (b < FiniteCells) != finite)
-        {
-          continue;
-        }
-        const VertexHandle w = n->vertex(n->index(c));
-        if (T.side_of_sphere(c, w->point()) == CGAL::ON_BOUNDED_SIDE)
-        {
-          blame(c, w);
-        }
-      }
-    }
-    std::sort(failing.begin(), failing.end());
-    failing.erase(std::unique(failing.begin(), failing.end()), failing.end());
-    return failing;
-  }
-
-  // Numbers the cells (finite first) and lists the finite cells' sites.
-  void numberCells()
+  // Numbers the cells — finite ones canonically (sorted by their sorted
+  // sites: CGAL's container order can depend on memory addresses after
+  // vertex removals), infinite ones after them — and copies the
+  // combinatorics into flat arrays with the facet tests.
+  void flatten()
   {
     Cells.clear();
-    CellSites.clear();
+    std::vector<std::pair<std::array<std::uint64_t, 2>, CellHandle>> finite;
+    finite.reserve(T.number_of_finite_cells());
     for (CellHandle c : T.finite_cell_handles())
     {
-      c->info() = static_cast<int>(Cells.size());
-      Cells.push_back(c);
-      CellSites.push_back({ c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(),
-        c->vertex(3)->info() });
+      std::array<int, 4> v = { c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(),
+        c->vertex(3)->info() };
+      std::sort(v.begin(), v.end());
+      finite.push_back({ { (std::uint64_t(v[0]) << 32) | std::uint32_t(v[1]),
+                           (std::uint64_t(v[2]) << 32) | std::uint32_t(v[3]) },
+        c });
+    }
+    std::sort(finite.begin(), finite.end(),
+      [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (const auto& f : finite)
+    {
+      f.second->info() = static_cast<int>(Cells.size());
+      Cells.push_back(f.second);
     }
     FiniteCells = static_cast<int>(Cells.size());
     for (CellHandle c : T.all_cell_handles())
@@ -173,6 +133,124 @@ struct Delaunay3D::Impl
         Cells.push_back(c);
       }
     }
+    const int count = static_cast<int>(Cells.size());
+    CellVertices.resize(count);
+    CellNeighbors.resize(count);
+    CellSites.resize(FiniteCells);
+    for (int c = 0; c < count; ++c)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        const VertexHandle v = Cells[c]->vertex(k);
+        CellVertices[c][k] = T.is_infinite(v) ? -1 : v->info();
+        CellNeighbors[c][k] = Cells[c]->neighbor(k)->info();
+      }
+      if (c < FiniteCells)
+      {
+        // Smallest site first by an even permutation (keeps the orientation).
+        static constexpr int even[4][4] = { { 0, 1, 2, 3 }, { 1, 0, 3, 2 }, { 2, 3, 0, 1 },
+          { 3, 2, 1, 0 } };
+        const auto& v = CellVertices[c];
+        const int m = static_cast<int>(std::min_element(v.begin(), v.end()) - v.begin());
+        CellSites[c] = { v[even[m][0]], v[even[m][1]], v[even[m][2]], v[even[m][3]] };
+      }
+    }
+    SphereTests.clear();
+    HullTests.clear();
+    // The finite facet of an infinite cell, as DT3::side_of_sphere orders it.
+    static constexpr int hullFacet[4][3] = { { 2, 1, 3 }, { 2, 3, 0 }, { 1, 0, 3 }, { 0, 1, 2 } };
+    for (int c = 0; c < count; ++c)
+    {
+      const bool finite = c < FiniteCells;
+      for (int i = 0; i < 4; ++i)
+      {
+        const int n = CellNeighbors[c][i];
+        // Each facet once; finite-infinite pairs are covered by the
+        // orientation of the finite cell.
+        if (n < c || (n < FiniteCells) != finite)
+        {
+          continue;
+        }
+        int j = 0;
+        while (CellNeighbors[n][j] != c)
+        {
+          ++j;
+        }
+        const int opposite = CellVertices[n][j];
+        if (finite)
+        {
+          SphereTests.push_back({ c, opposite });
+        }
+        else
+        {
+          const auto& v = CellVertices[c];
+          const int k = static_cast<int>(std::find(v.begin(), v.end(), -1) - v.begin());
+          HullTests.push_back(
+            { v[hullFacet[k][0]], v[hullFacet[k][1]], v[hullFacet[k][2]], opposite });
+        }
+      }
+    }
+  }
+
+  // The exact Delaunay check of the flat combinatorics at `sites`. For each
+  // failing cell or facet, the site that moved farthest since `previous` is
+  // returned (re-inserting it is the likeliest repair).
+  std::vector<int> failingSites(const Eigen::VectorXd& sites, const Eigen::VectorXd& previous) const
+  {
+    std::vector<int> failing;
+    const auto point = [&](int s) { return site(sites, s); };
+    const auto blame = [&](const int* v, int count)
+    {
+      int worst = -1;
+      double largest = -1.0;
+      for (int k = 0; k < count; ++k)
+      {
+        if (v[k] < 0)
+        {
+          continue;
+        }
+        const double d = (sites.segment<3>(3 * v[k]) - previous.segment<3>(3 * v[k])).squaredNorm();
+        if (d > largest)
+        {
+          largest = d;
+          worst = v[k];
+        }
+      }
+      failing.push_back(worst);
+    };
+    for (int c = 0; c < FiniteCells; ++c)
+    {
+      const auto& v = CellVertices[c];
+      if (CGAL::orientation(point(v[0]), point(v[1]), point(v[2]), point(v[3])) != CGAL::POSITIVE)
+      {
+        blame(v.data(), 4);
+      }
+    }
+    for (const auto& t : SphereTests)
+    {
+      const auto& v = CellVertices[t[0]];
+      // For a positively oriented cell the positive side is the inside.
+      if (CGAL::side_of_oriented_sphere(point(v[0]), point(v[1]), point(v[2]), point(v[3]),
+            point(t[1])) == CGAL::ON_POSITIVE_SIDE)
+      {
+        const int five[5] = { v[0], v[1], v[2], v[3], t[1] };
+        blame(five, 5);
+      }
+    }
+    for (const auto& t : HullTests)
+    {
+      const CPoint a = point(t[0]), b = point(t[1]), c = point(t[2]), d = point(t[3]);
+      const CGAL::Orientation o = CGAL::orientation(a, b, c, d);
+      if (o == CGAL::POSITIVE ||
+        (o == CGAL::COPLANAR &&
+          CGAL::coplanar_side_of_bounded_circle(a, b, c, d) == CGAL::ON_BOUNDED_SIDE))
+      {
+        blame(t.data(), 4);
+      }
+    }
+    std::sort(failing.begin(), failing.end());
+    failing.erase(std::unique(failing.begin(), failing.end()), failing.end());
+    return failing;
   }
 };
 
@@ -235,7 +313,7 @@ Delaunay3D::Update Delaunay3D::update(const Eigen::VectorXd& sites)
 
   const Eigen::VectorXd previous = d.Sites;
   d.setPoints(sites);
-  std::vector<int> failing = d.failingSites(previous);
+  std::vector<int> failing = d.failingSites(sites, previous);
   if (failing.empty())
   {
     d.Sites = sites;
@@ -271,9 +349,9 @@ Delaunay3D::Update Delaunay3D::update(const Eigen::VectorXd& sites)
         valid.segment<3>(3 * s) = sites.segment<3>(3 * s);
         ++Stats.Moves;
       }
-      d.numberCells();
+      d.flatten();
       d.setPoints(sites);
-      failing = d.failingSites(valid);
+      failing = d.failingSites(sites, valid);
       if (std::all_of(failing.begin(), failing.end(), [&](int s) { return moved[s] != 0; }))
       {
         break; // nothing left to re-insert: give up on repairing
@@ -310,6 +388,10 @@ void Delaunay3D::exportTopology()
     // Degenerate sites: no cells; every site neighbours every other.
     d.Cells.clear();
     d.CellSites.clear();
+    d.CellVertices.clear();
+    d.CellNeighbors.clear();
+    d.SphereTests.clear();
+    d.HullTests.clear();
     d.FiniteCells = 0;
     RingOffsets.push_back(0); // one empty ring shared by all edges
     for (int i = 0; i < n; ++i)
@@ -327,104 +409,146 @@ void Delaunay3D::exportTopology()
     return;
   }
 
-  d.numberCells();
-  // CGAL's iteration orders depend on memory addresses (handles compare by
-  // address), so everything exported is put in a canonical order that
-  // depends only on the triangulation: cells sorted by their sorted sites,
-  // each cell starting at its smallest site (an even permutation keeps the
-  // orientation), edges sorted by neighbour, rings starting at their
-  // smallest cell and turning towards the smaller of its two neighbours.
+  d.flatten();
   const int cellCount = d.FiniteCells;
-  std::vector<std::array<int, 4>> keys(cellCount);
-  for (int c = 0; c < cellCount; ++c)
-  {
-    keys[c] = d.CellSites[c];
-    std::sort(keys[c].begin(), keys[c].end());
-  }
-  std::vector<int> order(cellCount), rank(cellCount);
-  for (int c = 0; c < cellCount; ++c)
-  {
-    order[c] = c;
-  }
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return keys[a] < keys[b]; });
-  std::vector<std::array<int, 4>> canonical(cellCount);
-  for (int r = 0; r < cellCount; ++r)
-  {
-    rank[order[r]] = r;
-    std::array<int, 4> v = d.CellSites[order[r]];
-    // Even permutations: rotate the smallest site to the front, keeping
-    // the parity with a 3-cycle of the others.
-    const int smallest = static_cast<int>(std::min_element(v.begin(), v.end()) - v.begin());
-    static constexpr int evenToFront[4][4] = { { 0, 1, 2, 3 }, { 1, 0, 3, 2 }, { 2, 3, 0, 1 },
-      { 3, 2, 1, 0 } };
-    const std::array<int, 4> w = { v[evenToFront[smallest][0]], v[evenToFront[smallest][1]],
-      v[evenToFront[smallest][2]], v[evenToFront[smallest][3]] };
-    canonical[r] = w;
-  }
-  d.CellSites = std::move(canonical);
-  std::vector<CellHandle> cellsByRank(d.Cells.size());
-  for (int c = 0; c < cellCount; ++c)
-  {
-    cellsByRank[rank[c]] = d.Cells[c];
-    d.Cells[c]->info() = rank[c];
-  }
-  for (std::size_t c = cellCount; c < d.Cells.size(); ++c)
-  {
-    cellsByRank[c] = d.Cells[c];
-  }
-  d.Cells = std::move(cellsByRank);
 
-  // Edges with their rings, then sorted per site by neighbour.
+  // Cells around each site (finite and infinite), for walking the rings.
+  std::vector<int> incidenceOffsets(n + 1, 0), incidence;
+  for (const auto& v : d.CellVertices)
+  {
+    for (int s : v)
+    {
+      if (s >= 0)
+      {
+        ++incidenceOffsets[s + 1];
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    incidenceOffsets[i + 1] += incidenceOffsets[i];
+  }
+  incidence.resize(incidenceOffsets[n]);
+  {
+    std::vector<int> fill(incidenceOffsets.begin(), incidenceOffsets.end() - 1);
+    for (int c = 0; c < static_cast<int>(d.CellVertices.size()); ++c)
+    {
+      for (int s : d.CellVertices[c])
+      {
+        if (s >= 0)
+        {
+          incidence[fill[s]++] = c;
+        }
+      }
+    }
+  }
+
+  // Each edge (u, v), u < v, once, in order of u then v; its ring walked
+  // through the flat neighbours, starting at its smallest finite cell and
+  // turning towards the smaller neighbour of that cell (infinite cells, -1
+  // in the ring, count as the largest) so that it does not depend on CGAL.
   struct EdgeRecord
   {
     int A, B, Ring;
   };
   std::vector<EdgeRecord> records;
-  records.reserve(d.T.number_of_finite_edges());
+  std::vector<std::pair<int, int>> local; // (v, start cell) per u
   std::vector<int> ring;
-  for (const auto& e : d.T.finite_edges())
+  const auto position = [&](int c, int s)
   {
-    const int a = e.first->vertex(e.second)->info(), b = e.first->vertex(e.third)->info();
-    ring.clear();
-    auto circulator = d.T.incident_cells(e), done = circulator;
-    do
+    const auto& v = d.CellVertices[c];
+    return v[0] == s ? 0 : v[1] == s ? 1 : v[2] == s ? 2 : 3;
+  };
+  for (int u = 0; u < n; ++u)
+  {
+    local.clear();
+    for (int k = incidenceOffsets[u]; k < incidenceOffsets[u + 1]; ++k)
     {
-      const int c = circulator->info();
-      ring.push_back(c < cellCount ? c : -1);
-    } while (++circulator != done);
-    // Canonical start: the smallest finite cell; direction: towards its
-    // smaller neighbour (infinite cells count as the largest).
-    int start = -1;
-    for (std::size_t k = 0; k < ring.size(); ++k)
-    {
-      if (ring[k] >= 0 && (start < 0 || ring[k] < ring[start]))
+      const int c = incidence[k];
+      for (int v : d.CellVertices[c])
       {
-        start = static_cast<int>(k);
+        if (v > u)
+        {
+          bool known = false;
+          for (const auto& l : local)
+          {
+            known = known || l.first == v;
+          }
+          if (!known)
+          {
+            local.emplace_back(v, c);
+          }
+        }
       }
     }
-    const int m = static_cast<int>(ring.size());
-    bool backwards = false;
-    if (start >= 0 && m > 2)
+    std::sort(local.begin(), local.end());
+    for (const auto& [v, start] : local)
     {
-      const int next = ring[(start + 1) % m], previous = ring[(start + m - 1) % m];
-      // Infinite (-1) neighbours compare as larger than any cell.
-      const auto key = [](int c) { return c < 0 ? INT_MAX : c; };
-      backwards = key(previous) < key(next);
+      // Walk: leave the current cell through the facet opposite w (it holds
+      // u, v and z); in the next cell the new vertex w' is opposite the
+      // facet we came through; continue with (w, z) = (z, w').
+      ring.clear();
+      int w = -2, z = -2;
+      for (int s : d.CellVertices[start])
+      {
+        if (s != u && s != v)
+        {
+          (w == -2 ? w : z) = s;
+        }
+      }
+      int current = start;
+      for (int guard = 0; guard < 100000; ++guard)
+      {
+        ring.push_back(current < cellCount ? current : -1);
+        const int next = d.CellNeighbors[current][position(current, w)];
+        if (next == start)
+        {
+          break;
+        }
+        int fresh = -2;
+        for (int s : d.CellVertices[next])
+        {
+          if (s != u && s != v && s != z)
+          {
+            fresh = s;
+          }
+        }
+        w = z;
+        z = fresh;
+        current = next;
+      }
+      const int m = static_cast<int>(ring.size());
+      int first = -1;
+      for (int k = 0; k < m; ++k)
+      {
+        if (ring[k] >= 0 && (first < 0 || ring[k] < ring[first]))
+        {
+          first = k;
+        }
+      }
+      bool backwards = false;
+      if (first >= 0 && m > 2)
+      {
+        const auto key = [](int c) { return c < 0 ? INT_MAX : c; };
+        backwards = key(ring[(first + m - 1) % m]) < key(ring[(first + 1) % m]);
+      }
+      const int s0 = first < 0 ? 0 : first;
+      records.push_back({ u, v, static_cast<int>(RingOffsets.size()) - 1 });
+      for (int k = 0; k < m; ++k)
+      {
+        RingCells.push_back(ring[((backwards ? s0 - k : s0 + k) % m + m) % m]);
+      }
+      RingOffsets.push_back(static_cast<int>(RingCells.size()));
+      ++EdgeOffsets[u + 1];
+      ++EdgeOffsets[v + 1];
     }
-    records.push_back({ a, b, static_cast<int>(RingOffsets.size()) - 1 });
-    for (int k = 0; k < m; ++k)
-    {
-      const int s0 = start < 0 ? 0 : start;
-      RingCells.push_back(ring[((backwards ? s0 - k : s0 + k) % m + m) % m]);
-    }
-    RingOffsets.push_back(static_cast<int>(RingCells.size()));
-    ++EdgeOffsets[a + 1];
-    ++EdgeOffsets[b + 1];
   }
   for (int i = 0; i < n; ++i)
   {
     EdgeOffsets[i + 1] += EdgeOffsets[i];
   }
+  // Records come sorted by (u, v): filling in that order lists each site's
+  // lower neighbours (ascending), then its higher ones (ascending).
   EdgeNeighbors.assign(EdgeOffsets[n], -1);
   EdgeRings.assign(EdgeOffsets[n], -1);
   std::vector<int> fill(EdgeOffsets.begin(), EdgeOffsets.end() - 1);
@@ -434,21 +558,6 @@ void Delaunay3D::exportTopology()
     EdgeRings[fill[r.A]++] = r.Ring;
     EdgeNeighbors[fill[r.B]] = r.A;
     EdgeRings[fill[r.B]++] = r.Ring;
-  }
-  std::vector<std::pair<int, int>> local;
-  for (int i = 0; i < n; ++i)
-  {
-    local.clear();
-    for (int e = EdgeOffsets[i]; e < EdgeOffsets[i + 1]; ++e)
-    {
-      local.emplace_back(EdgeNeighbors[e], EdgeRings[e]);
-    }
-    std::sort(local.begin(), local.end());
-    for (int e = EdgeOffsets[i]; e < EdgeOffsets[i + 1]; ++e)
-    {
-      EdgeNeighbors[e] = local[e - EdgeOffsets[i]].first;
-      EdgeRings[e] = local[e - EdgeOffsets[i]].second;
-    }
   }
 }
 
