@@ -8,6 +8,10 @@
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <climits>
 #include <cstdint>
@@ -106,23 +110,46 @@ struct Delaunay3D::Impl
   void flatten()
   {
     Cells.clear();
-    std::vector<std::pair<std::array<std::uint64_t, 2>, CellHandle>> finite;
-    finite.reserve(T.number_of_finite_cells());
+    // Canonical order by counting sort on the smallest site, then a short
+    // insertion sort of each bucket (about 6 cells per site) by the rest.
+    struct Key
+    {
+      std::array<int, 4> Sorted;
+      CellHandle Cell;
+    };
+    std::vector<Key> keys;
+    keys.reserve(T.number_of_finite_cells());
+    const int n = static_cast<int>(Vertices.size());
+    std::vector<int> bucket(n + 1, 0);
     for (CellHandle c : T.finite_cell_handles())
     {
       std::array<int, 4> v = { c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(),
         c->vertex(3)->info() };
       std::sort(v.begin(), v.end());
-      finite.push_back({ { (std::uint64_t(v[0]) << 32) | std::uint32_t(v[1]),
-                           (std::uint64_t(v[2]) << 32) | std::uint32_t(v[3]) },
-        c });
+      keys.push_back({ v, c });
+      ++bucket[v[0] + 1];
     }
-    std::sort(finite.begin(), finite.end(),
-      [](const auto& x, const auto& y) { return x.first < y.first; });
-    for (const auto& f : finite)
+    for (int i = 0; i < n; ++i)
     {
-      f.second->info() = static_cast<int>(Cells.size());
-      Cells.push_back(f.second);
+      bucket[i + 1] += bucket[i];
+    }
+    std::vector<Key> ordered(keys.size());
+    {
+      std::vector<int> fill(bucket.begin(), bucket.end() - 1);
+      for (const Key& k : keys)
+      {
+        ordered[fill[k.Sorted[0]]++] = k;
+      }
+    }
+    for (int i = 0; i < n; ++i)
+    {
+      std::sort(ordered.begin() + bucket[i], ordered.begin() + bucket[i + 1],
+        [](const Key& x, const Key& y) { return x.Sorted < y.Sorted; });
+    }
+    for (const Key& k : ordered)
+    {
+      k.Cell->info() = static_cast<int>(Cells.size());
+      Cells.push_back(k.Cell);
     }
     FiniteCells = static_cast<int>(Cells.size());
     for (CellHandle c : T.all_cell_handles())
@@ -197,56 +224,78 @@ struct Delaunay3D::Impl
   // returned (re-inserting it is the likeliest repair).
   std::vector<int> failingSites(const Eigen::VectorXd& sites, const Eigen::VectorXd& previous) const
   {
+    // The tests are independent: run them in parallel chunks, each with its
+    // own list; the merged list is sorted, so the result does not depend on
+    // the scheduling.
+    const std::size_t cells = static_cast<std::size_t>(FiniteCells);
+    const std::size_t total = cells + SphereTests.size() + HullTests.size();
+    tbb::enumerable_thread_specific<std::vector<int>> lists;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, total, 8192),
+      [&](const tbb::blocked_range<std::size_t>& range)
+      {
+        std::vector<int>& failing = lists.local();
+        const auto point = [&](int s) { return site(sites, s); };
+        const auto blame = [&](const int* v, int count)
+        {
+          int worst = -1;
+          double largest = -1.0;
+          for (int k = 0; k < count; ++k)
+          {
+            if (v[k] < 0)
+            {
+              continue;
+            }
+            const double d =
+              (sites.segment<3>(3 * v[k]) - previous.segment<3>(3 * v[k])).squaredNorm();
+            if (d > largest)
+            {
+              largest = d;
+              worst = v[k];
+            }
+          }
+          failing.push_back(worst);
+        };
+        for (std::size_t k = range.begin(); k < range.end(); ++k)
+        {
+          if (k < cells)
+          {
+            const auto& v = CellVertices[k];
+            if (CGAL::orientation(point(v[0]), point(v[1]), point(v[2]), point(v[3])) !=
+              CGAL::POSITIVE)
+            {
+              blame(v.data(), 4);
+            }
+          }
+          else if (k < cells + SphereTests.size())
+          {
+            const auto& t = SphereTests[k - cells];
+            const auto& v = CellVertices[t[0]];
+            // For a positively oriented cell the positive side is the inside.
+            if (CGAL::side_of_oriented_sphere(point(v[0]), point(v[1]), point(v[2]),
+                  point(v[3]), point(t[1])) == CGAL::ON_POSITIVE_SIDE)
+            {
+              const int five[5] = { v[0], v[1], v[2], v[3], t[1] };
+              blame(five, 5);
+            }
+          }
+          else
+          {
+            const auto& t = HullTests[k - cells - SphereTests.size()];
+            const CPoint a = point(t[0]), b = point(t[1]), c = point(t[2]), d = point(t[3]);
+            const CGAL::Orientation o = CGAL::orientation(a, b, c, d);
+            if (o == CGAL::POSITIVE ||
+              (o == CGAL::COPLANAR &&
+                CGAL::coplanar_side_of_bounded_circle(a, b, c, d) == CGAL::ON_BOUNDED_SIDE))
+            {
+              blame(t.data(), 4);
+            }
+          }
+        }
+      });
     std::vector<int> failing;
-    const auto point = [&](int s) { return site(sites, s); };
-    const auto blame = [&](const int* v, int count)
+    for (const auto& list : lists)
     {
-      int worst = -1;
-      double largest = -1.0;
-      for (int k = 0; k < count; ++k)
-      {
-        if (v[k] < 0)
-        {
-          continue;
-        }
-        const double d = (sites.segment<3>(3 * v[k]) - previous.segment<3>(3 * v[k])).squaredNorm();
-        if (d > largest)
-        {
-          largest = d;
-          worst = v[k];
-        }
-      }
-      failing.push_back(worst);
-    };
-    for (int c = 0; c < FiniteCells; ++c)
-    {
-      const auto& v = CellVertices[c];
-      if (CGAL::orientation(point(v[0]), point(v[1]), point(v[2]), point(v[3])) != CGAL::POSITIVE)
-      {
-        blame(v.data(), 4);
-      }
-    }
-    for (const auto& t : SphereTests)
-    {
-      const auto& v = CellVertices[t[0]];
-      // For a positively oriented cell the positive side is the inside.
-      if (CGAL::side_of_oriented_sphere(point(v[0]), point(v[1]), point(v[2]), point(v[3]),
-            point(t[1])) == CGAL::ON_POSITIVE_SIDE)
-      {
-        const int five[5] = { v[0], v[1], v[2], v[3], t[1] };
-        blame(five, 5);
-      }
-    }
-    for (const auto& t : HullTests)
-    {
-      const CPoint a = point(t[0]), b = point(t[1]), c = point(t[2]), d = point(t[3]);
-      const CGAL::Orientation o = CGAL::orientation(a, b, c, d);
-      if (o == CGAL::POSITIVE ||
-        (o == CGAL::COPLANAR &&
-          CGAL::coplanar_side_of_bounded_circle(a, b, c, d) == CGAL::ON_BOUNDED_SIDE))
-      {
-        blame(t.data(), 4);
-      }
+      failing.insert(failing.end(), list.begin(), list.end());
     }
     std::sort(failing.begin(), failing.end());
     failing.erase(std::unique(failing.begin(), failing.end()), failing.end());

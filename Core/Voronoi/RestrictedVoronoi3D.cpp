@@ -474,19 +474,31 @@ struct RestrictedVoronoi3D::Impl
     Circumcentres.resize(cells.size());
     CircumcentreInside.assign(cells.size(), 0);
     const double margin = 1e-10 * Scale;
-    for (std::size_t c = 0; c < cells.size(); ++c)
+    const auto circumcentres = [&](std::size_t begin, std::size_t end)
     {
-      const auto& v = cells[c];
-      Circumcentres[c] = circumcentre(site(v[0]), site(v[1]), site(v[2]), site(v[3]));
-      if (ConvexMode)
+      for (std::size_t c = begin; c < end; ++c)
       {
-        bool inside = Circumcentres[c].allFinite();
-        for (const auto& plane : Domain.facePlanes())
+        const auto& v = cells[c];
+        Circumcentres[c] = circumcentre(site(v[0]), site(v[1]), site(v[2]), site(v[3]));
+        if (ConvexMode)
         {
-          inside = inside && plane.Normal.dot(Circumcentres[c]) <= plane.Offset - margin;
+          bool inside = Circumcentres[c].allFinite();
+          for (const auto& plane : Domain.facePlanes())
+          {
+            inside = inside && plane.Normal.dot(Circumcentres[c]) <= plane.Offset - margin;
+          }
+          CircumcentreInside[c] = inside;
         }
-        CircumcentreInside[c] = inside;
       }
+    };
+    if (sink)
+    {
+      circumcentres(0, cells.size());
+    }
+    else
+    {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 4096),
+        [&](const tbb::blocked_range<std::size_t>& r) { circumcentres(r.begin(), r.end()); });
     }
     Masses.resize(n);
     FirstMoments.resize(3 * n);

@@ -7,8 +7,10 @@
 //   lbfgs    - the mean cost per evaluation over an L-BFGS(7) run of 50
 //              iterations from the random sites (includes the optimizer).
 // Usage: cvt_benchmark_volumecvt [sites...] [--threads T] [--repeat R]
-// Prints a table: sites, threads, case, milliseconds per evaluation (the
-// median over R repetitions), and the Delaunay update counts.
+// Prints a table: sites, threads, case, wall and CPU milliseconds per
+// evaluation (medians over R repetitions; CPU time is the process's, summed
+// over threads, which stays meaningful when other jobs share the cores),
+// and the Delaunay update counts.
 #include "Domain/PolyhedronDomain.h"
 #include "Objective/VolumeCVTObjective.h"
 #include "Optimization/LBFGSOptimizer.h"
@@ -23,6 +25,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -34,6 +37,14 @@ using Clock = std::chrono::steady_clock;
 double milliseconds(Clock::time_point a, Clock::time_point b)
 {
   return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+// Process CPU time in milliseconds.
+double cpuMilliseconds()
+{
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
 }
 
 double median(std::vector<double> v)
@@ -55,10 +66,11 @@ cvt::PolyhedronDomain unitCube()
   return cvt::PolyhedronDomain::fromSurface(p, t);
 }
 
-void row(long n, int threads, const char* what, double ms, const cvt::RestrictedVoronoi3D::Statistics& s)
+void row(long n, int threads, const char* what, double ms, double cpu,
+  const cvt::RestrictedVoronoi3D::Statistics& s)
 {
-  std::printf("| %7ld | %7d | %-8s | %10.3f | %6lld | %6lld | %7lld |\n", n, threads, what, ms,
-    s.Builds, s.Kept, s.Repairs);
+  std::printf("| %7ld | %7d | %-8s | %10.3f | %10.3f | %6lld | %6lld | %7lld |\n", n, threads, what,
+    ms, cpu, s.Builds, s.Kept, s.Repairs);
 }
 
 } // namespace
@@ -89,52 +101,60 @@ int main(int argc, char** argv)
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   const cvt::PolyhedronDomain cube = unitCube();
 
-  std::printf("| sites   | threads | case     | ms / eval  | builds | kept   | repairs |\n");
-  std::printf("|---------|---------|----------|------------|--------|--------|---------|\n");
+  std::printf("| sites   | threads | case     | wall ms    | cpu ms     | builds | kept   | repairs |\n");
+  std::printf("|---------|---------|----------|------------|------------|--------|--------|---------|\n");
   for (long n : sizes)
   {
     const Eigen::VectorXd x = cvt::randomSitesInVolume(cube, cvt::Density(), n, 1);
     const int r = n > 20000 ? std::max(3, repeat / 3) : repeat;
     Eigen::VectorXd g;
 
-    std::vector<double> times;
+    std::vector<double> times, cpu;
     cvt::RestrictedVoronoi3D::Statistics stats;
     for (int k = 0; k < r; ++k)
     {
       cvt::RestrictedVoronoi3D rvd(cube, cvt::Density());
+      const double c0 = cpuMilliseconds();
       const auto t0 = Clock::now();
       rvd.compute(x);
       rvd.gradient(g);
       times.push_back(milliseconds(t0, Clock::now()));
+      cpu.push_back(cpuMilliseconds() - c0);
       stats = rvd.statistics();
     }
-    row(n, threads, "scratch", median(times), stats);
+    row(n, threads, "scratch", median(times), median(cpu), stats);
 
     cvt::RestrictedVoronoi3D rvd(cube, cvt::Density());
     rvd.compute(x);
     times.clear();
+    cpu.clear();
     for (int k = 0; k < r; ++k)
     {
+      const double c0 = cpuMilliseconds();
       const auto t0 = Clock::now();
       rvd.compute(x);
       rvd.gradient(g);
       times.push_back(milliseconds(t0, Clock::now()));
+      cpu.push_back(cpuMilliseconds() - c0);
     }
-    row(n, threads, "same", median(times), rvd.statistics());
+    row(n, threads, "same", median(times), median(cpu), rvd.statistics());
 
     // Moves towards the centroids by a small fraction (stays inside).
     times.clear();
+    cpu.clear();
     Eigen::VectorXd y = x;
     for (int k = 0; k < r; ++k)
     {
       const Eigen::VectorXd c = rvd.centroids();
       y += 1e-3 * (c - y);
+      const double c0 = cpuMilliseconds();
       const auto t0 = Clock::now();
       rvd.compute(y);
       rvd.gradient(g);
       times.push_back(milliseconds(t0, Clock::now()));
+      cpu.push_back(cpuMilliseconds() - c0);
     }
-    row(n, threads, "moved", median(times), rvd.statistics());
+    row(n, threads, "moved", median(times), median(cpu), rvd.statistics());
 
     if (n <= 20000)
     {
@@ -142,10 +162,12 @@ int main(int argc, char** argv)
       cvt::LBFGSOptimizer lbfgs(7);
       lbfgs.setMaximumIterations(50);
       Eigen::VectorXd z = x;
+      const double c0 = cpuMilliseconds();
       const auto t0 = Clock::now();
       const auto result = lbfgs.minimize(objective, z);
-      const double total = milliseconds(t0, Clock::now());
-      row(n, threads, "lbfgs", total / static_cast<double>(result.final().Evaluations),
+      const double total = milliseconds(t0, Clock::now()), totalCpu = cpuMilliseconds() - c0;
+      const double evaluations = static_cast<double>(result.final().Evaluations);
+      row(n, threads, "lbfgs", total / evaluations, totalCpu / evaluations,
         objective.diagram().statistics());
     }
   }
