@@ -17,9 +17,11 @@
 // fast path). Every domain also has a tetrahedral mesh that covers it
 // exactly: the user's tetrahedra; for a convex surface a fan from one
 // vertex; for a non-convex surface a boundary-conforming tetrahedralisation
-// by TetGen (`p` switch: a constrained Delaunay tetrahedralisation of the
-// piecewise linear complex, Steiner points only where needed, the surface
-// represented exactly). TetGen was chosen over CGAL Mesh_3 because Mesh_3
+// by TetGen (`pY` switches: a constrained Delaunay tetrahedralisation of the
+// piecewise linear complex that keeps the input triangles as they are —
+// Steiner points only inside, where needed — so the surface is represented
+// exactly: the bunny's tetrahedra add up to its volume to 1e-14; without Y,
+// TetGen's boundary Steiner points lost 7e-8 of it). TetGen was chosen over CGAL Mesh_3 because Mesh_3
 // approximates the boundary (its surface facets only sample the input
 // surface unless every sharp edge is protected, so the volume of the mesh
 // differs from the domain's) and costs a heavy compile; TetGen 1.5 (Debian

@@ -75,7 +75,10 @@ public:
     double Energy = 0.0;
   };
 
-  /// The pieces of every cell of the last compute(), in site order.
+  /// The pieces of every cell of the last compute(), in site order (every
+  /// cell recomputed serially, collecting its geometry: not for concurrent
+  /// use with compute()). In a domain clipped by tetrahedra a cell comes as
+  /// one piece per tetrahedron it meets (not merged).
   std::vector<CellPiece> cellPieces() const;
 
   /// Delaunay neighbours of each site (the Hessian's sparsity pattern).
