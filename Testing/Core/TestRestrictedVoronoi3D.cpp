@@ -21,6 +21,12 @@
 
 #include <cmath>
 
+
+// Non-convex surfaces are tetrahedralised by TetGen, optional at build time.
+#define CVT_REQUIRE_TETGEN()                                                                      \
+  if (!cvt::PolyhedronDomain::canTetrahedralize())                                               \
+  GTEST_SKIP() << "built without TetGen (libtet1.5-dev): non-convex surfaces are rejected"
+
 using cvt::Density;
 using cvt::Point3;
 using cvt::PolyhedronDomain;
@@ -196,6 +202,7 @@ TEST(RestrictedVoronoi3D, GradientInCube)
 
 TEST(RestrictedVoronoi3D, GradientInNonConvexPrism)
 {
+  CVT_REQUIRE_TETGEN();
   const auto domain = lPrism();
   for (const Density& rho : { Density(), cubicDensity() })
   {
@@ -222,6 +229,7 @@ TEST(RestrictedVoronoi3D, GradientInTetrahedralMesh)
 
 TEST(RestrictedVoronoi3D, HessianAgainstFiniteDifferences)
 {
+  CVT_REQUIRE_TETGEN();
   {
     const auto domain = cube();
     RestrictedVoronoi3D rvd(domain, Density());
@@ -271,6 +279,7 @@ TEST(RestrictedVoronoi3D, GridIsAnExactCVT)
 
 TEST(RestrictedVoronoi3D, StanfordBunnyPartition)
 {
+  CVT_REQUIRE_TETGEN();
   const Surface s = bunny();
   const auto domain = PolyhedronDomain::fromSurface(s.Points, s.Triangles);
   RestrictedVoronoi3D rvd(domain, Density());
@@ -287,6 +296,7 @@ TEST(RestrictedVoronoi3D, StanfordBunnyPartition)
 
 TEST(RestrictedVoronoi3D, CellPiecesArePolyhedraThatPartitionTheDomain)
 {
+  CVT_REQUIRE_TETGEN();
   for (const PolyhedronDomain& domain : { cube(), lPrism() })
   {
     RestrictedVoronoi3D rvd(domain, Density());
@@ -311,6 +321,7 @@ TEST(RestrictedVoronoi3D, CellPiecesArePolyhedraThatPartitionTheDomain)
 
 TEST(RestrictedVoronoi3D, DeterministicAcrossThreadCounts)
 {
+  CVT_REQUIRE_TETGEN();
   const auto domain = lPrism();
   const Eigen::VectorXd x = cvt::randomSitesInVolume(domain, Density(), 400, 8);
   Eigen::VectorXd one, two;
@@ -335,6 +346,7 @@ TEST(RestrictedVoronoi3D, DeterministicAcrossThreadCounts)
 
 TEST(RestrictedVoronoi3D, FewAndDegenerateSites)
 {
+  CVT_REQUIRE_TETGEN();
   const auto domain = lPrism();
   RestrictedVoronoi3D rvd(domain, Density());
   Eigen::VectorXd one(3);
@@ -368,6 +380,7 @@ TEST(RestrictedVoronoi3D, BadInputs)
 
 TEST(VolumeCVTObjective, StepControlAndLloydMap)
 {
+  CVT_REQUIRE_TETGEN();
   const auto domain = lPrism();
   cvt::VolumeCVTObjective objective(domain, Density(), 30);
   const Eigen::VectorXd x = cvt::randomSitesInVolume(domain, Density(), 30, 4);

@@ -14,6 +14,12 @@
 
 #include <cmath>
 
+
+// Non-convex surfaces are tetrahedralised by TetGen, optional at build time.
+#define CVT_REQUIRE_TETGEN()                                                                      \
+  if (!cvt::PolyhedronDomain::canTetrahedralize())                                               \
+  GTEST_SKIP() << "built without TetGen (libtet1.5-dev): non-convex surfaces are rejected"
+
 using cvt::Density;
 using cvt::Point3;
 using cvt::PolyhedronDomain;
@@ -32,6 +38,7 @@ PolyhedronDomain unitCube()
 
 TEST(VolumeCVTOptimization, LloydDecreasesEnergy)
 {
+  CVT_REQUIRE_TETGEN();
   const Surface l = lShapedPrism();
   const auto domain = PolyhedronDomain::fromSurface(l.Points, l.Triangles);
   cvt::VolumeCVTObjective objective(domain, Density(), 100);
