@@ -4,7 +4,12 @@
 // method from the same initial sites, and prints Table I/II-style rows beside
 // the paper's. Runs single-threaded by default, like the paper's timings.
 //
-//   cvt_paper_planar [--example 3|4|all] [--sites N] [--seed S] [--threads T]
+// Example 4's text gives the hexagon's bounding box as [-2,2] x [-1.732,1.732]
+// (vertices at (+-2, 0)); with that hexagon every method ends ~5% above the
+// paper's F. Turned by 30 degrees (bounding box [-1.732,1.732] x [-2,2]) the
+// energies agree with the paper's to ~1%, so "4r" runs that variant too.
+//
+//   cvt_paper_planar [--example 3|4|4r|all] [--sites N] [--seed S] [--threads T]
 //                    [--history DIR]   (writes DIR/exampleE_<method>.csv)
 #include "Common/Errors.h"
 #include "Density/Density.h"
@@ -35,18 +40,18 @@ struct Row
 
 struct Example
 {
-  int Number;
+  std::string Name;
   cvt::PolygonDomain Domain;
   cvt::Density Rho;
   std::vector<Row> Rows;
 };
 
-cvt::PolygonLoop regularPolygon(int k, double radius)
+cvt::PolygonLoop regularPolygon(int k, double radius, double phase = 0.0)
 {
   cvt::PolygonLoop loop;
   for (int i = 0; i < k; ++i)
   {
-    const double t = 2.0 * M_PI * i / k;
+    const double t = phase + 2.0 * M_PI * i / k;
     loop.emplace_back(radius * std::cos(t), radius * std::sin(t));
   }
   return loop;
@@ -95,8 +100,8 @@ std::string fileLabel(const std::string& label)
 void run(const Example& example, long long sites, std::uint64_t seed, const std::string& historyDir)
 {
   const Eigen::VectorXd start = cvt::randomSites(example.Domain, example.Rho, sites, seed);
-  std::printf("\nExample %d: %lld sites, seed %llu (paper rows: iterations, calls, seconds, F, |grad F|)\n",
-    example.Number, sites, static_cast<unsigned long long>(seed));
+  std::printf("\nExample %s: %lld sites, seed %llu (paper rows: iterations, calls, seconds, F, |grad F|)\n",
+    example.Name.c_str(), sites, static_cast<unsigned long long>(seed));
   std::printf("%-17s %6s %6s %9s %15s %11s %9s   %s\n", "method", "iter", "calls", "seconds",
     "F_final", "|grad F|", "s/iter", "paper");
   for (const Row& row : example.Rows)
@@ -127,8 +132,7 @@ void run(const Example& example, long long sites, std::uint64_t seed, const std:
     }
     if (!historyDir.empty())
     {
-      std::ofstream csv(historyDir + "/example" + std::to_string(example.Number) + "_" +
-        fileLabel(row.Label) + ".csv");
+      std::ofstream csv(historyDir + "/example" + example.Name + "_" + fileLabel(row.Label) + ".csv");
       csv << "iteration,energy,gradient_norm,evaluations,seconds\n";
       csv.precision(17);
       for (const cvt::IterationRecord& r : result.History)
@@ -164,7 +168,7 @@ int main(int argc, char** argv)
     else
     {
       std::fprintf(stderr,
-        "usage: %s [--example 3|4|all] [--sites N] [--seed S] [--threads T] [--history DIR]\n",
+        "usage: %s [--example 3|4|4r|all] [--sites N] [--seed S] [--threads T] [--history DIR]\n",
         argv[0]);
       return 2;
     }
@@ -174,14 +178,20 @@ int main(int argc, char** argv)
   {
     if (which == "3" || which == "all")
     {
-      run({ 3, cvt::PolygonDomain({ regularPolygon(8, 2.0) }), cvt::Density(), rows(false) }, sites,
-        seed, historyDir);
+      run({ "3", cvt::PolygonDomain({ regularPolygon(8, 2.0) }), cvt::Density(), rows(false) },
+        sites, seed, historyDir);
     }
+    const cvt::Density rho = cvt::Density::function(exampleFourDensity, 1);
     if (which == "4" || which == "all")
     {
       // Regular hexagon with vertices at radius 2: bounding box [-2,2] x [-1.732,1.732].
-      run({ 4, cvt::PolygonDomain({ regularPolygon(6, 2.0) }),
-            cvt::Density::function(exampleFourDensity, 1), rows(true) },
+      run({ "4", cvt::PolygonDomain({ regularPolygon(6, 2.0) }), rho, rows(true) }, sites, seed,
+        historyDir);
+    }
+    if (which == "4r" || which == "all")
+    {
+      // The same hexagon turned by 30 degrees: bounding box [-1.732,1.732] x [-2,2].
+      run({ "4r", cvt::PolygonDomain({ regularPolygon(6, 2.0, M_PI / 6) }), rho, rows(true) },
         sites, seed, historyDir);
     }
   }

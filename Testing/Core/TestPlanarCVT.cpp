@@ -1,9 +1,11 @@
 // Planar CVTs computed end to end (PlanarCVTObjective + optimizers) against
 // the oracles of DESIGN.md: exact grid CVTs stay put, Lloyd decreases F,
-// L-BFGS converges on the paper's Example 3 and reaches the hexagonal
+// L-BFGS converges on the paper's Example 3, reaches the paper's Table IV
+// tolerance where F no longer resolves progress, and reaches the hexagonal
 // optimum G_eff = 5 / (36 sqrt 3) for many sites.
 #include "Objective/PlanarCVTObjective.h"
 
+#include "Optimization/LBFGSOptimizer.h"
 #include "Optimization/OptimizerFactory.h"
 #include "PlanarDomains.h"
 #include "Sampling/RandomSites.h"
@@ -69,9 +71,48 @@ TEST(PlanarCVT, LBFGSReachesTheToleranceOnExampleThree)
   const OptimizationResult result = solve(Method::LBFGS, domain, Density(), x);
   EXPECT_EQ(result.Reason, StopReason::GradientTolerance) << result.Message;
   EXPECT_LE(result.final().GradientNorm, 1e-7);
-  EXPECT_GT(result.final().Energy, 1.0355e-2);
+  // Below Lloyd's F after 1000 iterations (paper: 1.0379564e-2) and above
+  // the hexagonal bound 2 G A^2 / n, which no tessellation beats (local
+  // minima differ from run to run: the paper's L-BFGS(7) got 1.0369816e-2).
+  const double area = domain.area();
+  EXPECT_GT(result.final().Energy, 2.0 * HexagonalQuantizer * area * area / 2000);
   EXPECT_LT(result.final().Energy, 1.0385e-2);
   EXPECT_NO_THROW(checkSites(domain, x));
+}
+
+TEST(PlanarCVT, LBFGSReachesTableFourToleranceBelowRoundingOfF)
+{
+  // Paper Table IV: 100 random sites in [-1, 1]^2, stop at |grad F| <=
+  // 0.5e-15. F ~ 2.6e-2 then changes by ~1e-30 per step, far below its
+  // rounding (~3e-18): the line search must progress on the slopes.
+  const PolygonDomain square({ rectangleLoop(-1, -1, 1, 1) });
+  const Density rho;
+  for (std::uint64_t trial = 1; trial <= 5; ++trial)
+  {
+    Eigen::VectorXd x = randomSites(square, rho, 100, 1000 + trial);
+    PlanarCVTObjective objective(square, rho, 100);
+    LBFGSOptimizer optimizer(7);
+    optimizer.setGradientTolerance(0.5e-15);
+    optimizer.setMaximumIterations(1000);
+    const OptimizationResult result = optimizer.minimize(objective, x);
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    EXPECT_EQ(result.Reason, StopReason::GradientTolerance) << result.Message;
+    EXPECT_LE(result.final().GradientNorm, 0.5e-15);
+    // The state belongs to x: the gradient 2 m (x - c) recomputed from the
+    // objective's masses and centroids is the final one.
+    Eigen::VectorXd g(x.size());
+    for (Eigen::Index i = 0; i < 100; ++i)
+    {
+      g.segment<2>(2 * i) =
+        2.0 * objective.masses()[i] * (x.segment<2>(2 * i) - objective.centroids().segment<2>(2 * i));
+    }
+    EXPECT_NEAR(g.norm(), result.final().GradientNorm, 1e-16);
+    // F never rises by more than its rounding level.
+    for (std::size_t i = 1; i < result.History.size(); ++i)
+    {
+      EXPECT_LE(result.History[i].Energy, result.History[i - 1].Energy * (1.0 + 1e-12));
+    }
+  }
 }
 
 TEST(PlanarCVT, LBFGSKeepsSitesInsideANonConvexDomain)
