@@ -94,6 +94,7 @@ struct SurfaceDomain::Impl
   std::vector<int> VertexFaces;
   std::vector<std::vector<int>> Loops;
   std::vector<std::vector<int>> LoopFaces;
+  std::vector<std::array<int, 3>> EdgeLoops;
   std::vector<double> LoopLengths;
   std::vector<int> VertexOfInput;
   std::vector<int> InputMultiplicity; // input vertices merged into each domain vertex
@@ -597,6 +598,21 @@ SurfaceDomain SurfaceDomain::fromTriangles(
       d->LoopLengths.push_back(length);
     }
     report.BoundaryLoops = static_cast<long long>(d->Loops.size());
+    d->EdgeLoops.assign(d->Triangles.size(), { -1, -1, -1 });
+    for (std::size_t l = 0; l < d->Loops.size(); ++l)
+    {
+      for (std::size_t k = 0; k < d->Loops[l].size(); ++k)
+      {
+        const int t = d->LoopFaces[l][k];
+        for (int c = 0; c < 3; ++c)
+        {
+          if (d->Triangles[t][c] == d->Loops[l][k] && d->Adjacency[t][c] < 0)
+          {
+            d->EdgeLoops[t][c] = static_cast<int>(l);
+          }
+        }
+      }
+    }
   }
 
   // Geometry.
@@ -690,6 +706,10 @@ int SurfaceDomain::boundaryFace(int loop, int segment) const
 double SurfaceDomain::boundaryLength(int loop) const
 {
   return Internals->LoopLengths.at(static_cast<std::size_t>(loop));
+}
+const std::vector<std::array<int, 3>>& SurfaceDomain::edgeLoops() const
+{
+  return Internals->EdgeLoops;
 }
 const std::vector<int>& SurfaceDomain::vertexOfInput() const
 {

@@ -124,6 +124,11 @@ public:
   /// The triangle on the boundary segment (loop, segment).
   int boundaryFace(int loop, int segment) const;
 
+  /// The boundary loop that edge k (corner k to k + 1) of triangle t is
+  /// on, or -1 for an interior edge.
+  int boundaryLoopOfEdge(int t, int k) const { return edgeLoops()[t][k]; }
+  const std::vector<std::array<int, 3>>& edgeLoops() const;
+
   /// Length of each boundary loop.
   double boundaryLength(int loop) const;
 

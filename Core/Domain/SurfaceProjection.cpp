@@ -6,7 +6,7 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Simple_cartesian.h>
 
 #include <string>
 
@@ -14,7 +14,9 @@ namespace cvt
 {
 namespace
 {
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+// Closest points need no exact predicates (they construct a point anyway);
+// plain double arithmetic makes the tree's box tests several times faster.
+using Kernel = CGAL::Simple_cartesian<double>;
 using CPoint = Kernel::Point_3;
 using CTriangle = Kernel::Triangle_3;
 using CSegment = Kernel::Segment_3;

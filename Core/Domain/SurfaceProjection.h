@@ -1,6 +1,6 @@
 // Closest points on a triangle surface and on its boundary loops.
 //
-// CGAL AABB trees (Epick kernel): one over the triangles, one per boundary
+// CGAL AABB trees (double arithmetic): one over the triangles, one per boundary
 // loop over its segments. Built once; queries are const and thread-safe.
 // This is the only translation unit that instantiates the AABB tree.
 #ifndef CVT_DOMAIN_SURFACEPROJECTION_H

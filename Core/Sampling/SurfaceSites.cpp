@@ -103,8 +103,44 @@ std::pair<int, int> firstCoincidence(const Eigen::VectorXd& x)
 }
 } // namespace
 
-SurfaceSites randomSurfaceSites(
-  const SurfaceDomain& domain, const Density& density, long long count, std::uint64_t seed)
+std::vector<int> surfaceCorners(const SurfaceDomain& domain, double cornerDefect)
+{
+  std::vector<int> corners;
+  if (!(cornerDefect > 0.0) || !std::isfinite(cornerDefect))
+  {
+    return corners;
+  }
+  const std::vector<Point3>& v = domain.vertices();
+  std::vector<double> angles(v.size(), 0.0);
+  for (const Triangle& t : domain.triangles())
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const Eigen::Vector3d a = v[t[(k + 1) % 3]] - v[t[k]], b = v[t[(k + 2) % 3]] - v[t[k]];
+      angles[t[k]] += std::atan2(a.cross(b).norm(), a.dot(b));
+    }
+  }
+  std::vector<char> onBoundary(v.size(), 0);
+  for (const std::vector<int>& loop : domain.boundaryLoops())
+  {
+    for (int vertex : loop)
+    {
+      onBoundary[vertex] = 1;
+    }
+  }
+  for (std::size_t i = 0; i < v.size(); ++i)
+  {
+    const double full = onBoundary[i] ? M_PI : 2.0 * M_PI;
+    if (std::abs(full - angles[i]) >= cornerDefect)
+    {
+      corners.push_back(static_cast<int>(i));
+    }
+  }
+  return corners;
+}
+
+SurfaceSites randomSurfaceSites(const SurfaceDomain& domain, const Density& density,
+  long long count, std::uint64_t seed, double cornerDefect)
 {
   if (count < 1 || count > MaximumNumberOfSurfaceSites)
   {
@@ -143,11 +179,14 @@ SurfaceSites randomSurfaceSites(
       measure[l][k + 1] = measure[l][k] + w * (v[b] - v[a]).norm();
     }
   }
+  const std::vector<int> corners = surfaceCorners(domain, cornerDefect);
+  const long long cornerSites = static_cast<long long>(corners.size());
   std::vector<long long> perLoop(loops.size(), 0);
   long long boundarySites = 0;
   for (int iteration = 0; iteration < 4 && !loops.empty(); ++iteration)
   {
-    const double effective = std::max(1.0, static_cast<double>(count) - 0.5 * boundarySites);
+    const double effective =
+      std::max(1.0, static_cast<double>(count - cornerSites) - 0.5 * boundarySites);
     const double spacing = std::sqrt(2.0 * sqrtRhoTotal / (std::sqrt(3.0) * effective));
     boundarySites = 0;
     for (std::size_t l = 0; l < loops.size(); ++l)
@@ -156,30 +195,55 @@ SurfaceSites randomSurfaceSites(
       boundarySites += perLoop[l];
     }
   }
-  if (boundarySites >= count)
+  if (cornerSites + boundarySites >= count)
   {
     std::ostringstream msg;
-    msg << "too few sites: the surface has " << loops.size()
-        << " boundary loop(s), which take " << boundarySites << " of the " << count
-        << " sites (at least 3 each) and leave none for the interior";
+    msg << "too few sites: the surface's " << cornerSites << " corner(s) and " << loops.size()
+        << " boundary loop(s) take " << cornerSites + boundarySites << " of the " << count
+        << " sites (one per corner, at least 3 per loop) and leave none for the interior";
     throw InvalidSitesError(msg.str());
   }
 
   RandomGenerator random(seed);
   SurfaceSites sites;
   sites.Positions.resize(3 * count);
-  sites.Loops.assign(static_cast<std::size_t>(count), -1);
+  sites.Constraints.assign(static_cast<std::size_t>(count), FreeSite);
   long long next = 0;
+  std::vector<char> isCorner(v.size(), 0);
+  for (int corner : corners)
+  {
+    sites.Positions.segment<3>(3 * next) = v[corner];
+    sites.Constraints[next++] = FixedSite;
+    isCorner[corner] = 1;
+  }
   for (std::size_t l = 0; l < loops.size(); ++l)
   {
     const std::vector<int>& loop = loops[l];
     const std::vector<double>& m = measure[l];
     const double step = m.back() / static_cast<double>(perLoop[l]);
     const double offset = random.uniform() * step;
+    std::vector<double> cornerAt; // measure of the loop's corners
+    for (std::size_t k = 0; k < loop.size(); ++k)
+    {
+      if (isCorner[loop[k]])
+      {
+        cornerAt.push_back(m[k]);
+      }
+    }
     std::size_t segment = 0;
     for (long long k = 0; k < perLoop[l]; ++k)
     {
       const double u = offset + static_cast<double>(k) * step;
+      bool nearCorner = false;
+      for (double c : cornerAt)
+      {
+        const double gap = std::abs(u - c);
+        nearCorner = nearCorner || std::min(gap, m.back() - gap) < 0.5 * step;
+      }
+      if (nearCorner)
+      {
+        continue;
+      }
       while (segment + 1 < loop.size() && m[segment + 1] < u)
       {
         ++segment;
@@ -189,7 +253,7 @@ SurfaceSites randomSurfaceSites(
       const Point3& a = v[loop[segment]];
       const Point3& b = v[loop[(segment + 1) % loop.size()]];
       sites.Positions.segment<3>(3 * next) = (1.0 - s) * a + s * b;
-      sites.Loops[next] = static_cast<int>(l);
+      sites.Constraints[next] = static_cast<int>(l);
       ++next;
     }
   }
@@ -212,6 +276,7 @@ SurfaceSites randomSurfaceSites(
     }
   };
   const long long firstInterior = next;
+  // Boundary sites skipped near corners leave room for interior ones.
   for (; next < count; ++next)
   {
     sites.Positions.segment<3>(3 * next) = drawInterior();
@@ -234,7 +299,7 @@ SurfaceSites randomSurfaceSites(
   return sites;
 }
 
-SurfaceSites vertexSurfaceSites(const SurfaceDomain& domain)
+SurfaceSites vertexSurfaceSites(const SurfaceDomain& domain, double cornerDefect)
 {
   const std::vector<Point3>& v = domain.vertices();
   SurfaceSites sites;
@@ -243,14 +308,18 @@ SurfaceSites vertexSurfaceSites(const SurfaceDomain& domain)
   {
     sites.Positions.segment<3>(3 * static_cast<Eigen::Index>(i)) = v[i];
   }
-  sites.Loops.assign(v.size(), -1);
+  sites.Constraints.assign(v.size(), FreeSite);
   const std::vector<std::vector<int>>& loops = domain.boundaryLoops();
   for (std::size_t l = 0; l < loops.size(); ++l)
   {
     for (int vertex : loops[l])
     {
-      sites.Loops[vertex] = static_cast<int>(l);
+      sites.Constraints[vertex] = static_cast<int>(l);
     }
+  }
+  for (int corner : surfaceCorners(domain, cornerDefect))
+  {
+    sites.Constraints[corner] = FixedSite;
   }
   return sites;
 }
@@ -280,7 +349,7 @@ SurfaceSites projectedSurfaceSites(const SurfaceDomain& domain, const Eigen::Vec
   const double tolerance = 1e-12 * domain.diagonal();
   SurfaceSites sites;
   sites.Positions.resize(3 * n);
-  sites.Loops.assign(static_cast<std::size_t>(n), -1);
+  sites.Constraints.assign(static_cast<std::size_t>(n), FreeSite);
   for (Eigen::Index i = 0; i < n; ++i)
   {
     const Point3 p = points.segment<3>(3 * i);
@@ -294,13 +363,13 @@ SurfaceSites projectedSurfaceSites(const SurfaceDomain& domain, const Eigen::Vec
     for (int k = 0; k < 3; ++k)
     {
       const int l = vertexLoop[tri[k]];
-      if (l >= 0 && sites.Loops[i] != l)
+      if (l >= 0 && sites.Constraints[i] != l)
       {
         const BoundaryPoint b = domain.closestBoundaryPoint(p, l);
         if ((b.Position - s.Position).norm() <= tolerance)
         {
           position = b.Position;
-          sites.Loops[i] = l;
+          sites.Constraints[i] = l;
           break;
         }
       }
@@ -327,9 +396,9 @@ void checkSurfaceSites(const SurfaceDomain& domain, const SurfaceSites& sites)
       std::to_string(sites.Positions.size()) + " values");
   }
   const Eigen::Index n = sites.size();
-  if (static_cast<Eigen::Index>(sites.Loops.size()) != n)
+  if (static_cast<Eigen::Index>(sites.Constraints.size()) != n)
   {
-    throw InvalidSitesError("got " + std::to_string(sites.Loops.size()) +
+    throw InvalidSitesError("got " + std::to_string(sites.Constraints.size()) +
       " site constraints for " + std::to_string(n) + " sites");
   }
   const int loops = static_cast<int>(domain.boundaryLoops().size());
@@ -339,10 +408,11 @@ void checkSurfaceSites(const SurfaceDomain& domain, const SurfaceSites& sites)
     {
       throw InvalidSitesError("site " + std::to_string(i) + " has a non-finite coordinate");
     }
-    if (sites.Loops[i] < -1 || sites.Loops[i] >= loops)
+    if (sites.Constraints[i] < FixedSite || sites.Constraints[i] >= loops)
     {
-      throw InvalidSitesError("site " + std::to_string(i) + " is constrained to boundary loop " +
-        std::to_string(sites.Loops[i]) + ", but the surface has " + std::to_string(loops));
+      throw InvalidSitesError("site " + std::to_string(i) + " has constraint " +
+        std::to_string(sites.Constraints[i]) + ": neither free (-1), fixed (-2) nor one of the " +
+        std::to_string(loops) + " boundary loops");
     }
   }
   const std::pair<int, int> pair = firstCoincidence(sites.Positions);

@@ -10,6 +10,12 @@
 // 2D CVT goes as rho^(-1/(d+2))); a loop of length L gets about
 // \int_L ds / h sites (at least 3, so that a hole stays a hole), spaced
 // evenly in that measure.
+//
+// Corners of the surface — vertices where the mesh concentrates curvature:
+// an angle defect |2 pi - (sum of the angles at the vertex)| (pi - sum on
+// the boundary) of at least `cornerDefect` — can get a fixed site each, so
+// that the remesh keeps spikes, cone points and boundary corners that a
+// CVT would otherwise cut off (its sites sit at centroids, inside).
 #ifndef CVT_SAMPLING_SURFACESITES_H
 #define CVT_SAMPLING_SURFACESITES_H
 
@@ -22,29 +28,39 @@
 namespace cvt
 {
 
+/// The constraint of a site: free on the surface, fixed (at a corner), or,
+/// when >= 0, the boundary loop it moves along.
+constexpr int FreeSite = -1;
+constexpr int FixedSite = -2;
+
 /// Sites on a surface and their constraints.
 struct SurfaceSites
 {
   Eigen::VectorXd Positions; ///< stacked (x_0, y_0, z_0, x_1, ...)
-  /// Per site: the boundary loop it is constrained to, or -1 (free on the surface).
-  std::vector<int> Loops;
+  std::vector<int> Constraints; ///< per site: FreeSite, FixedSite or a loop index
 
   Eigen::Index size() const { return Positions.size() / 3; }
 };
 
-/// `count` distinct sites: on an open surface first the boundary sites
-/// (evenly spaced as described above, from a random offset), then the
-/// others drawn with probability proportional to area x rho: a triangle by
+/// The corners of the surface: vertices whose angle defect is at least
+/// `cornerDefect` radians (none when it is not finite and > 0).
+std::vector<int> surfaceCorners(const SurfaceDomain& domain, double cornerDefect);
+
+/// `count` distinct sites: first a fixed site at each corner (see
+/// surfaceCorners), then on an open surface the boundary sites (evenly spaced
+/// as described above, from a random offset, none within half a spacing of
+/// a corner), then the others drawn with probability proportional to area x rho: a triangle by
 /// its mass, a uniform point in it accepted with probability rho(x) /
 /// rho_max(triangle) (exact for constant and piecewise-linear rho). The same
 /// seed gives the same sites. Throws InvalidSitesError when count < 1,
 /// count exceeds MaximumNumberOfSurfaceSites, or count leaves no site for the
-/// interior after 3 per boundary loop.
-SurfaceSites randomSurfaceSites(
-  const SurfaceDomain& domain, const Density& density, long long count, std::uint64_t seed);
+/// interior after the corners and 3 per boundary loop.
+SurfaceSites randomSurfaceSites(const SurfaceDomain& domain, const Density& density,
+  long long count, std::uint64_t seed, double cornerDefect = 0.0);
 
-/// The mesh vertices as sites; vertices on a boundary loop are constrained to it.
-SurfaceSites vertexSurfaceSites(const SurfaceDomain& domain);
+/// The mesh vertices as sites; vertices on a boundary loop are constrained
+/// to it, corners (see surfaceCorners) are fixed.
+SurfaceSites vertexSurfaceSites(const SurfaceDomain& domain, double cornerDefect = 0.0);
 
 /// User points (stacked x, y, z), each moved to its nearest surface point;
 /// a point whose nearest surface point is on a boundary loop is constrained
@@ -56,7 +72,7 @@ SurfaceSites projectedSurfaceSites(const SurfaceDomain& domain, const Eigen::Vec
 constexpr long long MaximumNumberOfSurfaceSites = 50000000;
 
 /// Throws InvalidSitesError naming the first problem: sizes that do not
-/// match, no sites, a non-finite coordinate, a loop index out of range, or
+/// match, no sites, a non-finite coordinate, a constraint out of range, or
 /// two sites at the same point.
 void checkSurfaceSites(const SurfaceDomain& domain, const SurfaceSites& sites);
 
