@@ -4,6 +4,7 @@
 #   Density/ rho                       Integration/ simplex integrals, quadrature
 #   Delaunay/ CGAL triangulations      Voronoi/ restricted Voronoi diagrams
 #   Objective/ CVT energies            Optimization/ Lloyd, L-BFGS, ...
+#   Remesh/ surface remeshing (restricted Delaunay, quality)
 #   Sampling/ initial sites
 file(GLOB_RECURSE cvt_core_sources CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
@@ -38,3 +39,12 @@ if (VTKCVT_USE_TETGEN)
       "domains will be rejected")
   endif ()
 endif ()
+
+# nanoflann (Debian libnanoflann-dev, BSD, header-only): the kd-tree behind
+# the neighbour lists of surface sites (Voronoi/SiteNeighborhoods.cpp).
+find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp)
+if (NOT NANOFLANN_INCLUDE_DIR)
+  message(FATAL_ERROR "nanoflann.hpp not found: apt-get install libnanoflann-dev "
+    "(or run scripts/install-dependencies.sh)")
+endif ()
+target_include_directories(cvtcore PRIVATE "${NANOFLANN_INCLUDE_DIR}")

@@ -1,0 +1,161 @@
+#include "Objective/SurfaceCVTObjective.h"
+
+#include "Common/Errors.h"
+#include "Sampling/SurfaceSites.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace cvt
+{
+
+SurfaceCVTObjective::SurfaceCVTObjective(
+  const SurfaceDomain& domain, const Density& density, std::vector<int> constraints)
+  : Domain(domain)
+  , Constraints(std::move(constraints))
+  , Diagram(domain, density)
+  , BoundarySegments(Constraints.size(), -1)
+{
+  if (Constraints.empty())
+  {
+    throw InvalidSitesError("a surface CVT needs at least one site");
+  }
+  const int loops = static_cast<int>(domain.boundaryLoops().size());
+  for (std::size_t i = 0; i < Constraints.size(); ++i)
+  {
+    if (Constraints[i] < FixedSite || Constraints[i] >= loops)
+    {
+      throw InvalidSitesError("site " + std::to_string(i) + " has constraint " +
+        std::to_string(Constraints[i]) + ": neither free (-1), fixed (-2) nor one of the " +
+        std::to_string(loops) + " boundary loops");
+    }
+  }
+}
+
+void SurfaceCVTObjective::setStepLimit(double cellSizes)
+{
+  if (!(cellSizes > 0.0) || !std::isfinite(cellSizes))
+  {
+    throw InvalidArgumentError(
+      "the step limit must be finite and > 0 cell sizes, got " + std::to_string(cellSizes));
+  }
+  StepLimit = cellSizes;
+}
+
+double SurfaceCVTObjective::evaluate(
+  const Eigen::VectorXd& x, Eigen::VectorXd& gradient, Eigen::SparseMatrix<double>* hessian)
+{
+  if (hessian)
+  {
+    throw InvalidArgumentError("the surface CVT energy has no Hessian implementation");
+  }
+  if (x.size() != size())
+  {
+    throw InvalidSitesError("expected " + std::to_string(size()) + " site coordinates, got " +
+      std::to_string(x.size()));
+  }
+  Diagram.compute(x, TheRequest);
+  Diagram.gradient(SpatialGradient);
+  gradient = SpatialGradient;
+  const std::vector<int>& faces = Diagram.siteFaces();
+  const std::vector<Eigen::Vector3d>& normals = Domain.normals();
+  const Eigen::Index n = numberOfSites();
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    Eigen::Ref<Eigen::Vector3d> g = gradient.segment<3>(3 * i);
+    if (Constraints[i] == FixedSite)
+    {
+      g.setZero();
+    }
+    else if (Constraints[i] >= 0)
+    {
+      // Along the boundary: the tangent of the segment the site is on.
+      const BoundaryPoint b =
+        Domain.closestBoundaryPoint(x.segment<3>(3 * i), Constraints[i], BoundarySegments[i]);
+      BoundarySegments[i] = b.Segment;
+      const Eigen::Vector3d u = Domain.boundaryTangent(b.Loop, b.Segment);
+      g = g.dot(u) * u;
+    }
+    else if (faces[i] >= 0)
+    {
+      const Eigen::Vector3d& normal = normals[faces[i]];
+      g -= g.dot(normal) * normal; // paper eq. 7
+    }
+  }
+  return Diagram.energy();
+}
+
+Point3 SurfaceCVTObjective::project(Eigen::Index i, const Point3& p) const
+{
+  if (Constraints[i] >= 0)
+  {
+    return Domain.closestBoundaryPoint(p, Constraints[i], BoundarySegments[i]).Position;
+  }
+  const std::vector<int>& faces = Diagram.siteFaces();
+  const int hint = static_cast<std::size_t>(i) < faces.size() ? faces[i] : -1;
+  return Domain.closestPoint(p, hint).Position;
+}
+
+void SurfaceCVTObjective::retract(Eigen::VectorXd& x) const
+{
+  const Eigen::Index n = numberOfSites();
+  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 256),
+    [&](const tbb::blocked_range<Eigen::Index>& r) {
+      for (Eigen::Index i = r.begin(); i != r.end(); ++i)
+      {
+        if (Constraints[i] != FixedSite) // a fixed site's direction is zero
+        {
+          x.segment<3>(3 * i) = project(i, x.segment<3>(3 * i));
+        }
+      }
+    });
+}
+
+void SurfaceCVTObjective::lloydMap(const Eigen::VectorXd& x, Eigen::VectorXd& next) const
+{
+  const Eigen::Index n = numberOfSites();
+  next.resize(x.size());
+  const Eigen::VectorXd& m = Diagram.masses();
+  const Eigen::VectorXd& c = Diagram.centroids();
+  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 256),
+    [&](const tbb::blocked_range<Eigen::Index>& r) {
+      for (Eigen::Index i = r.begin(); i != r.end(); ++i)
+      {
+        // The constrained centroid: the 3D centroid projected (Du et al.
+        // 2003); an empty cell's site stays.
+        next.segment<3>(3 * i) = m[i] > 0.0 && Constraints[i] != FixedSite
+          ? project(i, c.segment<3>(3 * i))
+          : Point3(x.segment<3>(3 * i));
+      }
+    });
+}
+
+double SurfaceCVTObjective::admissibleStep(
+  const Eigen::VectorXd& /*x*/, const Eigen::VectorXd& d, double tMax) const
+{
+  const Eigen::VectorXd& areas = Diagram.areas();
+  const Eigen::Index n = numberOfSites();
+  if (areas.size() != n)
+  {
+    return tMax; // not evaluated yet
+  }
+  // Sites with (nearly) empty cells may still move a fraction of a typical cell.
+  const double floorArea = 0.25 * Domain.area() / static_cast<double>(n);
+  double t = tMax;
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    const double move = d.segment<3>(3 * i).norm();
+    if (move > 0.0)
+    {
+      const double reach = StepLimit * std::sqrt(std::max(areas[i], floorArea));
+      t = std::min(t, reach / move);
+    }
+  }
+  return t;
+}
+
+} // namespace cvt

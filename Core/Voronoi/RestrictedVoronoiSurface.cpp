@@ -1,0 +1,883 @@
+#include "Voronoi/RestrictedVoronoiSurface.h"
+
+#include "Common/Errors.h"
+#include "Integration/SpaceTriangleIntegrals.h"
+#include "Voronoi/SiteNeighborhoods.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <sstream>
+
+namespace cvt
+{
+namespace
+{
+// Triangles per unit of parallel work. Results are gathered per block and
+// summed in block order, so the partition must not depend on the threads.
+constexpr int TrianglesPerBlock = 32;
+
+// A triangle whose pieces cover less than this fraction of it (to rounding)
+// is searched again with more candidate sites.
+constexpr double CoverageTolerance = 1e-9;
+
+// A vertex of a piece polygon. Label names the edge from this vertex to the
+// next: a site j >= 0 for the bisector of (i, j), or -1 - k for edge k of
+// the mesh triangle (from its corner k to corner k + 1).
+struct PolygonVertex
+{
+  Eigen::Vector3d P;
+  int Label;
+};
+using Polygon = std::vector<PolygonVertex>;
+
+struct PieceRecord
+{
+  int Site;
+  int Face;
+  SpaceMoments Moments;
+  double Area;
+  double FaceDistance2; // squared distance from the site to the face
+  double Needed2;       // (2R)^2: the reach of neighbours this piece needed
+  int Loop;             // smallest boundary loop an edge of the piece lies on, or -1
+};
+
+// Neighbour lists are built this far beyond what the cells need, in units
+// of the cell size sqrt(area), so that they survive many small moves.
+constexpr double ListSkin = 0.5;
+// ... and with at least this many sites.
+constexpr int MinimumListSize = 12;
+
+// What one block of triangles produced.
+struct Block
+{
+  std::vector<PieceRecord> Pieces;
+  std::vector<std::vector<Point3>> Polygons; // parallel to Pieces, on request
+  std::vector<std::array<int, 3>> Duals;
+  // Sites whose list did not reach twice their piece's radius, and the
+  // squared radius they need: the block is computed again after a rebuild.
+  std::vector<std::pair<int, double>> ShortLists;
+  long long WideSearches = 0;
+  long long Incomplete = 0;
+};
+
+// Per-thread working storage, reused across triangles and evaluations.
+struct Scratch
+{
+  Polygon Current, Next;
+  std::vector<double> Side;
+  std::vector<int> Stack;
+  std::vector<int> Visited;
+  std::vector<std::uint64_t> Stamp; // Stamp[site] == StampValue: visited for this triangle
+  std::uint64_t StampValue = 0;
+  double Needed2 = 0.0; // (2R)^2 of the last clipped piece
+  bool Certified = true; // whether its list reached 2R
+};
+
+// Squared distance from p to triangle (a, b, c): the closest point by the
+// Voronoi regions of the triangle's features (Ericson, Real-Time Collision
+// Detection, 5.1.5).
+double squaredDistanceToTriangle(
+  const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
+{
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0)
+  {
+    return ap.squaredNorm();
+  }
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3)
+  {
+    return bp.squaredNorm();
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
+  {
+    const double v = d1 / (d1 - d3);
+    return (ap - v * ab).squaredNorm();
+  }
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6)
+  {
+    return cp.squaredNorm();
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
+  {
+    const double w = d2 / (d2 - d6);
+    return (ap - w * ac).squaredNorm();
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+  {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return (bp - w * (c - b)).squaredNorm();
+  }
+  const double denom = 1.0 / (va + vb + vc);
+  const double v = vb * denom, w = vc * denom;
+  return (ap - v * ab - w * ac).squaredNorm();
+}
+
+// Clips `in` to the side of site i of its bisector with site j: the
+// half-space (p - x_i).n <= h, n = x_j - x_i, h = |n|^2 / 2. Points on the
+// plane count as inside, so exact ties create no zero-length edges.
+// Returns false when nothing is cut (then `out` is untouched).
+bool clipByBisector(const Polygon& in, Polygon& out, std::vector<double>& side,
+  const Eigen::Vector3d& xi, const Eigen::Vector3d& n, double h, int j)
+{
+  const std::size_t m = in.size();
+  side.resize(m);
+  bool anyOutside = false;
+  for (std::size_t k = 0; k < m; ++k)
+  {
+    side[k] = (in[k].P - xi).dot(n) - h;
+    anyOutside = anyOutside || side[k] > 0.0;
+  }
+  if (!anyOutside)
+  {
+    return false;
+  }
+  out.clear();
+  for (std::size_t k = 0; k < m; ++k)
+  {
+    const std::size_t l = k + 1 == m ? 0 : k + 1;
+    const PolygonVertex& p = in[k];
+    const double sp = side[k], sq = side[l];
+    if (sp <= 0.0)
+    {
+      if (sq > 0.0)
+      {
+        if (sp == 0.0)
+        {
+          out.push_back({ p.P, j }); // leaves along the bisector from p itself
+        }
+        else
+        {
+          out.push_back(p);
+          out.push_back({ p.P + (sp / (sp - sq)) * (in[l].P - p.P), j });
+        }
+      }
+      else
+      {
+        out.push_back(p);
+      }
+    }
+    else if (sq < 0.0)
+    {
+      // Enters through edge p-q, which keeps p's label; (sq == 0: q itself
+      // is the entry point and is output in its own turn).
+      out.push_back({ p.P + (sp / (sp - sq)) * (in[l].P - p.P), p.Label });
+    }
+  }
+  if (out.size() < 3)
+  {
+    out.clear();
+  }
+  return true;
+}
+
+// rho on one mesh triangle.
+struct FaceDensity
+{
+  Density::Kind Kind = Density::Kind::Constant;
+  double Value = 1.0;                                 // constant, or rho at corner 0
+  Eigen::Vector3d Gradient = Eigen::Vector3d::Zero(); // in-plane slope (linear)
+};
+
+} // namespace
+
+struct RestrictedVoronoiSurface::Impl
+{
+  Impl(const SurfaceDomain& domain, const Density& density) : Domain(domain), Rho(density) {}
+
+  const SurfaceDomain Domain; // copies share the mesh
+  const Density Rho;
+  std::vector<FaceDensity> FaceDensities;
+  std::vector<int> VertexOrder, VertexParent; // breadth-first over mesh edges
+
+  Eigen::Index N = 0;
+  std::vector<Eigen::Vector3d> X;
+  SiteNeighborhoods Lists;
+  std::vector<double> Needed2; // per site: (2R)^2 of its largest piece, last evaluation
+  std::vector<int> VertexSeeds;
+  bool SeedsValid = false;
+
+  std::vector<Block> Blocks;
+  tbb::enumerable_thread_specific<Scratch> Scratches;
+
+  Eigen::VectorXd Masses, Centroids, Energies, Areas;
+  std::vector<int> SiteFaces;
+  std::vector<int> Contacts;
+  double TotalEnergy = 0.0;
+  std::vector<CellPiece> Pieces;
+  std::vector<std::array<int, 3>> Duals;
+  Statistics Stats;
+
+  void prepareDensity();
+  void prepareTopology();
+  void validateSites(const Eigen::VectorXd& sites);
+  void rebuildLists(const std::vector<std::pair<int, double>>& shortLists);
+  void locateVertices();
+  void computeBlocks(const Request& request);
+  int nearestSite(const Eigen::Vector3d& q, int start) const;
+  void processTriangle(int t, const Request& request, Block& block, Scratch& scratch) const;
+  bool clipCell(int t, int i, Scratch& scratch) const;
+  void recordPiece(int t, int i, const Polygon& polygon, const Request& request, Block& block) const;
+  void gather(const Request& request);
+};
+
+void RestrictedVoronoiSurface::Impl::prepareDensity()
+{
+  const std::vector<Triangle>& triangles = Domain.triangles();
+  const std::vector<Point3>& v = Domain.vertices();
+  FaceDensities.assign(triangles.size(), FaceDensity());
+  if (Rho.kind() == Density::Kind::Constant)
+  {
+    for (FaceDensity& f : FaceDensities)
+    {
+      f.Value = Rho.constantValue();
+    }
+  }
+  else if (Rho.kind() == Density::Kind::PiecewiseLinear)
+  {
+    Rho.checkVertexCount(v.size());
+    const std::vector<double>& values = Rho.vertexValues();
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+    {
+      // The in-plane gradient g of the linear interpolant: g = alpha e1 +
+      // beta e2 with g.e1 = rb - ra, g.e2 = rc - ra (a 2x2 Gram system).
+      const Triangle& tri = triangles[t];
+      const Eigen::Vector3d e1 = v[tri[1]] - v[tri[0]], e2 = v[tri[2]] - v[tri[0]];
+      const double r0 = values[tri[0]], d1 = values[tri[1]] - r0, d2 = values[tri[2]] - r0;
+      const double g11 = e1.dot(e1), g12 = e1.dot(e2), g22 = e2.dot(e2);
+      const double det = g11 * g22 - g12 * g12;
+      const double alpha = (d1 * g22 - d2 * g12) / det;
+      const double beta = (d2 * g11 - d1 * g12) / det;
+      FaceDensity& f = FaceDensities[t];
+      f.Kind = Density::Kind::PiecewiseLinear;
+      f.Value = r0;
+      f.Gradient = alpha * e1 + beta * e2;
+    }
+  }
+  else
+  {
+    for (FaceDensity& f : FaceDensities)
+    {
+      f.Kind = Density::Kind::Function;
+    }
+  }
+}
+
+void RestrictedVoronoiSurface::Impl::prepareTopology()
+{
+  // Vertex adjacency from the triangles, then a breadth-first order: a
+  // vertex's walk to its nearest site starts from its parent's answer.
+  const std::vector<Triangle>& triangles = Domain.triangles();
+  const int nv = static_cast<int>(Domain.numberOfVertices());
+  std::vector<int> offsets(nv + 1, 0), adjacent;
+  for (const Triangle& t : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      offsets[t[k] + 1] += 2;
+    }
+  }
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  adjacent.resize(offsets.back());
+  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+  for (const Triangle& t : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      adjacent[fill[t[k]]++] = t[(k + 1) % 3];
+      adjacent[fill[t[k]]++] = t[(k + 2) % 3];
+    }
+  }
+  VertexOrder.clear();
+  VertexParent.assign(nv, -1);
+  std::vector<char> seen(nv, 0);
+  for (int root = 0; root < nv; ++root)
+  {
+    if (seen[root])
+    {
+      continue;
+    }
+    seen[root] = 1;
+    std::size_t head = VertexOrder.size();
+    VertexOrder.push_back(root);
+    for (; head < VertexOrder.size(); ++head)
+    {
+      const int v = VertexOrder[head];
+      for (int e = offsets[v]; e < offsets[v + 1]; ++e)
+      {
+        const int w = adjacent[e];
+        if (!seen[w])
+        {
+          seen[w] = 1;
+          VertexParent[w] = v;
+          VertexOrder.push_back(w);
+        }
+      }
+    }
+  }
+
+}
+
+void RestrictedVoronoiSurface::Impl::validateSites(const Eigen::VectorXd& sites)
+{
+  if (sites.size() == 0 || sites.size() % 3 != 0)
+  {
+    throw InvalidSitesError("site coordinates must come in (x, y, z) triples, got " +
+      std::to_string(sites.size()) + " values");
+  }
+  const Eigen::Index n = sites.size() / 3;
+  if (n > std::numeric_limits<int>::max() / 2)
+  {
+    throw InvalidSitesError("too many sites: " + std::to_string(n));
+  }
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    if (!sites.segment<3>(3 * i).allFinite())
+    {
+      throw InvalidSitesError("site " + std::to_string(i) + " has a non-finite coordinate");
+    }
+  }
+  if (n != N)
+  {
+    N = n;
+    SeedsValid = false;
+    Needed2.assign(static_cast<std::size_t>(n), 0.0);
+  }
+  X.resize(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    X[i] = sites.segment<3>(3 * i);
+  }
+}
+
+// New neighbour lists reaching, for every site, beyond what its cells
+// needed at the last evaluation (or now, for the sites in `shortLists`),
+// by a skin of ListSkin cell sizes.
+void RestrictedVoronoiSurface::Impl::rebuildLists(const std::vector<std::pair<int, double>>& shortLists)
+{
+  const Eigen::Index n = N;
+  for (const auto& [site, needed2] : shortLists)
+  {
+    Needed2[site] = std::max(Needed2[site], needed2);
+  }
+  const double typicalArea = Domain.area() / static_cast<double>(n);
+  std::vector<double> radius2(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    const double cellArea = Areas.size() == n && Areas[i] > 0.0 ? Areas[i] : typicalArea;
+    const double r = std::sqrt(Needed2[i]) + ListSkin * std::sqrt(cellArea);
+    radius2[i] = r * r;
+  }
+  Lists.rebuild(X, radius2, MinimumListSize);
+  ++Stats.ListRebuilds;
+}
+
+int RestrictedVoronoiSurface::Impl::nearestSite(const Eigen::Vector3d& q, int s) const
+{
+  double best = (q - X[s]).squaredNorm();
+  for (;;)
+  {
+    int next = -1;
+    for (int e = Lists.begin(s); e < Lists.end(s); ++e)
+    {
+      const int j = Lists.site(e);
+      const double d = (q - X[j]).squaredNorm();
+      if (d < best)
+      {
+        best = d;
+        next = j;
+      }
+    }
+    if (next < 0)
+    {
+      return s;
+    }
+    s = next;
+  }
+}
+
+void RestrictedVoronoiSurface::Impl::locateVertices()
+{
+  const std::vector<Point3>& v = Domain.vertices();
+  const int nv = static_cast<int>(v.size());
+  if (!SeedsValid)
+  {
+    VertexSeeds.assign(nv, 0);
+    for (int vertex : VertexOrder)
+    {
+      const int start = VertexParent[vertex] >= 0 ? VertexSeeds[VertexParent[vertex]] : 0;
+      VertexSeeds[vertex] = nearestSite(v[vertex], start);
+    }
+    SeedsValid = true;
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<int>(0, nv, 1024), [&](const tbb::blocked_range<int>& r) {
+    for (int vertex = r.begin(); vertex != r.end(); ++vertex)
+    {
+      VertexSeeds[vertex] = nearestSite(v[vertex], VertexSeeds[vertex]);
+    }
+  });
+}
+
+// The piece of cell i on triangle t into scratch.Current; false when empty.
+bool RestrictedVoronoiSurface::Impl::clipCell(int t, int i, Scratch& s) const
+{
+  const Triangle& tri = Domain.triangles()[t];
+  const std::vector<Point3>& v = Domain.vertices();
+  s.Current.clear();
+  s.Current.push_back({ v[tri[0]], -1 });
+  s.Current.push_back({ v[tri[1]], -2 });
+  s.Current.push_back({ v[tri[2]], -3 });
+  const Eigen::Vector3d& xi = X[i];
+  double radius2 = 0.0;
+  for (const PolygonVertex& p : s.Current)
+  {
+    radius2 = std::max(radius2, (p.P - xi).squaredNorm());
+  }
+  for (int e = Lists.begin(i); e < Lists.end(i); ++e)
+  {
+    // The bisector is at distance |x_j - x_i| / 2 from x_i: beyond the
+    // polygon's radius it cannot cut, nor can any farther neighbour's.
+    const double d2 = Lists.distance2(e);
+    if (d2 > 4.0 * radius2)
+    {
+      break;
+    }
+    const int j = Lists.site(e);
+    const Eigen::Vector3d n = X[j] - xi;
+    if (clipByBisector(s.Current, s.Next, s.Side, xi, n, 0.5 * d2, j))
+    {
+      s.Current.swap(s.Next);
+      if (s.Current.empty())
+      {
+        // Each bisector half-space contains the cell: empty is final.
+        s.Needed2 = 0.0;
+        s.Certified = true;
+        return false;
+      }
+      radius2 = 0.0;
+      for (const PolygonVertex& p : s.Current)
+      {
+        radius2 = std::max(radius2, (p.P - xi).squaredNorm());
+      }
+    }
+  }
+  // Exact only if every site within 2R is listed; otherwise the piece may
+  // be too large (never too small) and the list too short.
+  s.Needed2 = 4.0 * radius2;
+  s.Certified = s.Needed2 <= Lists.guaranteed2(i);
+  return true;
+}
+
+void RestrictedVoronoiSurface::Impl::recordPiece(
+  int t, int i, const Polygon& polygon, const Request& request, Block& block) const
+{
+  const Triangle& tri = Domain.triangles()[t];
+  const std::vector<Point3>& v = Domain.vertices();
+  const Eigen::Vector3d& normal = Domain.normals()[t];
+  const FaceDensity& rho = FaceDensities[t];
+  const Eigen::Vector3d& xi = X[i];
+  PieceRecord record;
+  record.Site = i;
+  record.Face = t;
+  record.Area = 0.0;
+  const Eigen::Vector3d& p0 = polygon[0].P;
+  const Eigen::Vector3d& corner = v[tri[0]];
+  const auto linear = [&](const Eigen::Vector3d& p) { return rho.Value + rho.Gradient.dot(p - corner); };
+  const double r0 = rho.Kind == Density::Kind::PiecewiseLinear ? linear(p0) : 0.0;
+  for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
+  {
+    const Eigen::Vector3d& p1 = polygon[k].P;
+    const Eigen::Vector3d& p2 = polygon[k + 1].P;
+    const double area = 0.5 * normal.dot((p1 - p0).cross(p2 - p0));
+    record.Area += area;
+    switch (rho.Kind)
+    {
+      case Density::Kind::Constant:
+        integrateSpaceTriangleConstant(p0, p1, p2, area, xi, rho.Value, record.Moments);
+        break;
+      case Density::Kind::PiecewiseLinear:
+        integrateSpaceTriangleLinear(p0, p1, p2, area, r0, linear(p1), linear(p2), xi, record.Moments);
+        break;
+      case Density::Kind::Function:
+        integrateSpaceTriangleQuadrature(p0, p1, p2, area, xi, Rho, Rho.subdivisions(), record.Moments);
+        break;
+    }
+  }
+  record.FaceDistance2 = squaredDistanceToTriangle(xi, v[tri[0]], v[tri[1]], v[tri[2]]);
+  record.Loop = -1;
+  for (const PolygonVertex& p : polygon)
+  {
+    if (p.Label < 0)
+    {
+      const int loop = Domain.boundaryLoopOfEdge(t, -1 - p.Label);
+      if (loop >= 0 && (record.Loop < 0 || loop < record.Loop))
+      {
+        record.Loop = loop;
+      }
+    }
+  }
+  block.Pieces.push_back(record);
+  if (request.Pieces)
+  {
+    std::vector<Point3> points;
+    points.reserve(polygon.size());
+    for (const PolygonVertex& p : polygon)
+    {
+      points.push_back(p.P);
+    }
+    block.Polygons.push_back(std::move(points));
+  }
+  if (request.DualTriangles)
+  {
+    // Where the edge into vertex k lies on the bisector with j and the edge
+    // out of it on the bisector with l, cells i, j, l meet; walking the
+    // piece counter-clockwise, (i, j, l) is counter-clockwise too.
+    const std::size_t m = polygon.size();
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      const int in = polygon[k == 0 ? m - 1 : k - 1].Label;
+      const int out = polygon[k].Label;
+      if (in >= 0 && out >= 0 && in != out)
+      {
+        std::array<int, 3> dual = { i, in, out };
+        std::rotate(dual.begin(), std::min_element(dual.begin(), dual.end()), dual.end());
+        block.Duals.push_back(dual);
+      }
+    }
+  }
+}
+
+void RestrictedVoronoiSurface::Impl::processTriangle(
+  int t, const Request& request, Block& block, Scratch& s) const
+{
+  const Triangle& tri = Domain.triangles()[t];
+  const double faceArea = Domain.areas()[t];
+  ++s.StampValue;
+  s.Stack.clear();
+  s.Visited.clear();
+  const auto push = [&s](int site) {
+    if (s.Stamp[site] != s.StampValue)
+    {
+      s.Stamp[site] = s.StampValue;
+      s.Stack.push_back(site);
+      s.Visited.push_back(site);
+    }
+  };
+  // The nearest sites of the corners: their pieces contain the corners.
+  for (int k = 0; k < 3; ++k)
+  {
+    push(VertexSeeds[tri[k]]);
+  }
+  double covered = 0.0;
+  const auto flood = [&]() {
+    while (!s.Stack.empty())
+    {
+      const int i = s.Stack.back();
+      s.Stack.pop_back();
+      if (!clipCell(t, i, s))
+      {
+        continue;
+      }
+      if (!s.Certified)
+      {
+        block.ShortLists.emplace_back(i, s.Needed2);
+      }
+      const std::size_t before = block.Pieces.size();
+      recordPiece(t, i, s.Current, request, block);
+      block.Pieces.back().Needed2 = s.Needed2;
+      const double area = block.Pieces.back().Area;
+      if (!(area > 0.0))
+      {
+        // A degenerate sliver: nothing to integrate, nothing to cross.
+        block.Pieces.resize(before);
+        if (request.Pieces)
+        {
+          block.Polygons.resize(before);
+        }
+        continue;
+      }
+      covered += area;
+      for (const PolygonVertex& p : s.Current)
+      {
+        if (p.Label >= 0)
+        {
+          push(p.Label);
+        }
+      }
+    }
+  };
+  flood();
+  // A seed whose piece is empty (a corner on a cell boundary) or rounding
+  // hiding a piece behind a degenerate one: then also try the listed
+  // neighbours of every site tried so far (twice at most).
+  for (int round = 0; round < 2 && !(std::abs(covered - faceArea) <= CoverageTolerance * faceArea);
+       ++round)
+  {
+    if (round == 0)
+    {
+      ++block.WideSearches;
+    }
+    const std::vector<int> tried = s.Visited;
+    for (int i : tried)
+    {
+      for (int e = Lists.begin(i); e < Lists.end(i); ++e)
+      {
+        push(Lists.site(e));
+      }
+    }
+    flood();
+  }
+  if (!(std::abs(covered - faceArea) <= CoverageTolerance * faceArea))
+  {
+    ++block.Incomplete;
+  }
+}
+
+void RestrictedVoronoiSurface::Impl::gather(const Request& request)
+{
+  const Eigen::Index n = N;
+  Masses.setZero(n);
+  Energies.setZero(n);
+  Areas.setZero(n);
+  Eigen::VectorXd moments = Eigen::VectorXd::Zero(3 * n);
+  SiteFaces.assign(static_cast<std::size_t>(n), -1);
+  Contacts.assign(static_cast<std::size_t>(n), -1);
+  Needed2.assign(static_cast<std::size_t>(n), 0.0);
+  std::vector<double> faceDistance(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
+  Pieces.clear();
+  Duals.clear();
+  long long pieces = 0;
+  for (const Block& block : Blocks)
+  {
+    pieces += static_cast<long long>(block.Pieces.size());
+    Stats.WideSearches += block.WideSearches;
+    Stats.IncompleteTriangles += block.Incomplete;
+    for (std::size_t k = 0; k < block.Pieces.size(); ++k)
+    {
+      const PieceRecord& r = block.Pieces[k];
+      Masses[r.Site] += r.Moments.Mass;
+      moments.segment<3>(3 * r.Site) += r.Moments.Moment;
+      Energies[r.Site] += r.Moments.Energy;
+      Areas[r.Site] += r.Area;
+      Needed2[r.Site] = std::max(Needed2[r.Site], r.Needed2);
+      if (r.Loop >= 0 && (Contacts[r.Site] < 0 || r.Loop < Contacts[r.Site]))
+      {
+        Contacts[r.Site] = r.Loop;
+      }
+      if (r.FaceDistance2 < faceDistance[r.Site])
+      {
+        faceDistance[r.Site] = r.FaceDistance2;
+        SiteFaces[r.Site] = r.Face;
+      }
+      if (request.Pieces)
+      {
+        CellPiece piece;
+        piece.Site = r.Site;
+        piece.Face = r.Face;
+        piece.Vertices = block.Polygons[k];
+        piece.Mass = r.Moments.Mass;
+        piece.Centroid = r.Moments.Mass > 0.0 ? Point3(r.Moments.Moment / r.Moments.Mass)
+                                              : piece.Vertices.front();
+        piece.Energy = r.Moments.Energy;
+        Pieces.push_back(std::move(piece));
+      }
+    }
+    if (request.DualTriangles)
+    {
+      Duals.insert(Duals.end(), block.Duals.begin(), block.Duals.end());
+    }
+  }
+  Stats.Pieces = pieces;
+  Centroids.resize(3 * n);
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    Centroids.segment<3>(3 * i) =
+      Masses[i] > 0.0 ? Eigen::Vector3d(moments.segment<3>(3 * i) / Masses[i]) : X[i];
+  }
+  TotalEnergy = Energies.sum();
+  if (request.DualTriangles)
+  {
+    std::sort(Duals.begin(), Duals.end());
+    Duals.erase(std::unique(Duals.begin(), Duals.end()), Duals.end());
+  }
+}
+
+RestrictedVoronoiSurface::RestrictedVoronoiSurface(const SurfaceDomain& domain, const Density& density)
+  : Internals(std::make_unique<Impl>(domain, density))
+{
+  Internals->prepareDensity();
+  Internals->prepareTopology();
+}
+
+RestrictedVoronoiSurface::~RestrictedVoronoiSurface() = default;
+
+void RestrictedVoronoiSurface::Impl::computeBlocks(const Request& request)
+{
+  const int nt = static_cast<int>(Domain.numberOfTriangles());
+  const int blocks = (nt + TrianglesPerBlock - 1) / TrianglesPerBlock;
+  Blocks.resize(static_cast<std::size_t>(blocks));
+  const auto run = [&](const tbb::blocked_range<int>& r) {
+    Scratch& s = Scratches.local();
+    if (s.Stamp.size() != static_cast<std::size_t>(N))
+    {
+      s.Stamp.assign(static_cast<std::size_t>(N), 0);
+      s.StampValue = 0;
+    }
+    for (int b = r.begin(); b != r.end(); ++b)
+    {
+      Block& block = Blocks[b];
+      block.Pieces.clear();
+      block.Polygons.clear();
+      block.Duals.clear();
+      block.ShortLists.clear();
+      block.WideSearches = block.Incomplete = 0;
+      const int end = std::min(nt, (b + 1) * TrianglesPerBlock);
+      for (int t = b * TrianglesPerBlock; t < end; ++t)
+      {
+        processTriangle(t, request, block, s);
+      }
+    }
+  };
+  if (Rho.kind() == Density::Kind::Function && !Rho.threadSafe())
+  {
+    run(tbb::blocked_range<int>(0, blocks));
+  }
+  else
+  {
+    tbb::parallel_for(tbb::blocked_range<int>(0, blocks), run);
+  }
+}
+
+void RestrictedVoronoiSurface::compute(const Eigen::VectorXd& sites, const Request& request)
+{
+  Impl& d = *Internals;
+  d.validateSites(sites);
+  try
+  {
+    if (!d.Lists.built(d.N))
+    {
+      d.rebuildLists({});
+    }
+    else
+    {
+      // The sites moved: keep the lists unless some cell is predicted to
+      // outgrow its list (it needed more at the last evaluation than the
+      // list now guarantees).
+      d.Lists.update(d.X);
+      bool predictedShort = false;
+      for (Eigen::Index i = 0; i < d.N && !predictedShort; ++i)
+      {
+        predictedShort = d.Needed2[i] > d.Lists.guaranteed2(i);
+      }
+      if (predictedShort)
+      {
+        d.rebuildLists({});
+      }
+    }
+    d.locateVertices();
+    // A list shorter than a cell needs shows when the cell is clipped: then
+    // rebuild the lists with that reach and compute again. The clipped
+    // piece with too few bisectors is larger than the true one, so its
+    // radius is enough: one more pass always suffices.
+    for (int pass = 0;; ++pass)
+    {
+      d.computeBlocks(request);
+      std::vector<std::pair<int, double>> shortLists;
+      for (const Block& block : d.Blocks)
+      {
+        shortLists.insert(shortLists.end(), block.ShortLists.begin(), block.ShortLists.end());
+      }
+      if (shortLists.empty())
+      {
+        break;
+      }
+      if (pass == 2)
+      {
+        throw NumericalError("restricted Voronoi diagram: neighbour lists keep falling short");
+      }
+      ++d.Stats.ShortListPasses;
+      d.rebuildLists(shortLists);
+      d.locateVertices();
+    }
+  }
+  catch (const Error&)
+  {
+    // Leave no half-updated state behind: the next compute starts afresh.
+    d.SeedsValid = false;
+    d.N = 0;
+    throw;
+  }
+  ++d.Stats.Evaluations;
+  d.gather(request);
+}
+
+Eigen::Index RestrictedVoronoiSurface::numberOfSites() const
+{
+  return Internals->N;
+}
+double RestrictedVoronoiSurface::energy() const
+{
+  return Internals->TotalEnergy;
+}
+const Eigen::VectorXd& RestrictedVoronoiSurface::masses() const
+{
+  return Internals->Masses;
+}
+const Eigen::VectorXd& RestrictedVoronoiSurface::centroids() const
+{
+  return Internals->Centroids;
+}
+const Eigen::VectorXd& RestrictedVoronoiSurface::energies() const
+{
+  return Internals->Energies;
+}
+const Eigen::VectorXd& RestrictedVoronoiSurface::areas() const
+{
+  return Internals->Areas;
+}
+const std::vector<int>& RestrictedVoronoiSurface::siteFaces() const
+{
+  return Internals->SiteFaces;
+}
+const std::vector<int>& RestrictedVoronoiSurface::boundaryContacts() const
+{
+  return Internals->Contacts;
+}
+const std::vector<RestrictedVoronoiSurface::CellPiece>& RestrictedVoronoiSurface::cellPieces() const
+{
+  return Internals->Pieces;
+}
+const std::vector<std::array<int, 3>>& RestrictedVoronoiSurface::dualTriangles() const
+{
+  return Internals->Duals;
+}
+const RestrictedVoronoiSurface::Statistics& RestrictedVoronoiSurface::statistics() const
+{
+  return Internals->Stats;
+}
+
+void RestrictedVoronoiSurface::gradient(Eigen::VectorXd& g) const
+{
+  const Impl& d = *Internals;
+  g.resize(3 * d.N);
+  for (Eigen::Index i = 0; i < d.N; ++i)
+  {
+    g.segment<3>(3 * i) = 2.0 * d.Masses[i] * (d.X[i] - d.Centroids.segment<3>(3 * i));
+  }
+}
+
+} // namespace cvt

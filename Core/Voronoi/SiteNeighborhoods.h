@@ -1,0 +1,76 @@
+// The sites near each site, kept across evaluations, with a guarantee.
+//
+// Clipping a restricted Voronoi cell needs the bisectors of the sites that
+// can cut it: by the security-radius theorem (Lévy and Bonneel 2012; Ray et
+// al. 2018), a polygon around x_i all of whose points are within R of x_i
+// is cut by no site farther than 2R from x_i. So a list of every site
+// within a guaranteed radius g_i >= 2R, in order of distance, clips the
+// cell exactly, and no 3D Delaunay triangulation is needed. That matters
+// for sites on a surface: their Delaunay tetrahedra are mostly slivers
+// that flip at the smallest move, so a kept-and-repaired triangulation is
+// rebuilt almost every evaluation, at a cost several times that of the
+// whole restricted diagram (see BENCHMARKS.md).
+//
+// Lists are Verlet lists: built with a kd-tree (nanoflann) from radii
+// r_i, they stay valid while the sites move; after moves d_i since the
+// build, every site within g_i = r_i - d_i - max_j d_j of x_i is still
+// listed. update() re-sorts the lists by the current distances and
+// recomputes g_i; rebuild() makes new lists with the radii the caller
+// asks for (the restricted diagram asks for 2R of its cells plus a skin).
+// Ties in distance are ordered by site index: the lists, hence the
+// clipping order, depend only on the current sites.
+#ifndef CVT_VORONOI_SITENEIGHBORHOODS_H
+#define CVT_VORONOI_SITENEIGHBORHOODS_H
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <vector>
+
+namespace cvt
+{
+
+class SiteNeighborhoods
+{
+public:
+  SiteNeighborhoods();
+  ~SiteNeighborhoods();
+  SiteNeighborhoods(const SiteNeighborhoods&) = delete;
+  SiteNeighborhoods& operator=(const SiteNeighborhoods&) = delete;
+
+  /// Whether lists exist for `n` sites.
+  bool built(Eigen::Index n) const;
+
+  /// New lists for the sites `x`: site i lists every other site within
+  /// sqrt(radius2[i]) of it, and at least its `minimum` nearest. Throws
+  /// InvalidSitesError for coincident sites.
+  void rebuild(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& radius2,
+    int minimum);
+
+  /// The sites moved to `x` (same number): re-sorts each list by distance
+  /// and updates the guaranteed radii.
+  void update(const std::vector<Eigen::Vector3d>& x);
+
+  /// List of site i: entries [begin(i), end(i)).
+  int begin(Eigen::Index i) const { return Offsets[i]; }
+  int end(Eigen::Index i) const { return Offsets[i + 1]; }
+  int site(int e) const { return Sites[e]; }
+  /// Squared current distance of entry e from its list's site.
+  double distance2(int e) const { return Distances2[e]; }
+  /// g_i^2: every site within g_i of x_i is listed (infinite when the list
+  /// holds every other site).
+  double guaranteed2(Eigen::Index i) const { return Guaranteed2[i]; }
+
+  /// Number of rebuilds so far.
+  long long rebuilds() const { return Rebuilds; }
+
+private:
+  std::vector<int> Offsets, Sites;
+  std::vector<double> Distances2, Guaranteed2, BuildRadius;
+  std::vector<Eigen::Vector3d> BuildPositions;
+  long long Rebuilds = 0;
+};
+
+} // namespace cvt
+
+#endif
