@@ -1,0 +1,82 @@
+// Isotropic surface remeshing by constrained CVT (paper §6): initial sites
+// on the surface, the constrained CVT energy minimised by L-BFGS (default)
+// or Lloyd, and the restricted Delaunay triangulation of the result.
+//
+// On an open surface the remesh's boundary must run through sites on the
+// boundary: a free site whose cell still reaches the boundary after the
+// optimization joins the boundary loop it reaches, and the optimization
+// continues (at most 3 rounds of at most 30 iterations), so the boundary
+// gets as many sites as the interior spacing calls for.
+//
+// This is the whole of what vtkCCVTRemesher does, without VTK.
+#ifndef CVT_REMESH_SURFACEREMESHER_H
+#define CVT_REMESH_SURFACEREMESHER_H
+
+#include "Density/Density.h"
+#include "Domain/SurfaceDomain.h"
+#include "Optimization/OptimizationResult.h"
+#include "Optimization/Optimizer.h"
+#include "Optimization/OptimizerFactory.h"
+#include "Remesh/RestrictedDelaunaySurface.h"
+#include "Sampling/SurfaceSites.h"
+#include "Voronoi/RestrictedVoronoiSurface.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace cvt
+{
+
+struct SurfaceRemeshParameters
+{
+  enum class InitialSites
+  {
+    Random,       ///< NumberOfSites by area x rho, from RandomSeed
+    MeshVertices, ///< the mesh vertices (paper §6.3)
+    Given         ///< GivenSites, projected on the surface
+  };
+  InitialSites Initial = InitialSites::Random;
+  long long NumberOfSites = 1000;
+  std::uint64_t RandomSeed = 0;
+  Eigen::VectorXd GivenSites; ///< stacked x, y, z
+  /// Vertices with an angle defect of at least this (radians) get a fixed
+  /// site: the remesh keeps the surface's spikes and corners (0: none).
+  double CornerDefect = 0.0;
+
+  Method TheMethod = Method::LBFGS; ///< Lloyd or LBFGS
+  int LBFGSMemory = 7;
+  int MaximumIterations = 100;
+  /// Stop when |grad F| <= max(GradientTolerance, RelativeGradientTolerance
+  /// |grad F(X_0)|): an absolute bound and one relative to the start.
+  double GradientTolerance = 0.0;
+  double RelativeGradientTolerance = 1e-3;
+
+  bool KeepCells = false; ///< keep the restricted Voronoi cells for output
+};
+
+struct SurfaceRemeshResult
+{
+  SurfaceSites Sites;                  ///< the final sites (the vertices)
+  std::vector<Triangle> Triangles;     ///< the remesh, oriented like the input
+  RestrictedDelaunaySurface::Report Mesh;
+  OptimizationResult Optimization;
+  std::string OptimizerName;
+  double Energy = 0.0;
+  Eigen::VectorXd Masses;   ///< per site
+  Eigen::VectorXd Gradient; ///< constrained, per site (stacked)
+  std::vector<RestrictedVoronoiSurface::CellPiece> Cells; ///< when KeepCells
+  /// Free sites moved onto a boundary loop because their cell reached it
+  /// (the boundary sampling was too sparse there).
+  long long BoundarySitesAdded = 0;
+};
+
+/// Runs the remeshing. The callback (progress, abort) is called after every
+/// iteration. Throws cvt::Error for bad parameters or sites.
+SurfaceRemeshResult remeshSurface(const SurfaceDomain& domain, const Density& density,
+  const SurfaceRemeshParameters& parameters,
+  const Optimizer::IterationCallback& callback = Optimizer::IterationCallback());
+
+} // namespace cvt
+
+#endif

@@ -1,0 +1,203 @@
+// Remeshing: the restricted Delaunay triangulation of known samplings, the
+// quality of the bunny remesh at 5000 vertices (the targets), open
+// surfaces keeping their boundary loops, determinism and bad parameters.
+#include "Common/Errors.h"
+#include "Remesh/MeshQuality.h"
+#include "Remesh/RestrictedDelaunaySurface.h"
+#include "Remesh/SurfaceRemesher.h"
+#include "Sampling/SurfaceSites.h"
+#include "Voronoi/RestrictedVoronoiSurface.h"
+
+#include "SurfaceTestShapes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+using namespace cvt;
+using namespace cvt::testing;
+
+namespace
+{
+std::vector<Point3> pointsOf(const SurfaceSites& sites)
+{
+  std::vector<Point3> points(static_cast<std::size_t>(sites.size()));
+  for (Eigen::Index i = 0; i < sites.size(); ++i)
+  {
+    points[i] = sites.Positions.segment<3>(3 * i);
+  }
+  return points;
+}
+
+// Every output triangle faces the way the input does where it lies.
+void expectOrientedLike(const SurfaceDomain& input, const std::vector<Point3>& points,
+  const std::vector<Triangle>& triangles)
+{
+  long long against = 0;
+  for (const Triangle& t : triangles)
+  {
+    const Point3 centre = (points[t[0]] + points[t[1]] + points[t[2]]) / 3.0;
+    const Eigen::Vector3d n = (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]);
+    against += n.dot(input.normals()[input.closestPoint(centre).Face]) <= 0.0;
+  }
+  EXPECT_EQ(against, 0) << "triangles facing against the input";
+}
+} // namespace
+
+TEST(RestrictedDelaunaySurface, SitesAtIcosphereVerticesGiveTheIcosphere)
+{
+  // The coarse icosphere's vertices are vertices of the fine one; on the
+  // fine sphere their restricted Delaunay triangulation is the coarse mesh.
+  const TriangleSurface coarse = icosphere(2);
+  const SurfaceDomain fine = domainOf(icosphere(5));
+  Eigen::VectorXd x(3 * coarse.Points.size());
+  for (std::size_t i = 0; i < coarse.Points.size(); ++i)
+  {
+    x.segment<3>(3 * static_cast<Eigen::Index>(i)) = coarse.Points[i];
+  }
+  RestrictedVoronoiSurface rvd(fine, Density());
+  RestrictedVoronoiSurface::Request request;
+  request.DualTriangles = true;
+  rvd.compute(x, request);
+  const RestrictedDelaunaySurface mesh(rvd.numberOfSites(), rvd.dualTriangles());
+  EXPECT_TRUE(mesh.report().isClosedManifold()) << mesh.report().describe();
+  std::set<Triangle> expected, got;
+  for (Triangle t : coarse.Triangles)
+  {
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    expected.insert(t);
+  }
+  for (Triangle t : mesh.triangles())
+  {
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    got.insert(t);
+  }
+  EXPECT_EQ(got, expected);
+}
+
+TEST(RestrictedDelaunaySurface, ReportsDefects)
+{
+  // Two triangles sharing an edge the same way, a dangling one and a triple
+  // present in both orientations.
+  const RestrictedDelaunaySurface mesh(6, { { 0, 1, 2 }, { 0, 1, 3 }, { 3, 4, 5 }, { 3, 5, 4 } });
+  const RestrictedDelaunaySurface::Report& r = mesh.report();
+  EXPECT_EQ(r.Triangles, 2);
+  EXPECT_EQ(r.DroppedBothOrientations, 2);
+  EXPECT_EQ(r.InconsistentEdges, 1);
+  EXPECT_EQ(r.BoundaryEdges, 4);
+  EXPECT_EQ(r.IsolatedSites, 2);
+  EXPECT_FALSE(r.isManifold());
+}
+
+TEST(SurfaceRemesher, BunnyAt5000VerticesMeetsTheQualityTargets)
+{
+  const SurfaceDomain bunnySurface = domainOf(bunny());
+  SurfaceRemeshParameters parameters;
+  parameters.NumberOfSites = 5000;
+  parameters.MaximumIterations = 100;
+  parameters.CornerDefect = M_PI / 4;
+  const SurfaceRemeshResult result = remeshSurface(bunnySurface, Density(), parameters);
+  const std::vector<Point3> points = pointsOf(result.Sites);
+
+  EXPECT_TRUE(result.Mesh.isClosedManifold()) << result.Mesh.describe();
+  EXPECT_EQ(result.Mesh.IsolatedSites, 0);
+  // Closed genus 0: V - E + F = 2 with E = 3F/2.
+  EXPECT_EQ(5000 - static_cast<long long>(result.Triangles.size()) / 2, 2);
+  expectOrientedLike(bunnySurface, points, result.Triangles);
+
+  const MeshQuality q = measureMeshQuality(points, result.Triangles);
+  const SurfaceDomain remesh = SurfaceDomain::fromTriangles(points, result.Triangles);
+  const double hausdorff = hausdorffDistance(bunnySurface, remesh, 8) / bunnySurface.diagonal();
+  RecordProperty("valence6", std::to_string(q.InteriorValence6));
+  RecordProperty("minimum_angle", std::to_string(q.MinimumAngle));
+  RecordProperty("below30", std::to_string(q.FractionBelow30));
+  RecordProperty("hausdorff", std::to_string(hausdorff));
+  EXPECT_GE(q.InteriorValence6, 0.75);
+  EXPECT_GE(q.MinimumAngle, 25.0);
+  EXPECT_LT(q.FractionBelow30, 0.0005);
+  EXPECT_LT(hausdorff, 0.005);
+  EXPECT_EQ(remesh.report().describe(), "");
+  EXPECT_TRUE(remesh.isClosed());
+}
+
+TEST(SurfaceRemesher, OpenSurfacesKeepTheirBoundaryLoops)
+{
+  const SurfaceDomain sphereWithHoles =
+    domainOf(withHoles(icosphere(4), { { 1, 0, 0 }, { -1, 0.3, 0 }, { 0, 0, 1 } }, 0.45));
+  const SurfaceDomain plateWithHoles = domainOf(plate(10, { 22, 23, 32, 33, 66, 67, 76, 77 }));
+  const SurfaceDomain cylinder = domainOf(openCylinder(48, 24));
+  for (const SurfaceDomain* input : { &sphereWithHoles, &plateWithHoles, &cylinder })
+  {
+    SurfaceRemeshParameters parameters;
+    parameters.NumberOfSites = 1500;
+    parameters.MaximumIterations = 60;
+    parameters.CornerDefect = M_PI / 4;
+    const SurfaceRemeshResult result = remeshSurface(*input, Density(), parameters);
+    EXPECT_TRUE(result.Mesh.isManifold()) << result.Mesh.describe();
+    EXPECT_EQ(result.Mesh.BoundaryLoops, static_cast<long long>(input->boundaryLoops().size()))
+      << result.Mesh.describe();
+    EXPECT_EQ(result.Mesh.IsolatedSites, 0);
+    const std::vector<Point3> points = pointsOf(result.Sites);
+    expectOrientedLike(*input, points, result.Triangles);
+    // The remesh's boundary runs through the boundary sites.
+    const SurfaceDomain remesh = SurfaceDomain::fromTriangles(points, result.Triangles);
+    for (const std::vector<int>& loop : remesh.boundaryLoops())
+    {
+      for (int v : loop)
+      {
+        EXPECT_NE(result.Sites.Constraints[v], FreeSite) << "a free site on the remesh boundary";
+      }
+    }
+    EXPECT_LT(hausdorffDistance(*input, remesh, 4), 0.02 * input->diagonal());
+  }
+}
+
+TEST(SurfaceRemesher, LloydAlsoWorksAndResultsAreDeterministic)
+{
+  const SurfaceDomain sphere = domainOf(icosphere(4));
+  SurfaceRemeshParameters parameters;
+  parameters.NumberOfSites = 800;
+  parameters.TheMethod = Method::Lloyd;
+  parameters.MaximumIterations = 80;
+  parameters.RandomSeed = 9;
+  const SurfaceRemeshResult a = remeshSurface(sphere, Density(), parameters);
+  const SurfaceRemeshResult b = remeshSurface(sphere, Density(), parameters);
+  EXPECT_TRUE(a.Mesh.isClosedManifold()) << a.Mesh.describe();
+  EXPECT_EQ(a.OptimizerName, "Lloyd");
+  EXPECT_TRUE((a.Sites.Positions.array() == b.Sites.Positions.array()).all());
+  EXPECT_EQ(a.Triangles, b.Triangles);
+  EXPECT_EQ(a.Energy, b.Energy);
+  EXPECT_NEAR(a.Masses.sum(), sphere.area(), 1e-12 * sphere.area());
+}
+
+TEST(SurfaceRemesher, BadParameters)
+{
+  const SurfaceDomain sphere = domainOf(icosphere(2));
+  SurfaceRemeshParameters parameters;
+  parameters.NumberOfSites = 0;
+  EXPECT_THROW(remeshSurface(sphere, Density(), parameters), InvalidSitesError);
+  parameters.NumberOfSites = MaximumNumberOfSurfaceSites + 1;
+  EXPECT_THROW(remeshSurface(sphere, Density(), parameters), InvalidSitesError);
+  parameters.NumberOfSites = 100;
+  parameters.TheMethod = Method::Newton;
+  EXPECT_THROW(remeshSurface(sphere, Density(), parameters), InvalidArgumentError);
+  parameters.TheMethod = Method::LBFGS;
+  parameters.LBFGSMemory = 0;
+  EXPECT_THROW(remeshSurface(sphere, Density(), parameters), InvalidArgumentError);
+  // Too few sites for the boundary loops of an open surface.
+  const SurfaceDomain holes = domainOf(plate(8, { 9, 14, 49, 54 }));
+  SurfaceRemeshParameters few;
+  few.NumberOfSites = 10;
+  EXPECT_THROW(remeshSurface(holes, Density(), few), InvalidSitesError);
+  // Given sites that coincide once projected.
+  SurfaceRemeshParameters given;
+  given.Initial = SurfaceRemeshParameters::InitialSites::Given;
+  given.GivenSites = Eigen::VectorXd(6);
+  given.GivenSites << 0, 0, 2, 0, 0, 3;
+  EXPECT_THROW(remeshSurface(sphere, Density(), given), InvalidSitesError);
+  // A density with the wrong number of vertex values.
+  EXPECT_THROW(remeshSurface(sphere, Density::piecewiseLinear({ 1.0, 2.0 }), SurfaceRemeshParameters()),
+    InvalidDensityError);
+}
