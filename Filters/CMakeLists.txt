@@ -2,6 +2,7 @@
 # thin VTK adapters over the VTK-free Core, which links in privately.
 # Built by vtk_module_build() from the top-level CMakeLists.txt.
 set(classes
+  vtkCCVTRemesher
   vtkCVTFilter)
 
 set(private_sources
