@@ -91,6 +91,101 @@ struct Scratch
   std::vector<double> Side;
   std::vector<NeighbourBlock> Blocks;
 };
+
+// The sparse Hessian from the per-cell blocks: B_ij (i != j, rows[i], sorted
+// by j) is the facet integral that cell i computed against neighbour j, D_i
+// the diagonal block. Both sides of a facet integrate the same segment, so
+// H_ij = (B_ij + B_ji^T) / 2 averages their rounding and makes H exactly
+// symmetric (a facet seen from one side only, a rounding sliver, counts
+// half). Built directly in compressed column form — column block j holds
+// the rows of {j} ∪ N(j) in increasing order — with no triplet sort: O(nnz),
+// the columns filled in parallel.
+const Eigen::Matrix2d* findBlock(const std::vector<NeighbourBlock>& row, int j)
+{
+  const auto it = std::lower_bound(
+    row.begin(), row.end(), j, [](const NeighbourBlock& nb, int site) { return nb.Site < site; });
+  return it != row.end() && it->Site == j ? &it->Block : nullptr;
+}
+
+void assembleHessian(const std::vector<std::vector<NeighbourBlock>>& rows,
+  const std::vector<Eigen::Matrix2d>& diagonals, std::vector<std::vector<int>>& extras,
+  std::vector<int>& outer, Eigen::SparseMatrix<double>& h)
+{
+  const int n = static_cast<int>(diagonals.size());
+  // Sites i that list j without being listed by j (rare): extra rows of column j.
+  extras.resize(n);
+  for (auto& e : extras)
+  {
+    e.clear();
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    for (const NeighbourBlock& nb : rows[i])
+    {
+      if (!findBlock(rows[nb.Site], i))
+      {
+        extras[nb.Site].push_back(i);
+      }
+    }
+  }
+  outer.assign(2 * n + 1, 0);
+  for (int j = 0; j < n; ++j)
+  {
+    const int count = 2 * static_cast<int>(rows[j].size() + 1 + extras[j].size());
+    outer[2 * j + 1] = outer[2 * j] + count;
+    outer[2 * j + 2] = outer[2 * j + 1] + count;
+  }
+  h.resize(2 * n, 2 * n);
+  h.resizeNonZeros(outer[2 * n]);
+  std::copy(outer.begin(), outer.end(), h.outerIndexPtr());
+  int* inner = h.innerIndexPtr();
+  double* values = h.valuePtr();
+
+  const auto fillColumns = [&](const tbb::blocked_range<int>& range) {
+    std::vector<int> sites;
+    for (int j = range.begin(); j != range.end(); ++j)
+    {
+      sites.clear();
+      sites.push_back(j);
+      for (const NeighbourBlock& nb : rows[j])
+      {
+        sites.push_back(nb.Site);
+      }
+      sites.insert(sites.end(), extras[j].begin(), extras[j].end());
+      std::sort(sites.begin(), sites.end());
+      int k0 = outer[2 * j], k1 = outer[2 * j + 1];
+      for (int i : sites)
+      {
+        Eigen::Matrix2d block;
+        if (i == j)
+        {
+          block = 0.5 * (diagonals[j] + diagonals[j].transpose());
+        }
+        else
+        {
+          block.setZero();
+          if (const Eigen::Matrix2d* bij = findBlock(rows[i], j))
+          {
+            block += *bij;
+          }
+          if (const Eigen::Matrix2d* bji = findBlock(rows[j], i))
+          {
+            block += bji->transpose();
+          }
+          block *= 0.5;
+        }
+        for (int u = 0; u < 2; ++u)
+        {
+          inner[k0] = 2 * i + u;
+          values[k0++] = block(u, 0);
+          inner[k1] = 2 * i + u;
+          values[k1++] = block(u, 1);
+        }
+      }
+    }
+  };
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, 256), fillColumns);
+}
 } // namespace
 
 struct RestrictedVoronoi2D::Impl
@@ -106,6 +201,11 @@ struct RestrictedVoronoi2D::Impl
   Eigen::VectorXd Sites, Masses, Centroids, Energies;
   double TotalEnergy = 0.0;
   Eigen::SparseMatrix<double> Hessian;
+  // Hessian assembly storage, kept between calls (no allocation storms).
+  std::vector<std::vector<NeighbourBlock>> HessianRows;
+  std::vector<Eigen::Matrix2d> HessianDiagonals;
+  std::vector<std::vector<int>> HessianExtras;
+  std::vector<int> HessianOuter;
 
   Impl(const PolygonDomain& domain, const Density& density);
   const std::vector<PolygonDomain::ConvexPart>& parts() const
@@ -328,8 +428,13 @@ void RestrictedVoronoi2D::compute(const Eigen::VectorXd& sites, bool withHessian
   d.Centroids.resize(2 * n);
   d.Energies.resize(n);
 
-  std::vector<std::vector<NeighbourBlock>> rows(withHessian ? n : 0);
-  std::vector<Eigen::Matrix2d> diagonals(withHessian ? n : 0);
+  std::vector<std::vector<NeighbourBlock>>& rows = d.HessianRows;
+  std::vector<Eigen::Matrix2d>& diagonals = d.HessianDiagonals;
+  if (withHessian)
+  {
+    rows.resize(n);
+    diagonals.resize(n);
+  }
 
   const std::vector<int>& order = d.Delaunay.spatialOrder();
   auto processRange = [&](const tbb::blocked_range<int>& range) {
@@ -356,7 +461,9 @@ void RestrictedVoronoi2D::compute(const Eigen::VectorXd& sites, bool withHessian
       if (withHessian)
       {
         diagonals[i] = diagonal + 2.0 * moments.Mass * Eigen::Matrix2d::Identity();
-        rows[i] = s.Blocks;
+        std::sort(s.Blocks.begin(), s.Blocks.end(),
+          [](const NeighbourBlock& a, const NeighbourBlock& b) { return a.Site < b.Site; });
+        rows[i].assign(s.Blocks.begin(), s.Blocks.end());
       }
     }
   };
@@ -381,30 +488,7 @@ void RestrictedVoronoi2D::compute(const Eigen::VectorXd& sites, bool withHessian
 
   if (withHessian)
   {
-    std::vector<Eigen::Triplet<double>> triplets;
-    triplets.reserve(4 * 8 * n);
-    auto addBlock = [&](int r, int c, const Eigen::Matrix2d& b) {
-      for (int u = 0; u < 2; ++u)
-      {
-        for (int v = 0; v < 2; ++v)
-        {
-          triplets.emplace_back(2 * r + u, 2 * c + v, b(u, v));
-        }
-      }
-    };
-    for (int i = 0; i < n; ++i)
-    {
-      addBlock(i, i, diagonals[i]);
-      for (const NeighbourBlock& nb : rows[i])
-      {
-        addBlock(i, nb.Site, nb.Block);
-      }
-    }
-    Eigen::SparseMatrix<double> h(2 * n, 2 * n);
-    h.setFromTriplets(triplets.begin(), triplets.end());
-    // Both sides of a facet integrate the same segment; average the rounding.
-    Eigen::SparseMatrix<double> ht = h.transpose();
-    d.Hessian = 0.5 * (h + ht);
+    assembleHessian(rows, diagonals, d.HessianExtras, d.HessianOuter, d.Hessian);
   }
 }
 
