@@ -3,9 +3,11 @@
 // Wraps RestrictedVoronoi2D as an Objective: F, its gradient 2 m_i (x_i - c_i)
 // and, for the second-order methods, the exact Hessian. Step control keeps
 // sites inside the domain: admissibleStep() returns the largest step for
-// which every site of X + t D is in the closed domain, and a site pressed
-// against the boundary (in a non-convex domain its centroid can lie
-// outside) is frozen for the step rather than blocking all the others. The Lloyd map sends a
+// which the path of every site, x_i + s d_i for s in [0, t], stays in the
+// closed domain (the line search evaluates points anywhere on it), and a
+// site pressed against the boundary (in a non-convex domain its centroid can
+// lie outside) is frozen for the step rather than blocking all the others.
+// The Lloyd map sends a
 // site to its centroid; in a non-convex domain the centroid can fall outside,
 // then the site moves to the nearest domain point instead.
 #ifndef CVT_OBJECTIVE_PLANARCVTOBJECTIVE_H
@@ -13,6 +15,8 @@
 
 #include "Optimization/Objective.h"
 #include "Voronoi/RestrictedVoronoi2D.h"
+
+#include <vector>
 
 namespace cvt
 {
@@ -35,14 +39,17 @@ public:
   double admissibleStep(
     const Eigen::VectorXd& x, const Eigen::VectorXd& d, double tMax) const override;
   int freezeBlockedSites(const Eigen::VectorXd& x, Eigen::VectorXd& d, double t) const override;
+  bool isAdmissible(const Eigen::VectorXd& x, Eigen::Index site) const override;
   bool hasHessian() const override { return true; }
 
   const PolygonDomain& domain() const { return Domain; }
   const RestrictedVoronoi2D& diagram() const { return Diagram; }
 
 private:
-  /// Largest t' <= t with x_i + t' d_i in the domain (x_i inside).
-  double siteStep(const Eigen::VectorXd& x, const Eigen::VectorXd& d, Eigen::Index i, double t) const;
+  /// Largest t' <= t with the path x_i + s d_i, s in [0, t'], in the domain
+  /// (x_i inside); `candidates` is scratch space.
+  double siteStep(const Eigen::VectorXd& x, const Eigen::VectorXd& d, Eigen::Index i, double t,
+    std::vector<int>& candidates) const;
 
   const PolygonDomain Domain; // copies share the domain's data
   Eigen::Index Sites;

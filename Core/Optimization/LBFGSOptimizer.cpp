@@ -2,6 +2,7 @@
 
 #include "Common/Errors.h"
 #include "Optimization/CorrectionMemory.h"
+#include "Optimization/SiteStepControl.h"
 
 #include <cmath>
 #include <cstdio>
@@ -215,6 +216,12 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
           allBlocked = true;
           break;
         }
+      }
+      // Sites the trial step would move out go only part of the way to the
+      // boundary (SiteStepControl), so that none comes to sit on it.
+      if (SiteStepControl::limitIncrements(objective, x, g, d, t0) > 0)
+      {
+        slope = g.dot(d);
       }
       tMax = objective.admissibleStep(
         x, d, std::min(MaximumStepFactor * t0, std::numeric_limits<double>::max()));

@@ -6,6 +6,9 @@
 // (modified-Cholesky solve of the exact Hessian). The line search never
 // steps beyond Objective::admissibleStep (paper §5.1: sites stay inside the
 // domain) and evaluates trial points after Objective::retract (surfaces).
+// Before it, sites that the first trial step would move outside get their
+// own increment reduced (SiteStepControl), so that no site lands on the
+// boundary and blocks all later steps.
 //
 // First trial step: 1 when H0 carries a scale (a pair exists, or a Hessian
 // solve), else a move as long as the last step (at k = 0, d = -g, as long

@@ -68,6 +68,14 @@ public:
     return 0;
   }
 
+  /// Whether site `site` of X is admissible (inside the closed domain);
+  /// Lloyd–Newton (paper §5.2) counts the sites a Newton step moves out.
+  /// Default: every site is (no constraint, like admissibleStep()).
+  virtual bool isAdmissible(const Eigen::VectorXd& /*x*/, Eigen::Index /*site*/) const
+  {
+    return true;
+  }
+
   /// Maps a trial point back onto the constraint set; surface CVT projects
   /// each site to its nearest surface point (paper §6.1). Default: identity.
   virtual void retract(Eigen::VectorXd& /*x*/) const {}
