@@ -2,7 +2,10 @@
 
 #include "Common/Errors.h"
 #include "Optimization/LBFGSOptimizer.h"
+#include "Optimization/LloydNewtonOptimizer.h"
 #include "Optimization/LloydOptimizer.h"
+#include "Optimization/NewtonOptimizer.h"
+#include "Optimization/PreconditionedInverseHessian.h"
 
 #include <cmath>
 #include <string>
@@ -85,10 +88,19 @@ std::unique_ptr<Optimizer> makeOptimizer(Method method, const MethodParameters& 
       optimizer = std::make_unique<LBFGSOptimizer>(parameters.LBFGSMemory);
       break;
     case Method::PLBFGS:
+    {
+      auto lbfgs = std::make_unique<LBFGSOptimizer>(parameters.LBFGSMemory);
+      lbfgs->setInitialInverseHessian(
+        std::make_shared<PreconditionedInverseHessian>(parameters.HessianUpdatePeriod));
+      optimizer = std::move(lbfgs);
+      break;
+    }
     case Method::Newton:
+      optimizer = std::make_unique<NewtonOptimizer>();
+      break;
     case Method::LloydNewton:
-      throw InvalidArgumentError(
-        std::string("method ") + toString(method) + " is not available yet");
+      optimizer = std::make_unique<LloydNewtonOptimizer>(parameters.LloydNewtonSwitchTolerance);
+      break;
   }
   if (!optimizer)
   {

@@ -1,5 +1,5 @@
 // Optimizers by method name: parameters reach the optimizer, bad parameters
-// and methods not built yet give typed errors that name the problem.
+// give typed errors that name the problem.
 #include "Common/Errors.h"
 #include "Optimization/OptimizerFactory.h"
 
@@ -47,15 +47,27 @@ TEST(OptimizerFactory, MakesLloydAndLBFGSWithTheirParameters)
   EXPECT_EQ(makeOptimizer(Method::LBFGS, MethodParameters())->name(), "L-BFGS(7)");
 }
 
-TEST(OptimizerFactory, MethodsNotYetBuiltSaySo)
+TEST(OptimizerFactory, MakesTheSecondOrderMethodsWithTheirParameters)
 {
-  for (Method m : { Method::PLBFGS, Method::Newton, Method::LloydNewton })
+  MethodParameters p;
+  p.MaximumIterations = 17;
+  p.GradientTolerance = 1e-11;
+  p.LBFGSMemory = 20;
+  p.HessianUpdatePeriod = 10;
+  p.LloydNewtonSwitchTolerance = 1e-8;
+  const auto plbfgs = makeOptimizer(Method::PLBFGS, p);
+  EXPECT_EQ(plbfgs->name(), "P-L-BFGS(20,10)");
+  const auto newton = makeOptimizer(Method::Newton, p);
+  EXPECT_EQ(newton->name(), "Newton");
+  const auto lloydNewton = makeOptimizer(Method::LloydNewton, p);
+  EXPECT_EQ(lloydNewton->name(), "Lloyd-Newton(1e-08)");
+  for (const auto* o : { plbfgs.get(), newton.get(), lloydNewton.get() })
   {
-    const std::string message =
-      invalidArgumentMessage([&] { makeOptimizer(m, MethodParameters()); });
-    EXPECT_NE(message.find("not available"), std::string::npos) << message;
-    EXPECT_NE(message.find(cvt::toString(m)), std::string::npos) << message;
+    EXPECT_EQ(o->maximumIterations(), 17) << o->name();
+    EXPECT_EQ(o->gradientTolerance(), 1e-11) << o->name();
   }
+  p.HessianUpdatePeriod = 0; // every iteration
+  EXPECT_EQ(makeOptimizer(Method::PLBFGS, p)->name(), "P-L-BFGS(20,0)");
 }
 
 TEST(OptimizerFactory, RejectsBadParameters)

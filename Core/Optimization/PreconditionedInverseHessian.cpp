@@ -1,0 +1,65 @@
+#include "Optimization/PreconditionedInverseHessian.h"
+
+#include "Common/Errors.h"
+
+#include <string>
+
+namespace cvt
+{
+
+PreconditionedInverseHessian::PreconditionedInverseHessian(
+  int period, ModifiedCholesky::Variant factorization)
+  : Period(period)
+  , Cholesky(factorization)
+{
+  if (period < 0)
+  {
+    throw InvalidArgumentError(
+      "Hessian update period must be >= 0 (0: every iteration), got " + std::to_string(period));
+  }
+}
+
+int PreconditionedInverseHessian::prepare(Objective& objective, int k, const Eigen::VectorXd& x,
+  const Eigen::VectorXd& /*g*/, const Eigen::VectorXd* /*s*/, const Eigen::VectorXd* /*y*/)
+{
+  if (k == 0)
+  {
+    Refreshes = 0;
+    ShiftedRefreshes = 0;
+  }
+  // Step (2) of the paper: refresh when T = 0 or k mod T = 0 (k = 0 always,
+  // so apply() never runs without a factor).
+  const bool refresh = Period == 0 || k % Period == 0 || !Cholesky.isFactorized() ||
+    Cholesky.rows() != x.size();
+  if (!refresh)
+  {
+    return 0;
+  }
+  if (!objective.hasHessian())
+  {
+    throw InvalidArgumentError(
+      "P-L-BFGS needs the exact Hessian, which this objective does not provide");
+  }
+  if (k == 0 || Cholesky.rows() != x.size())
+  {
+    // A new run: the ordering works on the graph of the sites.
+    ModifiedCholesky::Parameters parameters;
+    parameters.BlockSize = objective.dimension();
+    Cholesky = ModifiedCholesky(Cholesky.variant(), parameters);
+  }
+  objective.evaluate(x, Gradient, &Hessian);
+  Cholesky.factorize(Hessian);
+  ++Refreshes;
+  if (Cholesky.statistics().Shift != 0.0)
+  {
+    ++ShiftedRefreshes;
+  }
+  return 1;
+}
+
+void PreconditionedInverseHessian::apply(const Eigen::VectorXd& r, Eigen::VectorXd& d) const
+{
+  Cholesky.solve(r, d);
+}
+
+} // namespace cvt
