@@ -153,7 +153,13 @@ OptimizationResult NewtonOptimizer::minimize(Objective& objective, Eigen::Vector
     bool accepted = false;
     for (int attempt = 0;; ++attempt)
     {
-      if (SiteStepControl::limitIncrements(objective, x, g, d, 1.0) > 0)
+      // Sites pressed against the boundary sit the step out (active set);
+      // sites the unit step would move out go half way to the boundary.
+      if (objective.freezeBlockedSites(x, d, 1.0) > 0)
+      {
+        slope = g.dot(d);
+      }
+      if (slope < 0.0 && SiteStepControl::limitIncrements(objective, x, g, d, 1.0) > 0)
       {
         slope = g.dot(d);
       }

@@ -6,8 +6,9 @@
 // is positive definite, so the rate is quadratic near a stable CVT) and
 // searches along d from the unit step, never beyond
 // Objective::admissibleStep (paper §5.1: sites stay inside the domain);
-// sites the unit step would move out get their increment reduced first
-// (SiteStepControl).
+// sites pressed against the boundary are frozen for the step
+// (Objective::freezeBlockedSites) and sites the unit step would move out get
+// their increment reduced (SiteStepControl).
 // Trial points are evaluated with their Hessian, so an accepted step needs
 // no second evaluation. When the search along the Newton direction fails,
 // it is retried once along the Lloyd direction -g / (2 m) (the Newton step
