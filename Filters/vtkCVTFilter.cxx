@@ -5,12 +5,17 @@
 #include "Common/Errors.h"
 #include "Objective/PlanarCVTObjective.h"
 #include "Optimization/OptimizerFactory.h"
+#include "Optimization/Stability.h"
 #include "Sampling/RandomSites.h"
 
 #include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkImplicitFunction.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
@@ -40,6 +45,9 @@ vtkCVTFilter::vtkCVTFilter()
   , MaximumNumberOfIterations(1000)
   , GradientTolerance(1e-7)
   , LBFGSMemory(7)
+  , HessianUpdatePeriod(20)
+  , LloydNewtonSwitchTolerance(1e-6)
+  , ComputeStability(1)
   , DensityFunction(nullptr)
   , DensitySubdivisions(0)
   , DensityArrayName(nullptr)
@@ -216,6 +224,8 @@ int vtkCVTFilter::RequestData(
 
     cvt::MethodParameters parameters;
     parameters.LBFGSMemory = this->LBFGSMemory;
+    parameters.HessianUpdatePeriod = this->HessianUpdatePeriod;
+    parameters.LloydNewtonSwitchTolerance = this->LloydNewtonSwitchTolerance;
     parameters.MaximumIterations = this->MaximumNumberOfIterations;
     parameters.GradientTolerance = this->GradientTolerance;
     std::unique_ptr<cvt::Optimizer> optimizer =
@@ -240,6 +250,19 @@ int vtkCVTFilter::RequestData(
     vtkCVTConversion::fillHistory(result.History, history);
     vtkCVTConversion::addSummary(
       energy, gradient.norm(), result, optimizer->name().c_str(), cells->GetFieldData());
+    if (this->ComputeStability && objective.hasHessian())
+    {
+      // A local minimum of F (stable CVT) or a saddle (paper Definition 2).
+      const cvt::StabilityReport stability = cvt::analyzeStability(objective, x);
+      vtkNew<vtkDoubleArray> eigenvalue;
+      eigenvalue->SetName("SmallestHessianEigenvalue");
+      eigenvalue->InsertNextValue(stability.SmallestEigenvalue);
+      cells->GetFieldData()->AddArray(eigenvalue);
+      vtkNew<vtkIntArray> stable;
+      stable->SetName("IsStable");
+      stable->InsertNextValue(stability.isStable() ? 1 : 0);
+      cells->GetFieldData()->AddArray(stable);
+    }
   }
   catch (const cvt::Error& e)
   {
@@ -266,6 +289,9 @@ void vtkCVTFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumNumberOfIterations: " << this->MaximumNumberOfIterations << "\n";
   os << indent << "GradientTolerance: " << this->GradientTolerance << "\n";
   os << indent << "LBFGSMemory: " << this->LBFGSMemory << "\n";
+  os << indent << "HessianUpdatePeriod: " << this->HessianUpdatePeriod << "\n";
+  os << indent << "LloydNewtonSwitchTolerance: " << this->LloydNewtonSwitchTolerance << "\n";
+  os << indent << "ComputeStability: " << (this->ComputeStability ? "On" : "Off") << "\n";
   os << indent << "DensityFunction: ";
   if (this->DensityFunction)
   {

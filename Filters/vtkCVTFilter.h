@@ -31,7 +31,9 @@
  *    pieces). Cell data: SiteId (vtkIdType), Mass (\int rho over the piece),
  *    Centroid (3 components), Energy (\int rho |x - x_i|^2 over the piece).
  *    Field data: Energy, GradientNorm, Iterations, Evaluations (numbers),
- *    StopReason, StopMessage, Optimizer (strings), all of the final sites.
+ *    StopReason, StopMessage, Optimizer (strings), all of the final sites;
+ *    with ComputeStability, SmallestHessianEigenvalue (double) and IsStable
+ *    (int, 1 for a stable CVT).
  *  - 1, the sites: vtkPolyData with one vertex cell per site. Point data:
  *    Mass (m_i, summed over the cell's pieces), Gradient (dF/dx_i, 3
  *    components, in the plane).
@@ -88,8 +90,9 @@ public:
 
   ///@{
   /**
-   * The optimization method (default LBFGS). Methods that the linked Core
-   * does not provide yet are reported as an error by RequestData.
+   * The optimization method (default LBFGS). PLBFGS and NEWTON need the
+   * exact Hessian (planar and volume domains; not surfaces); LLOYD_NEWTON
+   * may end with the stop reason "failure" (the loop of paper section 5.2).
    */
   vtkSetClampMacro(Method, int, LLOYD, LLOYD_NEWTON);
   vtkGetMacro(Method, int);
@@ -142,6 +145,44 @@ public:
    */
   vtkSetClampMacro(LBFGSMemory, int, 1, VTK_INT_MAX);
   vtkGetMacro(LBFGSMemory, int);
+  ///@}
+
+  ///@{
+  /**
+   * T of P-L-BFGS(M, T): the exact Hessian is assembled and factored every
+   * T iterations and its solve serves as L-BFGS's initial inverse Hessian
+   * in between (default 20, the paper's choice; 0 means every iteration).
+   * Used by the PLBFGS method only.
+   */
+  vtkSetClampMacro(HessianUpdatePeriod, int, 0, VTK_INT_MAX);
+  vtkGetMacro(HessianUpdatePeriod, int);
+  ///@}
+
+  ///@{
+  /**
+   * Epsilon of Lloyd-Newton: Lloyd iterations run until no site is farther
+   * than this from its centroid, then Newton's root finding takes over
+   * (default 1e-6). Must be > 0; RequestData reports other values. Used by
+   * the LLOYD_NEWTON method only.
+   */
+  vtkSetClampMacro(LloydNewtonSwitchTolerance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(LloydNewtonSwitchTolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Whether to test the result for stability (default on): the smallest
+   * eigenvalue of the Hessian at the returned sites goes to the field data
+   * SmallestHessianEigenvalue, and IsStable is 1 when it is positive beyond
+   * 1e-8 times the largest diagonal entry (a local minimum of F, a stable
+   * CVT), else 0 (a saddle, or zero to that precision). Costs one Hessian
+   * evaluation and a sparse factorisation plus a Lanczos iteration (dense
+   * eigenvalues up to 800 unknowns); turn off for very large problems.
+   * Domains without a Hessian get neither array.
+   */
+  vtkSetMacro(ComputeStability, vtkTypeBool);
+  vtkGetMacro(ComputeStability, vtkTypeBool);
+  vtkBooleanMacro(ComputeStability, vtkTypeBool);
   ///@}
 
   ///@{
@@ -215,6 +256,9 @@ protected:
   int MaximumNumberOfIterations;
   double GradientTolerance;
   int LBFGSMemory;
+  int HessianUpdatePeriod;
+  double LloydNewtonSwitchTolerance;
+  vtkTypeBool ComputeStability;
   vtkImplicitFunction* DensityFunction;
   int DensitySubdivisions;
   char* DensityArrayName;

@@ -602,3 +602,55 @@ TEST(CVTFilter, LloydMethod)
       h->GetValueByName(r - 1, "Energy").ToDouble() * (1 + 1e-14));
   }
 }
+
+TEST(CVTFilter, SecondOrderMethodsConvergeAndReportStability)
+{
+  // The same 30 random sites in a square by P-L-BFGS(7,5), Newton and
+  // Lloyd-Newton: each reaches the tolerance and reports a stable CVT.
+  for (const auto& [method, optimizer] :
+    { std::pair{ vtkCVTFilter::PLBFGS, "P-L-BFGS(7,5)" }, std::pair{ vtkCVTFilter::NEWTON, "Newton" },
+      std::pair{ vtkCVTFilter::LLOYD_NEWTON, "Lloyd-Newton(1e-09)" } })
+  {
+    vtkNew<vtkCVTFilter> f;
+    f->SetMethod(method);
+    f->SetHessianUpdatePeriod(5);
+    f->SetLloydNewtonSwitchTolerance(1e-9);
+    f->SetMaximumNumberOfIterations(5000);
+    f->SetInputData(polygons({ square(-1, -1, 2) }));
+    f->SetNumberOfSites(30);
+    f->SetRandomSeed(3);
+    f->SetGradientTolerance(1e-10);
+    run(f);
+    vtkPolyData* cells = cellsOf(f);
+    EXPECT_EQ(fieldString(cells, "Optimizer"), optimizer);
+    EXPECT_EQ(fieldString(cells, "StopReason"), "gradient tolerance reached") << optimizer;
+    EXPECT_LE(fieldNumber(cells, "GradientNorm"), 1e-10) << optimizer;
+    EXPECT_GT(fieldNumber(cells, "SmallestHessianEigenvalue"), 0.0) << optimizer;
+    EXPECT_EQ(fieldNumber(cells, "IsStable"), 1.0) << optimizer;
+    checkConsistentOutputs(f, 30, 4.0);
+  }
+}
+
+TEST(CVTFilter, UnstableCVTIsReportedAndStabilityCanBeTurnedOff)
+{
+  // Paper Fig. 2(a): two sites splitting the rectangle [0,2] x [0,1] along
+  // its long axis are a CVT (the optimizer stops at once) and a saddle.
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(1.0, 0.25, 0.0);
+  points->InsertNextPoint(1.0, 0.75, 0.0);
+  vtkNew<vtkPolyData> sites;
+  sites->SetPoints(points);
+  vtkNew<vtkCVTFilter> f;
+  f->SetInputData(polygons({ { { 0, 0 }, { 2, 0 }, { 2, 1 }, { 0, 1 } } }));
+  f->SetInitialSitesData(sites);
+  run(f);
+  vtkPolyData* cells = cellsOf(f);
+  EXPECT_EQ(fieldNumber(cells, "Iterations"), 0.0);
+  EXPECT_LT(fieldNumber(cells, "SmallestHessianEigenvalue"), 0.0);
+  EXPECT_EQ(fieldNumber(cells, "IsStable"), 0.0);
+
+  f->ComputeStabilityOff();
+  run(f);
+  EXPECT_EQ(cellsOf(f)->GetFieldData()->GetArray("IsStable"), nullptr);
+  EXPECT_EQ(cellsOf(f)->GetFieldData()->GetArray("SmallestHessianEigenvalue"), nullptr);
+}

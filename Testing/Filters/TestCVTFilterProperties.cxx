@@ -25,6 +25,9 @@ TEST(CVTFilterProperties, DocumentedDefaults)
   EXPECT_EQ(filter->GetMaximumNumberOfIterations(), 1000);
   EXPECT_DOUBLE_EQ(filter->GetGradientTolerance(), 1e-7);
   EXPECT_EQ(filter->GetLBFGSMemory(), 7);
+  EXPECT_EQ(filter->GetHessianUpdatePeriod(), 20);
+  EXPECT_DOUBLE_EQ(filter->GetLloydNewtonSwitchTolerance(), 1e-6);
+  EXPECT_TRUE(filter->GetComputeStability());
   EXPECT_EQ(filter->GetDensityFunction(), nullptr);
   EXPECT_EQ(filter->GetDensitySubdivisions(), 0);
   EXPECT_EQ(filter->GetDensityArrayName(), nullptr);
@@ -62,6 +65,10 @@ TEST(CVTFilterProperties, ClampedRanges)
   EXPECT_EQ(filter->GetLBFGSMemory(), 1);
   filter->SetDensitySubdivisions(9);
   EXPECT_EQ(filter->GetDensitySubdivisions(), 6);
+  filter->SetHessianUpdatePeriod(-1);
+  EXPECT_EQ(filter->GetHessianUpdatePeriod(), 0);
+  filter->SetLloydNewtonSwitchTolerance(-1.0);
+  EXPECT_EQ(filter->GetLloydNewtonSwitchTolerance(), 0.0);
 }
 
 TEST(CVTFilterProperties, PrintSelfShowsEveryProperty)
@@ -73,6 +80,7 @@ TEST(CVTFilterProperties, PrintSelfShowsEveryProperty)
   const std::string text = os.str();
   for (const char* name : { "Method: LBFGS", "NumberOfSites: 100", "RandomSeed: 0",
          "MaximumNumberOfIterations: 1000", "GradientTolerance: 1e-07", "LBFGSMemory: 7",
+         "HessianUpdatePeriod: 20", "LloydNewtonSwitchTolerance: 1e-06", "ComputeStability: On",
          "DensityFunction: (none)", "DensitySubdivisions: 0", "DensityArrayName: rho" })
   {
     EXPECT_NE(text.find(name), std::string::npos) << "missing '" << name << "' in\n" << text;
