@@ -68,4 +68,9 @@ double VolumeCVTObjective::admissibleStep(
   return std::max(0.0, t);
 }
 
+bool VolumeCVTObjective::isAdmissible(const Eigen::VectorXd& x, Eigen::Index site) const
+{
+  return Domain.contains(Point3(x[3 * site], x[3 * site + 1], x[3 * site + 2]));
+}
+
 } // namespace cvt

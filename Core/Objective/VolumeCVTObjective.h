@@ -33,6 +33,7 @@ public:
   void lloydMap(const Eigen::VectorXd& x, Eigen::VectorXd& next) const override;
   double admissibleStep(
     const Eigen::VectorXd& x, const Eigen::VectorXd& d, double tMax) const override;
+  bool isAdmissible(const Eigen::VectorXd& x, Eigen::Index site) const override;
   bool hasHessian() const override { return true; }
 
   const PolyhedronDomain& domain() const { return Domain; }
