@@ -9,6 +9,8 @@
 // paper's F. Turned by 30 degrees (bounding box [-1.732,1.732] x [-2,2]) the
 // energies agree with the paper's to ~1%, so "4r" runs that variant too.
 //
+// Seconds are wall time (the optimizer's clock) and CPU time of the run.
+//
 //   cvt_paper_planar [--example 3|4|4r|all] [--sites N] [--seed S] [--threads T]
 //                    [--history DIR]   (writes DIR/exampleE_<method>.csv)
 #include "Common/Errors.h"
@@ -23,6 +25,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -87,6 +90,15 @@ std::vector<Row> rows(bool four)
     { "P-L-BFGS(200,20)", Method::PLBFGS, 200, 20, "172   229  26.06  1.4162808e-4  4.223e-8" } };
 }
 
+/// CPU time of the process (all threads): on a shared machine the wall time
+/// of a single-threaded run is inflated by the other jobs, this is not.
+double cpuSeconds()
+{
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
 std::string fileLabel(const std::string& label)
 {
   std::string out;
@@ -102,8 +114,8 @@ void run(const Example& example, long long sites, std::uint64_t seed, const std:
   const Eigen::VectorXd start = cvt::randomSites(example.Domain, example.Rho, sites, seed);
   std::printf("\nExample %s: %lld sites, seed %llu (paper rows: iterations, calls, seconds, F, |grad F|)\n",
     example.Name.c_str(), sites, static_cast<unsigned long long>(seed));
-  std::printf("%-17s %6s %6s %9s %15s %11s %9s   %s\n", "method", "iter", "calls", "seconds",
-    "F_final", "|grad F|", "s/iter", "paper");
+  std::printf("%-17s %6s %6s %9s %9s %15s %11s %9s   %s\n", "method", "iter", "calls", "seconds",
+    "cpu s", "F_final", "|grad F|", "s/iter", "paper");
   for (const Row& row : example.Rows)
   {
     cvt::MethodParameters parameters;
@@ -121,10 +133,12 @@ void run(const Example& example, long long sites, std::uint64_t seed, const std:
     }
     cvt::PlanarCVTObjective objective(example.Domain, example.Rho, sites);
     Eigen::VectorXd x = start;
+    const double cpuStart = cpuSeconds();
     const cvt::OptimizationResult result = optimizer->minimize(objective, x);
+    const double cpu = cpuSeconds() - cpuStart;
     const cvt::IterationRecord& last = result.final();
-    std::printf("%-17s %6d %6lld %9.3f %15.8e %11.3e %9.5f   %s\n", row.Label.c_str(),
-      last.Iteration, last.Evaluations, last.Seconds, last.Energy, last.GradientNorm,
+    std::printf("%-17s %6d %6lld %9.3f %9.3f %15.8e %11.3e %9.5f   %s\n", row.Label.c_str(),
+      last.Iteration, last.Evaluations, last.Seconds, cpu, last.Energy, last.GradientNorm,
       last.Iteration > 0 ? last.Seconds / last.Iteration : 0.0, row.Paper);
     if (!result.converged())
     {
