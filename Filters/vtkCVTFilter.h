@@ -160,9 +160,9 @@ public:
 
   ///@{
   /**
-   * Epsilon of Lloyd-Newton: Lloyd iterations run until no site is farther
-   * than this from its centroid, then Newton's root finding takes over
-   * (default 1e-6). Must be > 0; RequestData reports other values. Used by
+   * Epsilon of Lloyd-Newton: Lloyd iterations run until
+   * 1/2 sum_i |x_i - c_i|^2 (paper eq. 6) is at most this, then Newton's
+   * root finding takes over (default 1e-6). Must be > 0; RequestData reports other values. Used by
    * the LLOYD_NEWTON method only.
    */
   vtkSetClampMacro(LloydNewtonSwitchTolerance, double, 0.0, VTK_DOUBLE_MAX);

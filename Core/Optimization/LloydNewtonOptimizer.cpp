@@ -27,9 +27,14 @@ std::string formatNumber(double value)
   return buffer;
 }
 
-/// max_i |c_i - x_i| with c = T(x).
-double largestSiteMove(const Eigen::VectorXd& x, const Eigen::VectorXd& next, int dimension)
+/// max_i |c_i - x_i| with c = T(x), or 1/2 sum_i |c_i - x_i|^2.
+double siteCentroidDifference(const Eigen::VectorXd& x, const Eigen::VectorXd& next, int dimension,
+  LloydNewtonOptimizer::SwitchMeasure measure)
 {
+  if (measure == LloydNewtonOptimizer::SwitchMeasure::HalfSquaredResidual)
+  {
+    return 0.5 * (next - x).squaredNorm();
+  }
   double largest = 0.0;
   for (Eigen::Index i = 0; i < x.size() / dimension; ++i)
   {
@@ -133,7 +138,7 @@ OptimizationResult LloydNewtonOptimizer::minimize(Objective& objective, Eigen::V
   {
     // (1) Lloyd while the sites are farther than epsilon from the centroids.
     objective.lloydMap(x, next);
-    const double move = largestSiteMove(x, next, dim);
+    const double move = siteCentroidDifference(x, next, dim, Measure);
     if (move > SwitchTolerance)
     {
       x.swap(next);
@@ -150,7 +155,7 @@ OptimizationResult LloydNewtonOptimizer::minimize(Objective& objective, Eigen::V
     {
       // The same X goes to (2) again and gives the same step: the loop.
       return finish(result, StopReason::Failure,
-        "Lloyd-Newton failure (paper §5.2): max |c_i - x_i| = " + formatNumber(move) +
+        "Lloyd-Newton failure (paper §5.2): the site-centroid difference " + formatNumber(move) +
           " <= epsilon = " + formatNumber(SwitchTolerance) +
           " sends the flow to Newton, whose step moves two or more sites outside the domain, "
           "which sends it back to Lloyd at the same sites: an infinite loop, stopped after " +

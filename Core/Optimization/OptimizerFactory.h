@@ -23,7 +23,7 @@ struct MethodParameters
 {
   int LBFGSMemory = 7;                       ///< M
   int HessianUpdatePeriod = 20;              ///< T of P-L-BFGS(M, T)
-  double LloydNewtonSwitchTolerance = 1e-6;  ///< epsilon of Lloyd-Newton
+  double LloydNewtonSwitchTolerance = 1e-6;  ///< epsilon of Lloyd-Newton (on 1/2 sum |x_i - c_i|^2)
   int MaximumIterations = 1000;
   double GradientTolerance = 1e-7;
 };

@@ -8,6 +8,8 @@
 // (the paper: L-BFGS 100/100 stable in 116.98 iterations on average).
 // Runs that end otherwise (iteration budget, rounding stagnation) are
 // counted in a separate column and classified by stability all the same.
+// Lloyd–Newton runs twice: epsilon compared with max_i |c_i - x_i| and with
+// 1/2 sum_i |c_i - x_i|^2 (see LloydNewtonOptimizer.h).
 //
 //   cvt_paper_table4 [--trials N] [--sites N] [--threads T] [--max-iterations N]
 #include "Common/Errors.h"
@@ -139,6 +141,11 @@ int main(int argc, char** argv)
     "3  6 91 481.98 18.22", "2  4 94 622.11 11.72", "0  1 99 776.98  5.13" };
   try
   {
+    using Measure = cvt::LloydNewtonOptimizer::SwitchMeasure;
+    for (Measure measure : { Measure::HalfSquaredResidual, Measure::LargestSiteMove })
+    {
+    std::printf("Lloyd-Newton, epsilon compared with %s:\n",
+      measure == Measure::LargestSiteMove ? "max_i |c_i - x_i|" : "1/2 sum_i |c_i - x_i|^2");
     int e = 0;
     for (double epsilon : { 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10 })
     {
@@ -146,6 +153,7 @@ int main(int argc, char** argv)
         trials, sites,
         [&] {
           auto o = std::make_unique<cvt::LloydNewtonOptimizer>(epsilon);
+          o->setSwitchMeasure(measure);
           o->setGradientTolerance(tolerance);
           o->setMaximumIterations(maximumIterations);
           return std::unique_ptr<cvt::Optimizer>(std::move(o));
@@ -160,6 +168,7 @@ int main(int argc, char** argv)
       std::printf("%-16s %8d %8d %8d %8d %8d %10.2f %10.2f %9.4f   %s\n", label, row.Failures,
         row.Unstable, row.Stable, row.Degenerate, row.Other, row.LloydIterations,
         row.NewtonIterations, row.Seconds, paper[e++]);
+    }
     }
     for (const auto& [label, method, period] : { std::tuple{ "L-BFGS(7)", cvt::Method::LBFGS, 0 },
            std::tuple{ "P-L-BFGS(7,20)", cvt::Method::PLBFGS, 20 } })

@@ -129,6 +129,30 @@ TEST(LloydNewton, TheInfiniteLoopOfTheFlowIsAFailureInBoundedTime)
   }
 }
 
+TEST(LloydNewton, TheSwitchMeasureDecidesWhenNewtonStarts)
+{
+  // 1/2 sum |c - x|^2 (default) is about the square of max |c - x|: for the
+  // same epsilon it switches to Newton after far fewer Lloyd iterations.
+  const PolygonDomain square({ rectangleLoop(-1, -1, 1, 1) });
+  int lloyd[2];
+  int k = 0;
+  for (auto measure : { LloydNewtonOptimizer::SwitchMeasure::HalfSquaredResidual,
+         LloydNewtonOptimizer::SwitchMeasure::LargestSiteMove })
+  {
+    PlanarCVTObjective objective(square, Density(), 30);
+    Eigen::VectorXd x = uniformSites(square, 30, 2);
+    LloydNewtonOptimizer method(1e-8);
+    EXPECT_EQ(method.switchMeasure(), LloydNewtonOptimizer::SwitchMeasure::HalfSquaredResidual);
+    method.setSwitchMeasure(measure);
+    method.setGradientTolerance(1e-14);
+    method.setMaximumIterations(5000);
+    const OptimizationResult result = method.minimize(objective, x);
+    EXPECT_TRUE(result.converged()) << result.Message;
+    lloyd[k++] = method.statistics().LloydIterations;
+  }
+  EXPECT_LT(lloyd[0], lloyd[1]);
+}
+
 TEST(LloydNewton, RejectsBadParameters)
 {
   EXPECT_THROW(LloydNewtonOptimizer(0.0), InvalidArgumentError);
