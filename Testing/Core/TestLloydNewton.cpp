@@ -8,6 +8,7 @@
 #include "Optimization/LloydMapJacobian.h"
 #include "Optimization/Stability.h"
 #include "PlanarDomains.h"
+#include "Sampling/RandomSites.h"
 
 #include <gtest/gtest.h>
 
@@ -127,6 +128,25 @@ TEST(LloydNewton, TheInfiniteLoopOfTheFlowIsAFailureInBoundedTime)
   {
     EXPECT_TRUE(square.contains(Point2(x[2 * i], x[2 * i + 1])));
   }
+}
+
+TEST(LloydNewton, TheLoopOccursInTheTableIVSetting)
+{
+  // Table IV's setting with epsilon = 1e-5 (the paper: 96 failures in 100):
+  // trial 1 alternates Lloyd and Newton phases, then closes the loop.
+  const PolygonDomain square({ rectangleLoop(-1, -1, 1, 1) });
+  PlanarCVTObjective objective(square, Density(), 100);
+  Eigen::VectorXd x = randomSites(square, Density(), 100, 1);
+  LloydNewtonOptimizer method(1e-5);
+  method.setGradientTolerance(0.5e-15);
+  method.setMaximumIterations(20000);
+  const OptimizationResult result = method.minimize(objective, x);
+  EXPECT_EQ(result.Reason, StopReason::Failure) << result.Message;
+  EXPECT_NE(result.Message.find("infinite loop"), std::string::npos) << result.Message;
+  EXPECT_GT(method.statistics().LloydIterations, 0);
+  EXPECT_GT(method.statistics().NewtonIterations, 0);
+  EXPECT_GE(method.statistics().ReturnsToLloyd, 2);
+  EXPECT_LT(result.History.size(), 2000u);
 }
 
 TEST(LloydNewton, TheSwitchMeasureDecidesWhenNewtonStarts)
