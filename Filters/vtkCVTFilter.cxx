@@ -21,6 +21,7 @@
 #include "vtkPolyData.h"
 #include "vtkTable.h"
 
+#include <cstdio>
 #include <exception>
 #include <new>
 
@@ -51,6 +52,9 @@ vtkCVTFilter::vtkCVTFilter()
   , DensityFunction(nullptr)
   , DensitySubdivisions(0)
   , DensityArrayName(nullptr)
+  , CurrentIteration(-1)
+  , CurrentEnergy(0.0)
+  , CurrentGradientNorm(0.0)
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(3);
@@ -204,6 +208,9 @@ int vtkCVTFilter::RequestData(
     return 0;
   };
 
+  this->CurrentIteration = -1; // no iteration of this update yet
+  this->CurrentEnergy = 0.0;
+  this->CurrentGradientNorm = 0.0;
   try
   {
     if (!initialSites && this->NumberOfSites < 1)
@@ -233,6 +240,13 @@ int vtkCVTFilter::RequestData(
 
     const int maximum = this->MaximumNumberOfIterations;
     optimizer->setIterationCallback([this, maximum](const cvt::IterationRecord& row) {
+      this->CurrentIteration = row.Iteration;
+      this->CurrentEnergy = row.Energy;
+      this->CurrentGradientNorm = row.GradientNorm;
+      char text[96];
+      std::snprintf(text, sizeof(text), "CVT iteration %d: F = %.6e, |grad F| = %.3e",
+        row.Iteration, row.Energy, row.GradientNorm);
+      this->SetProgressText(text);
       this->UpdateProgress(maximum > 0 ? static_cast<double>(row.Iteration) / maximum : 1.0);
       return this->GetAbortExecute() == 0;
     });

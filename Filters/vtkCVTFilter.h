@@ -234,6 +234,19 @@ public:
   vtkTable* GetHistoryOutput();
   ///@}
 
+  ///@{
+  /**
+   * The latest iteration of the running optimization: its number, F and
+   * |grad F| (iteration 0 is the initial sites; -1 before it, e.g. in the
+   * executive's first ProgressEvent). Meant for ProgressEvent observers (a
+   * progress bar printing F); after an update they hold the last
+   * iteration. The same is in the ProgressText.
+   */
+  vtkGetMacro(CurrentIteration, int);
+  vtkGetMacro(CurrentEnergy, double);
+  vtkGetMacro(CurrentGradientNorm, double);
+  ///@}
+
   /**
    * Includes the DensityFunction's modification time.
    */
@@ -262,6 +275,10 @@ protected:
   vtkImplicitFunction* DensityFunction;
   int DensitySubdivisions;
   char* DensityArrayName;
+
+  int CurrentIteration;
+  double CurrentEnergy;
+  double CurrentGradientNorm;
 
 private:
   vtkCVTFilter(const vtkCVTFilter&) = delete;
