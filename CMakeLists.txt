@@ -36,7 +36,7 @@ if (VTKCVT_BUILD_FILTERS)
     CommonCore CommonDataModel CommonExecutionModel
     WrappingPythonCore Python
     OPTIONAL_COMPONENTS
-    IOXML IOImage RenderingCore RenderingOpenGL2 RenderingAnnotation
+    IOXML IOImage IOGeometry IOPLY FiltersGeometry RenderingCore RenderingOpenGL2 RenderingAnnotation
     RenderingFreeType InteractionStyle)
   vtk_module_scan(
     MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"

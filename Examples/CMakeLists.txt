@@ -1,4 +1,5 @@
-# Paper reproductions and benchmarks (the demo and the CLI join here).
+# Paper reproductions, benchmarks, the demo and the command-line tool.
 add_subdirectory(Paper)
 add_subdirectory(Benchmarks)
 add_subdirectory(Demo)
+add_subdirectory(CLI)

@@ -1,0 +1,279 @@
+#include "CommandLine.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <vector>
+
+namespace cvtcli
+{
+namespace
+{
+
+struct MethodName
+{
+  const char* Name;
+  int Number; // vtkCVTFilter::MethodType
+  const char* Help;
+};
+
+const std::vector<MethodName>& methods()
+{
+  static const std::vector<MethodName> list = {
+    { "lbfgs", 1, "L-BFGS quasi-Newton (default; fast, Liu et al. 2009)" },
+    { "lloyd", 0, "Lloyd's method (sites move to their cell centroids; slow near the end)" },
+    { "plbfgs", 2, "preconditioned L-BFGS" },
+    { "newton", 3, "Newton's method with a modified-Cholesky Hessian" },
+    { "lloyd-newton", 4, "Lloyd iterations, then Newton" },
+  };
+  return list;
+}
+
+long long parseInteger(const std::string& option, const std::string& text, long long lo, long long hi)
+{
+  errno = 0;
+  char* end = nullptr;
+  const long long value = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno == ERANGE)
+  {
+    throw UsageError(option + " wants a whole number, got '" + text + "'");
+  }
+  if (value < lo || value > hi)
+  {
+    throw UsageError(option + " must be between " + std::to_string(lo) + " and " +
+      std::to_string(hi) + ", got " + text);
+  }
+  return value;
+}
+
+double parseReal(const std::string& option, const std::string& text)
+{
+  errno = 0;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(value))
+  {
+    throw UsageError(option + " wants a number such as 1e-7, got '" + text + "'");
+  }
+  return value;
+}
+
+bool endsWith(const std::string& s, const std::string& suffix)
+{
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+} // namespace
+
+const char* commandName(Command command)
+{
+  switch (command)
+  {
+    case Command::Polygon:
+      return "polygon";
+    case Command::Volume:
+      return "volume";
+    case Command::Surface:
+      return "surface";
+    case Command::Help:
+      break;
+  }
+  return "help";
+}
+
+int methodNumber(const std::string& name)
+{
+  for (const MethodName& m : methods())
+  {
+    if (name == m.Name)
+    {
+      return m.Number;
+    }
+  }
+  return -1;
+}
+
+std::string helpText(Command command)
+{
+  std::string methodLines;
+  for (const MethodName& m : methods())
+  {
+    std::string name = m.Name;
+    name.resize(14, ' ');
+    methodLines += std::string("                             ") + name + m.Help + "\n";
+  }
+  const std::string options =
+    "Options:\n"
+    "  -n, --sites N            number of sites, placed at random in the domain (default 1000)\n"
+    "  -m, --method NAME        the optimization method:\n" +
+    methodLines +
+    "      --memory M           L-BFGS memory: correction pairs kept (default 7)\n"
+    "  -t, --tolerance T        stop when |grad F| <= T (default 1e-7)\n"
+    "  -i, --max-iterations K   stop after K iterations at most (default 1000)\n"
+    "  -s, --seed S             seed of the random initial sites (default 0; same seed, same result)\n"
+    "      --density-array NAME a point array of the input giving the density rho (default rho = 1)\n"
+    "  -o, --output FILE        where to write the cells (default cells.vtp, for volume cells.vtu)\n"
+    "      --sites-output FILE  also write the final sites (.vtp)\n"
+    "      --history FILE       also write the convergence history (.csv: iteration, F, |grad F|,\n"
+    "                           evaluations, seconds)\n"
+    "  -q, --quiet              no progress bar\n"
+    "  -h, --help               this help\n";
+
+  switch (command)
+  {
+    case Command::Polygon:
+      return "cvt polygon: centroidal Voronoi tessellation of a planar domain\n\n"
+             "Usage: cvt polygon [options] DOMAIN\n\n"
+             "DOMAIN is a file (.vtp .vtu .stl .obj .ply .off) holding polygons or closed\n"
+             "polylines in one plane (a loop inside another is a hole), or a triangle mesh in\n"
+             "one plane. The cells are written as polygons (.vtp) with the cell arrays\n"
+             "SiteId, Mass, Centroid and Energy.\n\n" +
+        options +
+        "\nExample:\n  cvt polygon -n 2000 -o cells.vtp --history history.csv octagon.vtp\n";
+    case Command::Volume:
+      return "cvt volume: centroidal Voronoi tessellation of a 3D volume\n\n"
+             "Usage: cvt volume [options] DOMAIN\n\n"
+             "DOMAIN is a closed triangle surface (.stl .obj .ply .off .vtp) or a tetrahedral\n"
+             "mesh (.vtu). The cells are written as polyhedra (.vtu).\n\n" +
+        options + "\nExample:\n  cvt volume -n 500 -o cells.vtu bunny.off\n";
+    case Command::Surface:
+      return "cvt surface: remesh a triangle surface by a constrained CVT\n\n"
+             "Usage: cvt surface [options] SURFACE\n\n"
+             "SURFACE is a triangle mesh (.stl .obj .ply .off .vtp .vtu). The sites move on\n"
+             "the surface; the output (.vtp) is the remeshed surface.\n\n" +
+        options + "\nExample:\n  cvt surface -n 2000 -o remeshed.vtp bunny.off\n";
+    case Command::Help:
+      break;
+  }
+  return "cvt: centroidal Voronoi tessellations (CVT) with vtkCVT\n\n"
+         "A CVT places N sites in a domain so that each site is the centroid (centre of\n"
+         "mass, for a density rho) of its Voronoi cell: the cells come out even-sized and\n"
+         "round, hexagons in the plane. cvt reads a domain, computes the CVT by\n"
+         "minimising the CVT energy F (L-BFGS by default), shows the progress\n"
+         "(iteration, F, |grad F|) and writes the cells.\n\n"
+         "Usage:\n"
+         "  cvt polygon [options] DOMAIN    a planar domain (polygons, polylines, planar mesh)\n"
+         "  cvt volume  [options] DOMAIN    a 3D volume (closed surface or tetrahedral mesh)\n"
+         "  cvt surface [options] SURFACE   remesh a triangle surface\n"
+         "  cvt COMMAND --help              the options of a command\n\n"
+         "Input files: .vtp .vtu (VTK XML), .stl, .obj, .ply, .off.\n\n" +
+    options +
+    "\nExit status: 0 done (also when the iteration budget ran out: see the summary),\n"
+    "1 the computation or writing failed, 2 a bad command line or an unreadable input\n"
+    "file, 3 this kind of input is not supported by this build.\n\n"
+    "Example:\n  cvt polygon -n 2000 -o cells.vtp octagon.vtp\n";
+}
+
+Options parseCommandLine(int argc, char* argv[])
+{
+  Options options;
+  if (argc < 2)
+  {
+    throw UsageError("no command given (polygon, volume or surface)");
+  }
+  const std::string command = argv[1];
+  if (command == "-h" || command == "--help" || command == "help")
+  {
+    options.Kind = Command::Help;
+    return options;
+  }
+  if (command == "polygon")
+    options.Kind = Command::Polygon;
+  else if (command == "volume")
+    options.Kind = Command::Volume;
+  else if (command == "surface")
+    options.Kind = Command::Surface;
+  else if (!command.empty() && command[0] == '-')
+    throw UsageError("the command (polygon, volume or surface) comes first, before " + command);
+  else
+    throw UsageError("unknown command '" + command + "' (polygon, volume or surface)");
+
+  for (int a = 2; a < argc; ++a)
+  {
+    const std::string arg = argv[a];
+    auto value = [&]() -> std::string {
+      if (a + 1 >= argc)
+      {
+        throw UsageError(arg + " needs a value");
+      }
+      return argv[++a];
+    };
+    if (arg == "-h" || arg == "--help")
+      options.HelpOnly = true;
+    else if (arg == "-n" || arg == "--sites")
+      options.Sites = parseInteger(arg, value(), 1, 100000000);
+    else if (arg == "-m" || arg == "--method")
+    {
+      options.Method = value();
+      if (methodNumber(options.Method) < 0)
+      {
+        throw UsageError("unknown method '" + options.Method +
+          "' (lbfgs, lloyd, plbfgs, newton or lloyd-newton)");
+      }
+    }
+    else if (arg == "--memory")
+      options.Memory = static_cast<int>(parseInteger(arg, value(), 1, 1000));
+    else if (arg == "-t" || arg == "--tolerance")
+    {
+      options.Tolerance = parseReal(arg, value());
+      if (options.Tolerance < 0.0)
+      {
+        throw UsageError(arg + " must not be negative");
+      }
+    }
+    else if (arg == "-i" || arg == "--max-iterations")
+      options.MaxIterations =
+        static_cast<int>(parseInteger(arg, value(), 0, std::numeric_limits<int>::max()));
+    else if (arg == "-s" || arg == "--seed")
+      options.Seed = static_cast<std::uint64_t>(
+        parseInteger(arg, value(), 0, std::numeric_limits<long long>::max()));
+    else if (arg == "--density-array")
+      options.DensityArray = value();
+    else if (arg == "-o" || arg == "--output")
+      options.Output = value();
+    else if (arg == "--sites-output")
+      options.SitesOutput = value();
+    else if (arg == "--history")
+      options.HistoryOutput = value();
+    else if (arg == "-q" || arg == "--quiet")
+      options.Quiet = true;
+    else if (arg.size() > 1 && arg[0] == '-')
+      throw UsageError("unknown option " + arg);
+    else if (options.Input.empty())
+      options.Input = arg;
+    else
+      throw UsageError("one input file only, got '" + options.Input + "' and '" + arg + "'");
+  }
+  if (options.HelpOnly)
+  {
+    return options;
+  }
+  if (options.Input.empty())
+  {
+    throw UsageError(std::string("no input file given (cvt ") + commandName(options.Kind) +
+      " [options] FILE)");
+  }
+  const bool volume = options.Kind == Command::Volume;
+  if (options.Output.empty())
+  {
+    options.Output = volume ? "cells.vtu" : "cells.vtp";
+  }
+  const char* extension = volume ? ".vtu" : ".vtp";
+  if (!endsWith(options.Output, extension))
+  {
+    throw UsageError(std::string("--output must end in ") + extension + " for cvt " +
+      commandName(options.Kind) + ", got '" + options.Output + "'");
+  }
+  if (!options.SitesOutput.empty() && !endsWith(options.SitesOutput, ".vtp"))
+  {
+    throw UsageError("--sites-output must end in .vtp, got '" + options.SitesOutput + "'");
+  }
+  if (!options.HistoryOutput.empty() && !endsWith(options.HistoryOutput, ".csv"))
+  {
+    throw UsageError("--history must end in .csv, got '" + options.HistoryOutput + "'");
+  }
+  return options;
+}
+
+} // namespace cvtcli

@@ -1,0 +1,62 @@
+// The command line of `cvt`: sub-command, options and their checks, the help
+// text. Parsing only; nothing is read or computed here.
+#ifndef CVT_CLI_COMMANDLINE_H
+#define CVT_CLI_COMMANDLINE_H
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace cvtcli
+{
+
+/// What kind of domain the input file holds (the sub-command).
+enum class Command
+{
+  Help,    ///< `cvt --help` or `cvt help`
+  Polygon, ///< a planar domain: polygons, closed polylines, a planar triangle mesh
+  Volume,  ///< a 3D volume: a closed triangle surface or a tetrahedral mesh
+  Surface  ///< a triangle surface to remesh by constrained CVT
+};
+
+struct Options
+{
+  Command Kind = Command::Help;
+  bool HelpOnly = false;            ///< --help after a sub-command: that command's help
+  std::string Input;                ///< the domain file
+  std::string Output;               ///< the cells; empty: cells.vtp / cells.vtu
+  std::string SitesOutput;          ///< optional .vtp of the sites
+  std::string HistoryOutput;        ///< optional .csv of the convergence history
+  long long Sites = 1000;
+  std::string Method = "lbfgs";     ///< lloyd, lbfgs, plbfgs, newton, lloyd-newton
+  int Memory = 7;
+  double Tolerance = 1e-7;
+  int MaxIterations = 1000;
+  std::uint64_t Seed = 0;
+  std::string DensityArray;         ///< point array giving rho; empty: rho = 1
+  bool Quiet = false;
+};
+
+/// A bad command line; what() says what is wrong, for a newcomer.
+class UsageError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Parses argv; throws UsageError on anything it does not understand.
+Options parseCommandLine(int argc, char* argv[]);
+
+/// The general help (all sub-commands) or a sub-command's.
+std::string helpText(Command command);
+
+/// "polygon", "volume", "surface".
+const char* commandName(Command command);
+
+/// vtkCVTFilter's method number for a --method name (the names are checked
+/// by parseCommandLine).
+int methodNumber(const std::string& name);
+
+} // namespace cvtcli
+
+#endif

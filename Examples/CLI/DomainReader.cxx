@@ -1,0 +1,181 @@
+#include "DomainReader.h"
+
+#include "VTKMessages.h"
+#include "vtkCVTOFFReader.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkExecutive.h"
+#include "vtkGeometryFilter.h"
+#include "vtkNew.h"
+#include "vtkOBJReader.h"
+#include "vtkPLYReader.h"
+#include "vtkPointSet.h"
+#include "vtkPolyData.h"
+#include "vtkSTLReader.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtkXMLPolyDataWriter.h"
+#include "vtkXMLUnstructuredGridReader.h"
+#include "vtkXMLUnstructuredGridWriter.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sys/stat.h>
+
+namespace cvtcli
+{
+namespace
+{
+
+std::string lowerExtension(const std::string& path)
+{
+  const std::size_t dot = path.find_last_of('.');
+  const std::size_t slash = path.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+  {
+    return "";
+  }
+  std::string extension = path.substr(dot);
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
+/// Opens the reader of the file's kind, or nullptr for an unknown kind.
+vtkSmartPointer<vtkAlgorithm> makeReader(const std::string& path, const std::string& extension)
+{
+  if (extension == ".vtp")
+  {
+    auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  if (extension == ".vtu")
+  {
+    auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  if (extension == ".stl")
+  {
+    auto reader = vtkSmartPointer<vtkSTLReader>::New();
+    reader->SetFileName(path.c_str());
+    reader->MergingOn(); // STL repeats every vertex per triangle
+    return reader;
+  }
+  if (extension == ".obj")
+  {
+    auto reader = vtkSmartPointer<vtkOBJReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  if (extension == ".ply")
+  {
+    auto reader = vtkSmartPointer<vtkPLYReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  if (extension == ".off")
+  {
+    auto reader = vtkSmartPointer<vtkCVTOFFReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  return nullptr;
+}
+
+} // namespace
+
+bool updateCapturingErrors(vtkAlgorithm* algorithm, std::string& message)
+{
+  return runReportingErrors([algorithm] { return algorithm->GetExecutive()->Update(); }, message);
+}
+
+bool writeXML(vtkDataObject* data, const std::string& path, std::string& message)
+{
+  vtkSmartPointer<vtkXMLWriter> writer;
+  if (vtkPolyData::SafeDownCast(data))
+  {
+    writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+  }
+  else if (vtkUnstructuredGrid::SafeDownCast(data))
+  {
+    writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
+  }
+  else
+  {
+    message = std::string("no writer for a ") + (data ? data->GetClassName() : "null object");
+    return false;
+  }
+  writer->SetInputData(data);
+  writer->SetFileName(path.c_str());
+  writer->SetDataModeToAppended();
+  if (!runReportingErrors([&writer] { return writer->Write(); }, message))
+  {
+    return false;
+  }
+  if (writer->GetErrorCode() != 0)
+  {
+    message = "the writer failed (is the folder there and writable?)";
+    return false;
+  }
+  return true;
+}
+
+vtkSmartPointer<vtkPointSet> readPointSet(const std::string& path)
+{
+  struct stat info;
+  if (::stat(path.c_str(), &info) != 0)
+  {
+    throw InputError("cannot open '" + path + "': " + std::strerror(errno));
+  }
+  if (S_ISDIR(info.st_mode))
+  {
+    throw InputError("'" + path + "' is a folder, not a file");
+  }
+  if (!std::ifstream(path))
+  {
+    throw InputError("cannot read '" + path + "': " + std::strerror(errno));
+  }
+  const std::string extension = lowerExtension(path);
+  vtkSmartPointer<vtkAlgorithm> reader = makeReader(path, extension);
+  if (!reader)
+  {
+    throw InputError("cannot read '" + path + "': unknown file kind '" + extension +
+      "' (cvt reads .vtp .vtu .stl .obj .ply .off)");
+  }
+  std::string message;
+  if (!updateCapturingErrors(reader, message))
+  {
+    throw InputError("cannot read '" + path + "': " + message);
+  }
+  vtkSmartPointer<vtkPointSet> data = vtkPointSet::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!data || data->GetNumberOfPoints() == 0 || data->GetNumberOfCells() == 0)
+  {
+    throw InputError("cannot read '" + path + "': it holds no points or no cells (not a valid " +
+      extension + " file?)");
+  }
+  return data;
+}
+
+vtkSmartPointer<vtkPolyData> readPolyData(const std::string& path)
+{
+  vtkSmartPointer<vtkPointSet> data = readPointSet(path);
+  if (auto polyData = vtkPolyData::SafeDownCast(data))
+  {
+    return polyData;
+  }
+  vtkNew<vtkGeometryFilter> faces;
+  faces->SetInputData(data);
+  std::string message;
+  if (!updateCapturingErrors(faces, message))
+  {
+    throw InputError("cannot take the faces of '" + path + "': " + message);
+  }
+  return faces->GetOutput();
+}
+
+} // namespace cvtcli

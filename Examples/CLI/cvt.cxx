@@ -1,0 +1,274 @@
+// cvt: centroidal Voronoi tessellations from the command line, on vtkCVT's
+// VTK filters. `cvt --help` says how to use it; CommandLine.cxx holds the
+// options, DomainReader.cxx the input formats, ProgressBar.cxx the progress.
+//
+// Exit status: 0 done, 1 the computation or writing failed, 2 a bad command
+// line or input file, 3 an input kind this build does not support.
+#include "CommandLine.h"
+#include "DomainReader.h"
+#include "ProgressBar.h"
+#include "VTKMessages.h"
+
+#include "vtkCVTFilter.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkVariant.h"
+
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <string>
+
+namespace
+{
+
+enum ExitStatus
+{
+  Done = 0,
+  Failed = 1,
+  BadInput = 2,
+  NotSupported = 3
+};
+
+// Which inputs this build handles: vtkCVTFilter does planar domains; the 3D
+// volume path of vtkCVTFilter and vtkCCVTRemesher (surfaces) are detected by
+// Examples/CLI/CMakeLists.txt when they are part of the source tree.
+#ifndef VTKCVT_CLI_HAVE_VOLUME
+#define VTKCVT_CLI_HAVE_VOLUME 0
+#endif
+#ifndef VTKCVT_CLI_HAVE_SURFACE
+#define VTKCVT_CLI_HAVE_SURFACE 0
+#endif
+
+bool writeCSV(vtkTable* table, const std::string& path)
+{
+  std::ofstream out(path);
+  out << std::setprecision(17);
+  for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
+  {
+    out << (c ? "," : "") << table->GetColumnName(c);
+  }
+  out << "\n";
+  for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
+  {
+    for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
+    {
+      out << (c ? "," : "") << table->GetValue(r, c).ToDouble();
+    }
+    out << "\n";
+  }
+  out.close();
+  return static_cast<bool>(out);
+}
+
+std::string fieldString(vtkFieldData* fd, const char* name)
+{
+  auto* array = vtkStringArray::SafeDownCast(fd->GetAbstractArray(name));
+  return array && array->GetNumberOfValues() > 0 ? array->GetValue(0) : std::string("?");
+}
+
+double fieldNumber(vtkFieldData* fd, const char* name)
+{
+  vtkDataArray* array = fd->GetArray(name);
+  return array && array->GetNumberOfTuples() > 0 ? array->GetTuple1(0) : 0.0;
+}
+
+/// Runs a configured CVT filter with the progress bar, writes its outputs
+/// and prints the summary.
+int runAndWrite(vtkCVTFilter* filter, const cvtcli::Options& options)
+{
+  cvtcli::ProgressBar bar(options.MaxIterations, options.Tolerance, !options.Quiet);
+  struct Watch
+  {
+    vtkCVTFilter* Filter;
+    cvtcli::ProgressBar* Bar;
+  } watch{ filter, &bar };
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetClientData(&watch);
+  progress->SetCallback([](vtkObject*, unsigned long, void* clientData, void*) {
+    auto* w = static_cast<Watch*>(clientData);
+    if (w->Filter->GetCurrentIteration() < 0)
+    {
+      return; // the executive's progress before the first iteration
+    }
+    w->Bar->update(w->Filter->GetCurrentIteration(), w->Filter->GetCurrentEnergy(),
+      w->Filter->GetCurrentGradientNorm());
+  });
+  filter->AddObserver(vtkCommand::ProgressEvent, progress);
+
+  std::string message;
+  const bool ok = cvtcli::updateCapturingErrors(filter, message);
+  bar.finish();
+  if (!ok)
+  {
+    std::cerr << "cvt: the CVT failed: " << message << "\n";
+    return Failed;
+  }
+
+  vtkDataObject* cells = filter->GetOutputDataObject(0);
+  vtkFieldData* fd = cells->GetFieldData();
+  vtkTable* history = filter->GetHistoryOutput();
+  const vtkIdType last = history->GetNumberOfRows() - 1;
+  std::cout << std::setprecision(8) << "cvt " << cvtcli::commandName(options.Kind) << ": "
+            << options.Input << ", " << filter->GetSitesOutput()->GetNumberOfPoints()
+            << " sites, " << fieldString(fd, "Optimizer") << "\n"
+            << "  stop          " << fieldString(fd, "StopReason") << "\n"
+            << "  iterations    " << fieldNumber(fd, "Iterations") << "\n"
+            << "  evaluations   " << fieldNumber(fd, "Evaluations") << "\n"
+            << "  seconds       "
+            << (last >= 0 ? history->GetValueByName(last, "Seconds").ToDouble() : 0.0) << "\n"
+            << "  F             " << fieldNumber(fd, "Energy") << "\n"
+            << "  |grad F|      " << fieldNumber(fd, "GradientNorm") << "\n";
+
+  int status = Done;
+  auto report = [&](bool written, const std::string& path, const std::string& what) {
+    if (written)
+    {
+      std::cout << "  wrote         " << path << " (" << what << ")\n";
+    }
+    else
+    {
+      std::cerr << "cvt: cannot write '" << path << "': " << message << "\n";
+      status = Failed;
+    }
+  };
+  report(cvtcli::writeXML(cells, options.Output, message), options.Output, "cells");
+  if (!options.SitesOutput.empty())
+  {
+    report(cvtcli::writeXML(filter->GetSitesOutput(), options.SitesOutput, message),
+      options.SitesOutput, "sites");
+  }
+  if (!options.HistoryOutput.empty())
+  {
+    message = "could not write the file";
+    report(writeCSV(history, options.HistoryOutput), options.HistoryOutput, "history");
+  }
+  return status;
+}
+
+void configure(vtkCVTFilter* filter, const cvtcli::Options& options)
+{
+  filter->SetNumberOfSites(static_cast<vtkIdType>(options.Sites));
+  filter->SetMethod(cvtcli::methodNumber(options.Method));
+  filter->SetLBFGSMemory(options.Memory);
+  filter->SetGradientTolerance(options.Tolerance);
+  filter->SetMaximumNumberOfIterations(options.MaxIterations);
+  filter->SetRandomSeed(options.Seed);
+  if (!options.DensityArray.empty())
+  {
+    filter->SetDensityArrayName(options.DensityArray.c_str());
+  }
+}
+
+void checkDensityArray(vtkPointSet* domain, const cvtcli::Options& options)
+{
+  if (!options.DensityArray.empty() &&
+    !domain->GetPointData()->GetArray(options.DensityArray.c_str()))
+  {
+    std::string names;
+    for (int a = 0; a < domain->GetPointData()->GetNumberOfArrays(); ++a)
+    {
+      const char* name = domain->GetPointData()->GetArrayName(a);
+      names += std::string(names.empty() ? "" : ", ") + (name ? name : "(unnamed)");
+    }
+    throw cvtcli::InputError("'" + options.Input + "' has no point array '" +
+      options.DensityArray + "' (its point arrays: " + (names.empty() ? "none" : names) + ")");
+  }
+}
+
+int notSupported(const cvtcli::Options& options, const char* what)
+{
+  std::cerr << "cvt " << cvtcli::commandName(options.Kind) << ": " << what
+            << " are not supported by this build of vtkCVT yet (it has vtkCVTFilter for planar "
+               "domains: use 'cvt polygon')\n";
+  return NotSupported;
+}
+
+int polygon(const cvtcli::Options& options)
+{
+  vtkSmartPointer<vtkPolyData> domain = cvtcli::readPolyData(options.Input);
+  checkDensityArray(domain, options);
+  vtkNew<vtkCVTFilter> filter;
+  filter->SetInputData(domain);
+  configure(filter, options);
+  return runAndWrite(filter, options);
+}
+
+int volume(const cvtcli::Options& options)
+{
+  if (!VTKCVT_CLI_HAVE_VOLUME)
+  {
+    // Read anyway: a missing or broken file is reported as such first.
+    cvtcli::readPointSet(options.Input);
+    return notSupported(options, "3D volume domains");
+  }
+  vtkSmartPointer<vtkPointSet> domain = cvtcli::readPointSet(options.Input);
+  checkDensityArray(domain, options);
+  vtkNew<vtkCVTFilter> filter;
+  filter->SetInputData(domain);
+  configure(filter, options);
+  return runAndWrite(filter, options);
+}
+
+int surface(const cvtcli::Options& options)
+{
+  cvtcli::readPolyData(options.Input);
+  return notSupported(options, "surface remeshing (vtkCCVTRemesher)");
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  cvtcli::captureVTKMessages();
+  cvtcli::Options options;
+  try
+  {
+    options = cvtcli::parseCommandLine(argc, argv);
+  }
+  catch (const cvtcli::UsageError& e)
+  {
+    std::cerr << "cvt: " << e.what() << "\nTry 'cvt --help'.\n";
+    return BadInput;
+  }
+  if (options.Kind == cvtcli::Command::Help || options.HelpOnly)
+  {
+    std::cout << cvtcli::helpText(options.Kind);
+    return Done;
+  }
+  try
+  {
+    switch (options.Kind)
+    {
+      case cvtcli::Command::Polygon:
+        return polygon(options);
+      case cvtcli::Command::Volume:
+        return volume(options);
+      case cvtcli::Command::Surface:
+        return surface(options);
+      case cvtcli::Command::Help:
+        break;
+    }
+  }
+  catch (const cvtcli::InputError& e)
+  {
+    std::cerr << "cvt: " << e.what() << "\n";
+    return BadInput;
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "cvt: unexpected error: " << e.what() << "\n";
+    return Failed;
+  }
+  return Done;
+}

@@ -1,0 +1,258 @@
+"""The command-line tool `cvt`: its help, successful runs on every input
+format, what it writes, and bad input (missing, unreadable and malformed
+files, bad options, a failing computation, an unwritable output), each with
+its documented exit status and a message that names the problem.
+
+    /usr/bin/python3 TestCommandLine.py CVT DATA_DIR OUTPUT_DIR
+
+Exit statuses (cvt --help): 0 done, 1 computation or writing failed, 2 bad
+command line or input file, 3 input kind not supported by this build.
+"""
+import csv
+import math
+import os
+import subprocess
+import sys
+import unittest
+
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkIOGeometry import vtkOBJWriter, vtkSTLWriter
+from vtkmodules.vtkIOPLY import vtkPLYWriter
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
+
+CVT, DATA, OUT = sys.argv[1], sys.argv[2], sys.argv[3]
+os.makedirs(OUT, exist_ok=True)
+HAVE_VOLUME = os.environ.get("VTKCVT_CLI_HAVE_VOLUME") == "1"
+HAVE_SURFACE = os.environ.get("VTKCVT_CLI_HAVE_SURFACE") == "1"
+OCTAGON_AREA = 8.0 * math.sqrt(2.0)
+
+
+def run(*args):
+    return subprocess.run([CVT, *args], capture_output=True, text=True, timeout=120)
+
+
+def path(name):
+    return os.path.join(OUT, name)
+
+
+def octagon(radius=2.0):
+    points = vtkPoints()
+    points.SetDataTypeToDouble()
+    polys = vtkCellArray()
+    polys.InsertNextCell(8)
+    for k in range(8):
+        a = k * math.pi / 4
+        polys.InsertCellPoint(points.InsertNextPoint(radius * math.cos(a), radius * math.sin(a), 0))
+    pd = vtkPolyData()
+    pd.SetPoints(points)
+    pd.SetPolys(polys)
+    return pd
+
+
+def unit_square_triangles(n=2):
+    """[0,1]^2 as 2 n^2 triangles, with the point array rho = 1 + y."""
+    points = vtkPoints()
+    points.SetDataTypeToDouble()
+    rho = vtkDoubleArray()
+    rho.SetName("rho")
+    for j in range(n + 1):
+        for i in range(n + 1):
+            points.InsertNextPoint(i / n, j / n, 0.0)
+            rho.InsertNextValue(1.0 + j / n)
+    polys = vtkCellArray()
+    for j in range(n):
+        for i in range(n):
+            a = j * (n + 1) + i
+            for tri in ((a, a + 1, a + n + 2), (a, a + n + 2, a + n + 1)):
+                polys.InsertNextCell(3)
+                for v in tri:
+                    polys.InsertCellPoint(v)
+    pd = vtkPolyData()
+    pd.SetPoints(points)
+    pd.SetPolys(polys)
+    pd.GetPointData().AddArray(rho)
+    return pd
+
+
+def write(writer_class, data, name):
+    writer = writer_class()
+    writer.SetInputData(data)
+    writer.SetFileName(path(name))
+    writer.Write()
+    return path(name)
+
+
+def read_cells(name):
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path(name))
+    reader.Update()
+    return reader.GetOutput()
+
+
+def mass_sum(cells):
+    mass = cells.GetCellData().GetArray("Mass")
+    return sum(mass.GetValue(i) for i in range(mass.GetNumberOfTuples()))
+
+
+def site_count(cells):
+    ids = cells.GetCellData().GetArray("SiteId")
+    return len({int(ids.GetValue(i)) for i in range(ids.GetNumberOfTuples())})
+
+
+class Help(unittest.TestCase):
+    def test_general_help(self):
+        for flag in ("--help", "-h", "help"):
+            r = run(flag)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            for words in ("Usage:", "cvt polygon", "cvt volume", "cvt surface", "--sites",
+                          "--method", "--tolerance", "--output", ".off", "Exit status"):
+                self.assertIn(words, r.stdout)
+
+    def test_command_help(self):
+        for command in ("polygon", "volume", "surface"):
+            r = run(command, "--help")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("Usage: cvt " + command, r.stdout)
+            self.assertIn("Example:", r.stdout)
+
+
+class Runs(unittest.TestCase):
+    def test_polygon_vtp_with_all_outputs(self):
+        domain = write(vtkXMLPolyDataWriter, octagon(), "octagon.vtp")
+        r = run("polygon", "-n", "150", "--seed", "3", "-o", path("octagon_cells.vtp"),
+                "--sites-output", path("octagon_sites.vtp"), "--history", path("octagon.csv"),
+                domain)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        # The progress (not a terminal here: a line per tenth of the way).
+        self.assertIn("iteration", r.stderr)
+        self.assertIn("|grad F|", r.stderr)
+        self.assertIn("F =", r.stderr)
+        self.assertIn("gradient tolerance", r.stdout)  # the summary's stop reason
+        cells = read_cells("octagon_cells.vtp")
+        self.assertEqual(site_count(cells), 150)
+        self.assertAlmostEqual(mass_sum(cells), OCTAGON_AREA, delta=1e-9 * OCTAGON_AREA)
+        iterations = int(cells.GetFieldData().GetArray("Iterations").GetValue(0))
+        self.assertEqual(read_cells("octagon_sites.vtp").GetNumberOfPoints(), 150)
+        with open(path("octagon.csv")) as f:
+            rows = list(csv.reader(f))
+        self.assertEqual(rows[0], ["Iteration", "Energy", "GradientNorm", "Evaluations", "Seconds"])
+        self.assertEqual(len(rows) - 1, iterations + 1)
+        self.assertLessEqual(float(rows[-1][2]), 1e-7)  # |grad F| reached the default tolerance
+
+    def test_same_seed_same_result(self):
+        domain = write(vtkXMLPolyDataWriter, octagon(), "octagon_seed.vtp")
+        energies = []
+        for k in range(2):
+            r = run("polygon", "-q", "-n", "40", "-s", "9", "-o", path("seed%d.vtp" % k), domain)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(r.stderr, "")  # --quiet: no progress bar
+            energies.append(read_cells("seed%d.vtp" % k).GetFieldData().GetArray("Energy").GetValue(0))
+        self.assertEqual(energies[0], energies[1])
+
+    def test_every_input_format(self):
+        square = unit_square_triangles()
+        files = [write(vtkSTLWriter, square, "square.stl"), write(vtkPLYWriter, square, "square.ply"),
+                 write(vtkOBJWriter, square, "square.obj")]
+        off = path("square.off")
+        with open(off, "w") as f:
+            f.write("OFF\n# the unit square as two triangles\n4 2 0\n"
+                    "0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n")
+        files.append(off)
+        for domain in files:
+            out = os.path.basename(domain).replace(".", "_") + "_cells.vtp"
+            r = run("polygon", "-q", "-n", "20", "-m", "lloyd", "-i", "30", "-o", path(out), domain)
+            self.assertEqual(r.returncode, 0, domain + ": " + r.stderr)
+            cells = read_cells(out)
+            self.assertEqual(site_count(cells), 20, domain)
+            self.assertAlmostEqual(mass_sum(cells), 1.0, delta=1e-9, msg=domain)
+            self.assertIn("maximum", r.stdout)  # Lloyd's 30 iterations ran out
+
+    def test_density_array(self):
+        domain = write(vtkXMLPolyDataWriter, unit_square_triangles(3), "square_rho.vtp")
+        r = run("polygon", "-q", "-n", "25", "--density-array", "rho", "-o", path("rho_cells.vtp"),
+                domain)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertAlmostEqual(mass_sum(read_cells("rho_cells.vtp")), 1.5, delta=1e-9)  # int 1 + y
+
+    def test_volume_and_surface(self):
+        bunny = os.path.join(DATA, "bunny.off")
+        for command, supported in (("volume", HAVE_VOLUME), ("surface", HAVE_SURFACE)):
+            out = path("bunny_%s.%s" % (command, "vtu" if command == "volume" else "vtp"))
+            r = run(command, "-q", "-n", "50", "-i", "20", "-o", out, bunny)
+            if supported:
+                self.assertEqual(r.returncode, 0, r.stderr)
+                self.assertGreater(os.path.getsize(out), 1000)
+            else:
+                self.assertEqual(r.returncode, 3, r.stderr)
+                self.assertIn("not supported by this build", r.stderr)
+
+
+class BadInput(unittest.TestCase):
+    def assertFails(self, result, status, *words):
+        self.assertEqual(result.returncode, status, result.stdout + result.stderr)
+        for w in words:
+            self.assertIn(w, result.stderr)
+        self.assertNotIn("Segmentation", result.stderr)
+
+    def test_missing_file(self):
+        self.assertFails(run("polygon", path("no_such_domain.vtp")), 2, "cannot open",
+                         "no_such_domain.vtp", "No such file")
+        self.assertFails(run("volume", path("no_such_domain.stl")), 2, "cannot open")
+
+    def test_unreadable_files(self):
+        garbage = path("garbage.vtp")
+        with open(garbage, "w") as f:
+            f.write("this is not a VTK XML file\n")
+        self.assertFails(run("polygon", garbage), 2, "cannot read", "garbage.vtp")
+        bad_off = path("garbage.off")
+        with open(bad_off, "w") as f:
+            f.write("PLY\n3 1 0\n")
+        self.assertFails(run("polygon", bad_off), 2, "line 1", "expected the header OFF")
+        short_off = path("short.off")
+        with open(short_off, "w") as f:
+            f.write("OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n")
+        self.assertFails(run("polygon", short_off), 2, "ends after 3 of 4 vertices")
+        out_of_range = path("range.off")
+        with open(out_of_range, "w") as f:
+            f.write("OFF\n3 1 0\n0 0 0\n1 0 0\n1 1 0\n3 0 1 7\n")
+        self.assertFails(run("polygon", out_of_range), 2, "vertex 7, out of range")
+        if os.path.exists(path("missing.xyz")):
+            os.remove(path("missing.xyz"))
+        self.assertFails(run("polygon", path("missing.xyz")), 2, "cannot open")  # before the kind
+        unknown = path("domain.xyz")
+        with open(unknown, "w") as f:
+            f.write("1 2 3\n")
+        self.assertFails(run("polygon", unknown), 2, "unknown file kind '.xyz'")
+        self.assertFails(run("polygon", OUT), 2, "is a folder")
+
+    def test_bad_options(self):
+        domain = write(vtkXMLPolyDataWriter, octagon(), "octagon_bad.vtp")
+        self.assertFails(run(), 2, "no command given", "cvt --help")
+        self.assertFails(run("triangulate", domain), 2, "unknown command 'triangulate'")
+        self.assertFails(run("-n", "5", "polygon", domain), 2, "command (polygon, volume or surface) comes first")
+        self.assertFails(run("polygon", "--sites", "abc", domain), 2, "--sites wants a whole number")
+        self.assertFails(run("polygon", "--sites", "0", domain), 2, "between 1 and")
+        self.assertFails(run("polygon", "--method", "gradient-descent", domain), 2, "unknown method")
+        self.assertFails(run("polygon", "--tolerance", "-1", domain), 2, "must not be negative")
+        self.assertFails(run("polygon", "--frobnicate", domain), 2, "unknown option --frobnicate")
+        self.assertFails(run("polygon", domain, "-n"), 2, "-n needs a value")
+        self.assertFails(run("polygon", "-o", path("cells.png"), domain), 2, "--output must end in .vtp")
+        self.assertFails(run("volume", "-o", path("cells.vtp"), domain), 2, "--output must end in .vtu")
+        self.assertFails(run("polygon"), 2, "no input file given")
+        self.assertFails(run("polygon", domain, domain), 2, "one input file only")
+        self.assertFails(run("polygon", "--density-array", "nothing", domain), 2,
+                         "has no point array 'nothing'")
+
+    def test_failing_computation_and_output(self):
+        bow = path("bowtie.off")  # a self-intersecting loop with non-zero signed area
+        with open(bow, "w") as f:
+            f.write("OFF\n5 1 0\n0 0 0\n2 0 0\n0 1 0\n2 1 0\n1 -1 0\n5 0 4 1 2 3\n")
+        self.assertFails(run("polygon", "-q", bow), 1, "the CVT failed")
+        domain = write(vtkXMLPolyDataWriter, octagon(), "octagon_out.vtp")
+        self.assertFails(run("polygon", "-q", "-n", "10", "-o", "/nonexistent/folder/cells.vtp", domain),
+                         1, "cannot write '/nonexistent/folder/cells.vtp'")
+
+
+if __name__ == "__main__":
+    unittest.main(argv=[sys.argv[0], "-v"])
