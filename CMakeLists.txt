@@ -12,6 +12,8 @@ endif ()
 option(VTKCVT_BUILD_FILTERS "Build the VTK module (vtkCVTFilter, ...) and its Python wrapping" ON)
 option(VTKCVT_BUILD_TESTING "Build the tests" ON)
 option(VTKCVT_BUILD_EXAMPLES "Build the examples and benchmarks" ON)
+option(VTKCVT_BUILD_PARAVIEW_PLUGIN
+  "Also build the ParaView plugin (ParaView/), in its own build tree <build>/paraview-plugin against ParaView's VTK" OFF)
 
 include(GNUInstallDirs)
 
@@ -20,6 +22,9 @@ find_package(CGAL 5.4 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 add_subdirectory(Core)
+# Core as an imported target for the ParaView plugin's build tree (ParaView/),
+# which reuses this static library instead of compiling Core again.
+export(TARGETS cvtcore FILE "${CMAKE_BINARY_DIR}/vtkCVTCoreTargets.cmake")
 
 if (VTKCVT_BUILD_FILTERS)
   # The VTK module lives in Filters/ (Filters/vtk.module). vtk_module_build()
@@ -71,6 +76,10 @@ if (VTKCVT_BUILD_FILTERS)
   # Where the tests find the package and the module library in the build tree.
   set(VTKCVT_BUILD_PYTHONPATH "${CMAKE_BINARY_DIR}/${VTKCVT_PYTHON_DESTINATION}")
   set(VTKCVT_BUILD_LIBRARY_DIR "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+endif ()
+
+if (VTKCVT_BUILD_PARAVIEW_PLUGIN)
+  include(ParaView/BuildFromMainTree.cmake)
 endif ()
 
 if (VTKCVT_BUILD_TESTING)

@@ -18,3 +18,7 @@ if (VTKCVT_BUILD_FILTERS)
   add_subdirectory(Filters)
   add_subdirectory(Python)
 endif ()
+# Testing/CLI is added by Examples/CLI, after the tool's target exists.
+if (VTKCVT_BUILD_PARAVIEW_PLUGIN)
+  add_subdirectory(ParaView)
+endif ()

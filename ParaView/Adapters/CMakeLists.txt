@@ -1,0 +1,3 @@
+# vtkCVT::ParaViewAdapters: the vtkCVT filters as the ParaView XML drives them.
+vtk_module_add_module(vtkCVT::ParaViewAdapters
+  CLASSES vtkPVCVTFilter)

@@ -1,0 +1,208 @@
+<ServerManagerConfiguration>
+  <!-- vtkCVT's filters for ParaView. Every property of the VTK class is
+       exposed; the defaults are the VTK class's own (vtkCVTFilter.h). -->
+  <ProxyGroup name="filters">
+    <!-- ================================================================ -->
+    <SourceProxy name="CVTTessellation"
+                 class="vtkPVCVTFilter"
+                 label="CVT Tessellation">
+      <Documentation
+        long_help="Centroidal Voronoi tessellation of a planar domain, by L-BFGS (Liu, Wang, Levy et al. 2009) or Lloyd's method."
+        short_help="Centroidal Voronoi tessellation (CVT) of a planar domain.">
+        Computes a centroidal Voronoi tessellation (CVT): sites x_1..x_n in
+        the domain, each the centroid (for the density rho) of its Voronoi
+        cell restricted to the domain. A CVT is a critical point of the
+        energy F(X) = sum_i integral over cell i of rho(x)|x - x_i|^2, whose
+        gradient is dF/dx_i = 2 m_i (x_i - c_i). The input is a polygonal
+        domain in one plane (polygons or closed polylines; a loop inside
+        another is a hole), or a triangle mesh in one plane. Outputs: the
+        cells (SiteId, Mass, Centroid, Energy per cell; final Energy,
+        GradientNorm, Iterations, StopReason as field data), the sites (Mass,
+        Gradient) and the convergence history (a table: Iteration, Energy,
+        GradientNorm, Evaluations, Seconds; show it in a Line Chart View with
+        Iteration or Seconds as the X array).
+      </Documentation>
+      <InputProperty name="Input"
+                     command="SetInputConnection"
+                     port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="density_arrays"
+                          attribute_type="point"
+                          number_of_components="1"
+                          optional="1" />
+        <Documentation>
+          The domain: polygons or closed polyline loops lying in one plane
+          (any plane), or a planar triangle mesh.
+        </Documentation>
+      </InputProperty>
+      <InputProperty name="InitialSites"
+                     label="Initial Sites"
+                     command="SetInputConnection"
+                     port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet" />
+        </DataTypeDomain>
+        <Hints>
+          <Optional />
+        </Hints>
+        <Documentation>
+          Optional initial sites: the points of any point set, in the
+          domain's plane and inside the domain. Without them, Number Of Sites
+          random sites are drawn with probability proportional to rho.
+        </Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="Method"
+                         command="SetMethod"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Lloyd" />
+          <Entry value="1" text="L-BFGS" />
+          <Entry value="2" text="P-L-BFGS" />
+          <Entry value="3" text="Newton" />
+          <Entry value="4" text="Lloyd-Newton" />
+        </EnumerationDomain>
+        <Documentation>
+          The optimization method: Lloyd's fixed-point iteration (sites
+          move to their cell centroids), L-BFGS (the default, quasi-Newton
+          with L-BFGS Memory correction pairs), preconditioned L-BFGS, Newton
+          with a modified-Cholesky Hessian, or Lloyd then Newton. A method
+          that this build of vtkCVT does not provide is reported as an error.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfSites"
+                         label="Number Of Sites"
+                         command="SetNumberOfSites"
+                         number_of_elements="1"
+                         default_values="100">
+        <IntRangeDomain name="range" min="1" max="100000" />
+        <Documentation>
+          Number of random initial sites, used when Initial Sites is not
+          connected (at least 1; the slider's upper end is no limit).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RandomSeed"
+                         label="Random Seed"
+                         command="SetSeed"
+                         number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>
+          Seed of the random initial sites: the same seed and input give the
+          same sites and the same result.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaximumNumberOfIterations"
+                         label="Maximum Number Of Iterations"
+                         command="SetMaximumNumberOfIterations"
+                         number_of_elements="1"
+                         default_values="1000">
+        <IntRangeDomain name="range" min="0" max="10000" />
+        <Documentation>
+          Iteration budget of the optimizer (the paper uses 1000).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="GradientTolerance"
+                            label="Gradient Tolerance"
+                            command="SetGradientTolerance"
+                            number_of_elements="1"
+                            default_values="1e-7">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          The optimizer stops when the Euclidean norm of the gradient of F
+          over all sites is at most this (the paper uses 1e-7).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="LBFGSMemory"
+                         label="L-BFGS Memory"
+                         command="SetLBFGSMemory"
+                         number_of_elements="1"
+                         default_values="7">
+        <IntRangeDomain name="range" min="1" max="200" />
+        <Hints>
+          <PropertyWidgetDecorator type="CompositeDecorator">
+            <Expression type="or">
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Method" value="1" />
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Method" value="2" />
+            </Expression>
+          </PropertyWidgetDecorator>
+        </Hints>
+        <Documentation>
+          Number M of correction pairs kept by L-BFGS (the paper compares 7
+          and 20).
+        </Documentation>
+      </IntVectorProperty>
+
+      <StringVectorProperty name="DensityArrayName"
+                            label="Density Array"
+                            command="SetDensityArrayName"
+                            number_of_elements="1"
+                            default_values="None">
+        <ArrayListDomain name="array_list"
+                         input_domain_name="density_arrays"
+                         none_string="None">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          A one-component point array on the domain giving the density rho
+          at its vertices, linear in between; values must be finite and
+          positive. None: rho comes from Density Function, or is 1.
+        </Documentation>
+      </StringVectorProperty>
+      <ProxyProperty name="DensityFunction"
+                     label="Density Function"
+                     command="SetDensityFunction">
+        <ProxyListDomain name="proxy_list">
+          <Proxy group="implicit_functions" name="None" />
+          <Proxy group="implicit_functions" name="Quadric" />
+          <Proxy group="implicit_functions" name="Plane" />
+          <Proxy group="implicit_functions" name="Sphere" />
+          <Proxy group="implicit_functions" name="Box" />
+          <Proxy group="implicit_functions" name="Cylinder" />
+        </ProxyListDomain>
+        <Documentation>
+          An implicit function evaluated as the density rho(x); it must be
+          finite and positive on the domain, e.g. a Quadric a0 x^2 + a1 y^2
+          + ... + a9 with a9 > 0, or a Plane whose positive side contains the
+          domain. None: rho comes from Density Array, or is 1. Setting both a
+          function and an array is an error.
+        </Documentation>
+      </ProxyProperty>
+      <IntVectorProperty name="DensitySubdivisions"
+                         label="Density Subdivisions"
+                         command="SetDensitySubdivisions"
+                         number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="0" max="6" />
+        <Documentation>
+          With a Density Function, cell integrals use a degree-5 triangle
+          quadrature with each triangle split this many times (4^s parts),
+          for densities that vary quickly.
+        </Documentation>
+      </IntVectorProperty>
+
+      <OutputPort index="0" name="Cells" />
+      <OutputPort index="1" name="Sites" />
+      <OutputPort index="2" name="History" />
+      <Hints>
+        <ShowInMenu category="vtkCVT" />
+        <View type="XYChartView" port="2" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

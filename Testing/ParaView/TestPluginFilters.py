@@ -1,0 +1,216 @@
+"""The ParaView plugin in pvbatch: it loads, "CVT Tessellation" runs on small
+domains, its outputs have the arrays and sizes vtkCVTFilter documents, its
+properties have the documented domains, and the history table goes into a
+Line Chart View.
+
+    pvbatch TestPluginFilters.py PLUGIN OUTPUT_DIR
+
+Run by ctest (paraview_plugin_filters) with PYTHONPATH on ParaView's own
+Python package, never on the system VTK's."""
+import math
+import os
+import sys
+import unittest
+
+from paraview.simple import (CreateView, Delete, LoadPlugin, OutputPort, PolyLineSource,
+                             Render, SaveScreenshot, Show, XMLPolyDataReader)
+from paraview import servermanager
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+
+PLUGIN, OUTPUT = sys.argv[1], sys.argv[2]
+os.makedirs(OUTPUT, exist_ok=True)
+LoadPlugin(PLUGIN, remote=False, ns=globals())
+
+OCTAGON_AREA = 8.0 * math.sqrt(2.0)  # regular octagon, vertices at radius 2
+
+
+def octagon_source():
+    points = []
+    for k in range(8):
+        a = k * math.pi / 4
+        points += [2.0 * math.cos(a), 2.0 * math.sin(a), 0.0]
+    return PolyLineSource(Points=points, Closed=1)
+
+
+def write_square_with_density(path, n=4):
+    """[0,1]^2 as an n x n grid of triangle pairs, point array rho = 1 + x
+    (linear, so its integral, 3/2, is exact under the filter's rule)."""
+    points = vtkPoints()
+    points.SetDataTypeToDouble()
+    rho = vtkDoubleArray()
+    rho.SetName("rho")
+    for j in range(n + 1):
+        for i in range(n + 1):
+            points.InsertNextPoint(i / n, j / n, 0.0)
+            rho.InsertNextValue(1.0 + i / n)
+    polys = vtkCellArray()
+    for j in range(n):
+        for i in range(n):
+            a, b = j * (n + 1) + i, j * (n + 1) + i + 1
+            c, d = a + n + 1, b + n + 1
+            for tri in ((a, b, d), (a, d, c)):
+                polys.InsertNextCell(3)
+                for v in tri:
+                    polys.InsertCellPoint(v)
+    square = vtkPolyData()
+    square.SetPoints(points)
+    square.SetPolys(polys)
+    square.GetPointData().AddArray(rho)
+    writer = vtkXMLPolyDataWriter()
+    writer.SetInputData(square)
+    writer.SetFileName(path)
+    writer.Write()
+
+
+def write_grid_sites(path, k):
+    """k x k points at the cell centres of [0,1]^2: an exact CVT."""
+    points = vtkPoints()
+    points.SetDataTypeToDouble()
+    for j in range(k):
+        for i in range(k):
+            points.InsertNextPoint((i + 0.5) / k, (j + 0.5) / k, 0.0)
+    sites = vtkPolyData()
+    sites.SetPoints(points)
+    writer = vtkXMLPolyDataWriter()
+    writer.SetInputData(sites)
+    writer.SetFileName(path)
+    writer.Write()
+
+
+def total(array):
+    return sum(array.GetValue(i) for i in range(array.GetNumberOfTuples()))
+
+
+class PluginFilterTest(unittest.TestCase):
+    def check_outputs(self, cvt, sites):
+        cells = servermanager.Fetch(cvt, idx=0)
+        points = servermanager.Fetch(cvt, idx=1)
+        history = servermanager.Fetch(cvt, idx=2)
+        self.assertEqual(cells.GetClassName(), "vtkPolyData")
+        self.assertGreaterEqual(cells.GetNumberOfCells(), sites)  # a cell may have pieces
+        for name, components in (("SiteId", 1), ("Mass", 1), ("Centroid", 3), ("Energy", 1)):
+            array = cells.GetCellData().GetArray(name)
+            self.assertIsNotNone(array, name)
+            self.assertEqual(array.GetNumberOfTuples(), cells.GetNumberOfCells(), name)
+            self.assertEqual(array.GetNumberOfComponents(), components, name)
+        site_ids = cells.GetCellData().GetArray("SiteId")
+        self.assertEqual({int(site_ids.GetValue(i)) for i in range(site_ids.GetNumberOfTuples())},
+                         set(range(sites)))
+        for name in ("Energy", "GradientNorm", "Iterations", "Evaluations"):
+            self.assertEqual(cells.GetFieldData().GetArray(name).GetNumberOfTuples(), 1, name)
+        self.assertIsNotNone(cells.GetFieldData().GetAbstractArray("StopReason"))
+        self.assertEqual(points.GetNumberOfPoints(), sites)
+        self.assertEqual(points.GetPointData().GetArray("Mass").GetNumberOfTuples(), sites)
+        self.assertEqual(points.GetPointData().GetArray("Gradient").GetNumberOfComponents(), 3)
+        self.assertEqual(history.GetClassName(), "vtkTable")
+        self.assertEqual([history.GetColumnName(c) for c in range(history.GetNumberOfColumns())],
+                         ["Iteration", "Energy", "GradientNorm", "Evaluations", "Seconds"])
+        iterations = int(cells.GetFieldData().GetArray("Iterations").GetValue(0))
+        self.assertEqual(history.GetNumberOfRows(), iterations + 1)  # row 0: initial sites
+        return cells, points, history
+
+    def test_domains_of_the_properties(self):
+        cvt = CVTTessellation(Input=octagon_source())  # noqa: F821 (from the plugin)
+        self.assertEqual(cvt.GetProperty("Method").Available,
+                         ["Lloyd", "L-BFGS", "P-L-BFGS", "Newton", "Lloyd-Newton"])
+        self.assertEqual(cvt.Method, "L-BFGS")
+        self.assertEqual(cvt.NumberOfSites, 100)
+        self.assertEqual(cvt.MaximumNumberOfIterations, 1000)
+        self.assertAlmostEqual(cvt.GradientTolerance, 1e-7)
+        self.assertEqual(cvt.LBFGSMemory, 7)
+        self.assertEqual(cvt.DensityArray, "None")
+        self.assertEqual(cvt.GetProperty("DensityFunction").Available,
+                         ["None", "Quadric", "Plane", "Sphere", "Box", "Cylinder"])
+        self.assertEqual(cvt.GetProperty("DensitySubdivisions").SMProperty.GetDomain("range")
+                         .GetMaximum(0), 6)
+        Delete(cvt)
+
+    def test_octagon_lbfgs_and_lloyd(self):
+        n = 60
+        cvt = CVTTessellation(Input=octagon_source())  # noqa: F821
+        cvt.NumberOfSites = n
+        cvt.RandomSeed = 4
+        cvt.MaximumNumberOfIterations = 200
+        for method in ("L-BFGS", "Lloyd"):
+            cvt.Method = method
+            cvt.UpdatePipeline()
+            cells, points, history = self.check_outputs(cvt, n)
+            self.assertAlmostEqual(total(cells.GetCellData().GetArray("Mass")), OCTAGON_AREA,
+                                   delta=1e-9 * OCTAGON_AREA)
+            energies = [history.GetValue(r, 1).ToDouble() for r in range(history.GetNumberOfRows())]
+            self.assertLess(energies[-1], energies[0])
+        Delete(cvt)
+
+    def test_density_array_and_function(self):
+        path = os.path.join(OUTPUT, "square_rho.vtp")
+        write_square_with_density(path)
+        square = XMLPolyDataReader(FileName=[path])
+        square.UpdatePipeline()  # the array list comes from the data information
+        cvt = CVTTessellation(Input=square)  # noqa: F821
+        self.assertIn("rho", cvt.GetProperty("DensityArray").Available)
+        self.assertIn("None", cvt.GetProperty("DensityArray").Available)
+        cvt.NumberOfSites = 30
+        cvt.MaximumNumberOfIterations = 50
+        cvt.DensityArray = "rho"  # rho = 1 + x: integral 3/2
+        cvt.UpdatePipeline()
+        cells, _, _ = self.check_outputs(cvt, 30)
+        self.assertAlmostEqual(total(cells.GetCellData().GetArray("Mass")), 1.5, delta=1e-9)
+
+        cvt.DensityArray = "None"
+        cvt.DensityFunction = "Quadric"  # rho = 0.5 x^2 + 2: integral 1/6 + 2
+        cvt.DensityFunction.QuadricCoefficients = [0.5, 0, 0, 0, 0, 0, 0, 0, 0, 2.0]
+        cvt.UpdatePipeline()
+        cells, _, _ = self.check_outputs(cvt, 30)
+        self.assertAlmostEqual(total(cells.GetCellData().GetArray("Mass")), 2.0 + 1.0 / 6.0,
+                               delta=1e-9)
+
+        # Both at once is an error: empty outputs, no crash.
+        cvt.DensityArray = "rho"
+        cvt.UpdatePipeline()
+        self.assertEqual(servermanager.Fetch(cvt, idx=0).GetNumberOfCells(), 0)
+        Delete(cvt)
+        Delete(square)
+
+    def test_initial_sites_exact_cvt(self):
+        domain, grid = os.path.join(OUTPUT, "square_rho.vtp"), os.path.join(OUTPUT, "grid.vtp")
+        write_square_with_density(domain)
+        write_grid_sites(grid, 4)
+        cvt = CVTTessellation(Input=XMLPolyDataReader(FileName=[domain]),  # noqa: F821
+                              InitialSites=XMLPolyDataReader(FileName=[grid]))
+        cvt.UpdatePipeline()
+        cells, points, history = self.check_outputs(cvt, 16)
+        # A 4 x 4 grid is a CVT of the unit square: F = A^2 / (6 n).
+        self.assertAlmostEqual(cells.GetFieldData().GetArray("Energy").GetValue(0), 1.0 / 96.0,
+                               delta=1e-12)
+        self.assertEqual(cells.GetFieldData().GetArray("Iterations").GetValue(0), 0)
+        Delete(cvt)
+
+    def test_history_in_a_line_chart(self):
+        cvt = CVTTessellation(Input=octagon_source(), NumberOfSites=40,  # noqa: F821
+                              MaximumNumberOfIterations=80)
+        cvt.UpdatePipeline()
+        chart = CreateView("XYChartView")
+        line = Show(OutputPort(cvt, 2), chart)
+        self.assertEqual(line.GetXMLName(), "XYChartRepresentation")
+        line.UseIndexForXAxis = 0
+        line.XArrayName = "Iteration"
+        line.SeriesVisibility = ["Energy", "GradientNorm"]
+        chart.LeftAxisLogScale = 1
+        series = line.GetProperty("SeriesVisibility").SMProperty.GetDomain("array_list")
+        names = [series.GetString(i) for i in range(series.GetNumberOfStrings())]
+        for name in ("Energy", "GradientNorm", "Evaluations", "Seconds"):
+            self.assertIn(name, names)
+        if os.environ.get("DISPLAY"):
+            png = os.path.join(OUTPUT, "history_chart.png")
+            Render(chart)
+            SaveScreenshot(png, chart, ImageResolution=[800, 500])
+            self.assertGreater(os.path.getsize(png), 5000)
+        Delete(line)
+        Delete(chart)
+
+
+if __name__ == "__main__":
+    result = unittest.main(argv=[sys.argv[0], "-v"], exit=False).result
+    sys.exit(0 if result.wasSuccessful() else 1)
