@@ -25,6 +25,7 @@
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 
+#include <cstdio>
 #include <cmath>
 #include <exception>
 #include <new>
@@ -255,6 +256,9 @@ vtkCCVTRemesher::vtkCCVTRemesher()
   , LBFGSMemory(7)
   , DensityArrayName(nullptr)
   , CornerAngle(45.0)
+  , CurrentIteration(-1)
+  , CurrentEnergy(0.0)
+  , CurrentGradientNorm(0.0)
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(3);
@@ -346,6 +350,9 @@ int vtkCCVTRemesher::RequestData(
     return 0;
   };
 
+  this->CurrentIteration = -1; // no iteration of this update yet
+  this->CurrentEnergy = 0.0;
+  this->CurrentGradientNorm = 0.0;
   try
   {
     const InputSurface surface = readSurface(input);
@@ -392,6 +399,13 @@ int vtkCCVTRemesher::RequestData(
     const int maximum = std::max(1, this->MaximumNumberOfIterations);
     const cvt::SurfaceRemeshResult result =
       cvt::remeshSurface(domain, density, parameters, [this, maximum](const cvt::IterationRecord& row) {
+        this->CurrentIteration = row.Iteration;
+        this->CurrentEnergy = row.Energy;
+        this->CurrentGradientNorm = row.GradientNorm;
+        char text[96];
+        std::snprintf(text, sizeof(text), "CVT remesh iteration %d: F = %.6e, |grad F| = %.3e",
+          row.Iteration, row.Energy, row.GradientNorm);
+        this->SetProgressText(text);
         this->UpdateProgress(std::min(1.0, static_cast<double>(row.Iteration) / maximum));
         return this->GetAbortExecute() == 0;
       });

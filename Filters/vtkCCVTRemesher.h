@@ -188,6 +188,19 @@ public:
   vtkTable* GetHistoryOutput();
   ///@}
 
+  ///@{
+  /**
+   * The latest iteration of the running optimization: its number, F and
+   * the constrained |grad F| (-1 before the first iteration), for
+   * ProgressEvent observers such as a progress bar; after an update they
+   * hold the last iteration. As vtkCVTFilter's; the same is in the
+   * ProgressText.
+   */
+  vtkGetMacro(CurrentIteration, int);
+  vtkGetMacro(CurrentEnergy, double);
+  vtkGetMacro(CurrentGradientNorm, double);
+  ///@}
+
 protected:
   vtkCCVTRemesher();
   ~vtkCCVTRemesher() override;
@@ -207,6 +220,10 @@ protected:
   int LBFGSMemory;
   char* DensityArrayName;
   double CornerAngle;
+
+  int CurrentIteration;
+  double CurrentEnergy;
+  double CurrentGradientNorm;
 
 private:
   vtkCCVTRemesher(const vtkCCVTRemesher&) = delete;

@@ -1,6 +1,8 @@
-// vtkCVTFilter's per-iteration progress: what a ProgressEvent observer sees
-// through GetCurrentIteration/Energy/GradientNorm is, row by row, the
-// convergence history the filter outputs, and the progress text says it.
+// The per-iteration progress of vtkCVTFilter and vtkCCVTRemesher: what a
+// ProgressEvent observer sees through GetCurrentIteration/Energy/
+// GradientNorm is, row by row, the convergence history the filter outputs,
+// and the progress text says it.
+#include "vtkCCVTRemesher.h"
 #include "vtkCVTFilter.h"
 
 #include "CVTFilterTestUtilities.h"
@@ -25,22 +27,43 @@ struct Seen
   double GradientNorm;
   std::string Text;
 };
+
+/// A regular octahedron (vertices at distance 1 on the axes): a closed surface.
+vtkSmartPointer<vtkPolyData> octahedron()
+{
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  const double v[6][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 },
+    { 0, 0, -1 } };
+  for (const auto& p : v)
+  {
+    points->InsertNextPoint(p);
+  }
+  const vtkIdType faces[8][3] = { { 0, 2, 4 }, { 2, 1, 4 }, { 1, 3, 4 }, { 3, 0, 4 }, { 2, 0, 5 },
+    { 1, 2, 5 }, { 3, 1, 5 }, { 0, 3, 5 } };
+  vtkNew<vtkCellArray> polys;
+  for (const auto& f : faces)
+  {
+    polys->InsertNextCell(3, f);
+  }
+  pd->SetPoints(points);
+  pd->SetPolys(polys);
+  return pd;
 }
 
-TEST(CVTFilterProgress, ObserversSeeEveryIterationOfTheHistory)
+/// Runs the filter with an observer and checks what it saw against the
+/// history output.
+template <typename Filter>
+void expectProgressMatchesHistory(Filter* filter)
 {
-  vtkNew<vtkCVTFilter> filter;
-  filter->SetInputData(cvttest::polygons({ cvttest::square(0.0, 0.0, 1.0) }));
-  filter->SetNumberOfSites(30);
-  filter->SetRandomSeed(5);
-  filter->SetMaximumNumberOfIterations(40);
   EXPECT_EQ(filter->GetCurrentIteration(), -1);
 
   std::vector<Seen> seen;
   vtkNew<vtkCallbackCommand> observer;
   observer->SetClientData(&seen);
   observer->SetCallback([](vtkObject* caller, unsigned long, void* clientData, void*) {
-    auto* f = static_cast<vtkCVTFilter*>(caller);
+    auto* f = static_cast<Filter*>(caller);
     auto* all = static_cast<std::vector<Seen>*>(clientData);
     // The executive adds events of its own (before the first iteration,
     // after the last): count each iteration once.
@@ -67,4 +90,25 @@ TEST(CVTFilterProgress, ObserversSeeEveryIterationOfTheHistory)
   }
   // After the update the accessors hold the last iteration.
   EXPECT_EQ(filter->GetCurrentIteration(), seen.back().Iteration);
+}
+} // namespace
+
+TEST(CVTFilterProgress, ObserversSeeEveryIterationOfTheHistory)
+{
+  vtkNew<vtkCVTFilter> filter;
+  filter->SetInputData(cvttest::polygons({ cvttest::square(0.0, 0.0, 1.0) }));
+  filter->SetNumberOfSites(30);
+  filter->SetRandomSeed(5);
+  filter->SetMaximumNumberOfIterations(40);
+  expectProgressMatchesHistory(filter.Get());
+}
+
+TEST(CVTFilterProgress, RemesherObserversSeeEveryIterationOfTheHistory)
+{
+  vtkNew<vtkCCVTRemesher> remesher;
+  remesher->SetInputData(octahedron());
+  remesher->SetNumberOfSites(40);
+  remesher->SetRandomSeed(2);
+  remesher->SetMaximumNumberOfIterations(30);
+  expectProgressMatchesHistory(remesher.Get());
 }
