@@ -108,17 +108,24 @@ std::string helpText(Command command)
     "  -n, --sites N            number of sites, placed at random in the domain (default 1000)\n"
     "  -m, --method NAME        the optimization method:\n" +
     methodLines +
+    "                           (surface: lloyd or lbfgs)\n"
     "      --memory M           L-BFGS memory: correction pairs kept (default 7)\n"
-    "  -t, --tolerance T        stop when |grad F| <= T (default 1e-7)\n"
-    "  -i, --max-iterations K   stop after K iterations at most (default 1000)\n"
+    "  -t, --tolerance T        stop when |grad F| <= T (default 1e-7; surface 0)\n"
+    "  -i, --max-iterations K   stop after K iterations at most (default 1000; surface 100)\n"
     "  -s, --seed S             seed of the random initial sites (default 0; same seed, same result)\n"
     "      --density-array NAME a point array of the input giving the density rho (default rho = 1)\n"
-    "  -o, --output FILE        where to write the cells (default cells.vtp, for volume cells.vtu)\n"
-    "      --sites-output FILE  also write the final sites (.vtp)\n"
+    "  -o, --output FILE        where to write the result: the cells (default cells.vtp, for\n"
+    "                           volume cells.vtu), for surface the remesh (default remesh.vtp)\n"
+    "      --sites-output FILE  also write the final sites (.vtp; polygon and volume)\n"
     "      --history FILE       also write the convergence history (.csv: iteration, F, |grad F|,\n"
     "                           evaluations, seconds)\n"
     "  -q, --quiet              no progress bar\n"
-    "  -h, --help               this help\n";
+    "  -h, --help               this help\n"
+    "Surface only:\n"
+    "      --relative-tolerance R  also stop when |grad F| <= R |grad F| at the start (default 1e-3)\n"
+    "      --corner-angle DEG   vertices with an angle defect of at least DEG degrees keep a fixed\n"
+    "                           site: spikes and corners survive (default 45; 0: none)\n"
+    "      --voronoi-output FILE  also write the restricted Voronoi cells (.vtp)\n";
 
   switch (command)
   {
@@ -141,8 +148,9 @@ std::string helpText(Command command)
       return "cvt surface: remesh a triangle surface by a constrained CVT\n\n"
              "Usage: cvt surface [options] SURFACE\n\n"
              "SURFACE is a triangle mesh (.stl .obj .ply .off .vtp .vtu). The sites move on\n"
-             "the surface; the output (.vtp) is the remeshed surface.\n\n" +
-        options + "\nExample:\n  cvt surface -n 2000 -o remeshed.vtp bunny.off\n";
+             "the surface; the output (.vtp) is the remeshed surface: triangles on the sites,\n"
+             "point data Mass. Boundary loops keep sites (holes survive).\n\n" +
+        options + "\nExample:\n  cvt surface -n 2000 -o remesh.vtp bunny.off\n";
     case Command::Help:
       break;
   }
@@ -217,14 +225,34 @@ Options parseCommandLine(int argc, char* argv[])
     else if (arg == "-t" || arg == "--tolerance")
     {
       options.Tolerance = parseReal(arg, value());
+      options.ToleranceGiven = true;
       if (options.Tolerance < 0.0)
       {
         throw UsageError(arg + " must not be negative");
       }
     }
+    else if (arg == "--relative-tolerance")
+    {
+      options.RelativeTolerance = parseReal(arg, value());
+      if (options.RelativeTolerance < 0.0)
+      {
+        throw UsageError(arg + " must not be negative");
+      }
+    }
+    else if (arg == "--corner-angle")
+    {
+      options.CornerAngle = parseReal(arg, value());
+      if (options.CornerAngle < 0.0 || options.CornerAngle > 360.0)
+      {
+        throw UsageError(arg + " must be between 0 and 360 degrees");
+      }
+    }
     else if (arg == "-i" || arg == "--max-iterations")
+    {
       options.MaxIterations =
         static_cast<int>(parseInteger(arg, value(), 0, std::numeric_limits<int>::max()));
+      options.MaxIterationsGiven = true;
+    }
     else if (arg == "-s" || arg == "--seed")
       options.Seed = static_cast<std::uint64_t>(
         parseInteger(arg, value(), 0, std::numeric_limits<long long>::max()));
@@ -236,6 +264,8 @@ Options parseCommandLine(int argc, char* argv[])
       options.SitesOutput = value();
     else if (arg == "--history")
       options.HistoryOutput = value();
+    else if (arg == "--voronoi-output")
+      options.VoronoiOutput = value();
     else if (arg == "-q" || arg == "--quiet")
       options.Quiet = true;
     else if (arg.size() > 1 && arg[0] == '-')
@@ -255,9 +285,27 @@ Options parseCommandLine(int argc, char* argv[])
       " [options] FILE)");
   }
   const bool volume = options.Kind == Command::Volume;
+  const bool surface = options.Kind == Command::Surface;
   if (options.Output.empty())
   {
-    options.Output = volume ? "cells.vtu" : "cells.vtp";
+    options.Output = volume ? "cells.vtu" : (surface ? "remesh.vtp" : "cells.vtp");
+  }
+  if (surface && options.Method != "lbfgs" && options.Method != "lloyd")
+  {
+    throw UsageError("cvt surface remeshes with --method lbfgs or lloyd, not " + options.Method);
+  }
+  if (surface && !options.SitesOutput.empty())
+  {
+    throw UsageError("--sites-output is for polygon and volume: the remesh's vertices are the "
+                     "sites (see --voronoi-output)");
+  }
+  if (!surface && !options.VoronoiOutput.empty())
+  {
+    throw UsageError("--voronoi-output is for surface (the cells are the output here)");
+  }
+  if (!options.VoronoiOutput.empty() && !endsWith(options.VoronoiOutput, ".vtp"))
+  {
+    throw UsageError("--voronoi-output must end in .vtp, got '" + options.VoronoiOutput + "'");
   }
   const char* extension = volume ? ".vtu" : ".vtp";
   if (!endsWith(options.Output, extension))

@@ -27,11 +27,16 @@ struct Options
   std::string Output;               ///< the cells; empty: cells.vtp / cells.vtu
   std::string SitesOutput;          ///< optional .vtp of the sites
   std::string HistoryOutput;        ///< optional .csv of the convergence history
+  std::string VoronoiOutput;        ///< surface: optional .vtp of the restricted Voronoi cells
   long long Sites = 1000;
   std::string Method = "lbfgs";     ///< lloyd, lbfgs, plbfgs, newton, lloyd-newton
   int Memory = 7;
   double Tolerance = 1e-7;
   int MaxIterations = 1000;
+  bool ToleranceGiven = false;      ///< else the surface remesher's own defaults
+  bool MaxIterationsGiven = false;
+  double RelativeTolerance = 1e-3;  ///< surface: relative to the first |grad F|
+  double CornerAngle = 45.0;        ///< surface: angle defect (degrees) of fixed sites
   std::uint64_t Seed = 0;
   std::string DensityArray;         ///< point array giving rho; empty: rho = 1
   bool Quiet = false;

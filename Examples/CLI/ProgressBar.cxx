@@ -8,9 +8,11 @@
 namespace cvtcli
 {
 
-ProgressBar::ProgressBar(int maximumIterations, double gradientTolerance, bool enabled, std::FILE* out)
+ProgressBar::ProgressBar(int maximumIterations, double gradientTolerance, bool enabled,
+  double relativeTolerance, std::FILE* out)
   : Maximum(maximumIterations)
   , Tolerance(gradientTolerance)
+  , RelativeTolerance(relativeTolerance)
   , Enabled(enabled)
   , Terminal(::isatty(::fileno(out)) == 1)
   , Out(out)
@@ -52,6 +54,7 @@ void ProgressBar::update(int iteration, double energy, double gradientNorm)
   if (FirstGradientNorm < 0.0)
   {
     FirstGradientNorm = gradientNorm;
+    Tolerance = std::max(Tolerance, RelativeTolerance * gradientNorm);
   }
   Iteration = iteration;
   Energy = energy;

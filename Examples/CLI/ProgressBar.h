@@ -13,9 +13,11 @@ namespace cvtcli
 class ProgressBar
 {
 public:
-  /// Draws on `out` (stderr by default) unless `enabled` is false.
+  /// Draws on `out` (stderr by default) unless `enabled` is false. The
+  /// optimizer stops at |grad F| <= max(gradientTolerance,
+  /// relativeTolerance |grad F_0|).
   ProgressBar(int maximumIterations, double gradientTolerance, bool enabled,
-    std::FILE* out = stderr);
+    double relativeTolerance = 0.0, std::FILE* out = stderr);
 
   /// One iteration done (iteration 0 is the initial sites).
   void update(int iteration, double energy, double gradientNorm);
@@ -32,6 +34,7 @@ private:
 
   int Maximum;
   double Tolerance;
+  double RelativeTolerance;
   bool Enabled;
   bool Terminal;
   std::FILE* Out;

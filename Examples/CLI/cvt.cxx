@@ -9,7 +9,20 @@
 #include "ProgressBar.h"
 #include "VTKMessages.h"
 
+// Which inputs this build handles: vtkCVTFilter does planar domains; the 3D
+// volume path of vtkCVTFilter and vtkCCVTRemesher (surfaces) are detected by
+// Examples/CLI/CMakeLists.txt when they are part of the source tree.
+#ifndef VTKCVT_CLI_HAVE_VOLUME
+#define VTKCVT_CLI_HAVE_VOLUME 0
+#endif
+#ifndef VTKCVT_CLI_HAVE_SURFACE
+#define VTKCVT_CLI_HAVE_SURFACE 0
+#endif
+
 #include "vtkCVTFilter.h"
+#if VTKCVT_CLI_HAVE_SURFACE
+#include "vtkCCVTRemesher.h"
+#endif
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
@@ -28,6 +41,7 @@
 #include <iomanip>
 #include <iostream>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -40,15 +54,6 @@ enum ExitStatus
   NotSupported = 3
 };
 
-// Which inputs this build handles: vtkCVTFilter does planar domains; the 3D
-// volume path of vtkCVTFilter and vtkCCVTRemesher (surfaces) are detected by
-// Examples/CLI/CMakeLists.txt when they are part of the source tree.
-#ifndef VTKCVT_CLI_HAVE_VOLUME
-#define VTKCVT_CLI_HAVE_VOLUME 0
-#endif
-#ifndef VTKCVT_CLI_HAVE_SURFACE
-#define VTKCVT_CLI_HAVE_SURFACE 0
-#endif
 
 bool writeCSV(vtkTable* table, const std::string& path)
 {
@@ -83,26 +88,38 @@ double fieldNumber(vtkFieldData* fd, const char* name)
   return array && array->GetNumberOfTuples() > 0 ? array->GetTuple1(0) : 0.0;
 }
 
-/// Runs a configured CVT filter with the progress bar, writes its outputs
-/// and prints the summary.
-int runAndWrite(vtkCVTFilter* filter, const cvtcli::Options& options)
+/// A further output to write besides the main one (output 0).
+struct ExtraOutput
 {
-  cvtcli::ProgressBar bar(options.MaxIterations, options.Tolerance, !options.Quiet);
+  vtkDataObject* Data;
+  std::string Path; ///< empty: not asked for
+  const char* What;
+};
+
+/// Runs a configured filter (vtkCVTFilter or vtkCCVTRemesher) with the
+/// progress bar, writes output 0 (`what`), the extra outputs and the
+/// history, and prints the summary.
+template <typename Filter>
+int runAndWrite(Filter* filter, const cvtcli::Options& options, const char* what,
+  const std::vector<ExtraOutput>& extras, double relativeTolerance = 0.0)
+{
+  cvtcli::ProgressBar bar(filter->GetMaximumNumberOfIterations(), filter->GetGradientTolerance(),
+    !options.Quiet, relativeTolerance);
   struct Watch
   {
-    vtkCVTFilter* Filter;
+    Filter* Algorithm;
     cvtcli::ProgressBar* Bar;
   } watch{ filter, &bar };
   vtkNew<vtkCallbackCommand> progress;
   progress->SetClientData(&watch);
   progress->SetCallback([](vtkObject*, unsigned long, void* clientData, void*) {
     auto* w = static_cast<Watch*>(clientData);
-    if (w->Filter->GetCurrentIteration() < 0)
+    if (w->Algorithm->GetCurrentIteration() < 0)
     {
       return; // the executive's progress before the first iteration
     }
-    w->Bar->update(w->Filter->GetCurrentIteration(), w->Filter->GetCurrentEnergy(),
-      w->Filter->GetCurrentGradientNorm());
+    w->Bar->update(w->Algorithm->GetCurrentIteration(), w->Algorithm->GetCurrentEnergy(),
+      w->Algorithm->GetCurrentGradientNorm());
   });
   filter->AddObserver(vtkCommand::ProgressEvent, progress);
 
@@ -115,13 +132,12 @@ int runAndWrite(vtkCVTFilter* filter, const cvtcli::Options& options)
     return Failed;
   }
 
-  vtkDataObject* cells = filter->GetOutputDataObject(0);
-  vtkFieldData* fd = cells->GetFieldData();
+  vtkDataObject* result = filter->GetOutputDataObject(0);
+  vtkFieldData* fd = result->GetFieldData();
   vtkTable* history = filter->GetHistoryOutput();
   const vtkIdType last = history->GetNumberOfRows() - 1;
   std::cout << std::setprecision(8) << "cvt " << cvtcli::commandName(options.Kind) << ": "
-            << options.Input << ", " << filter->GetSitesOutput()->GetNumberOfPoints()
-            << " sites, " << fieldString(fd, "Optimizer") << "\n"
+            << options.Input << ", " << fieldString(fd, "Optimizer") << "\n"
             << "  stop          " << fieldString(fd, "StopReason") << "\n"
             << "  iterations    " << fieldNumber(fd, "Iterations") << "\n"
             << "  evaluations   " << fieldNumber(fd, "Evaluations") << "\n"
@@ -129,12 +145,16 @@ int runAndWrite(vtkCVTFilter* filter, const cvtcli::Options& options)
             << (last >= 0 ? history->GetValueByName(last, "Seconds").ToDouble() : 0.0) << "\n"
             << "  F             " << fieldNumber(fd, "Energy") << "\n"
             << "  |grad F|      " << fieldNumber(fd, "GradientNorm") << "\n";
+  if (fd->GetAbstractArray("MeshReport"))
+  {
+    std::cout << "  mesh          " << fieldString(fd, "MeshReport") << "\n";
+  }
 
   int status = Done;
-  auto report = [&](bool written, const std::string& path, const std::string& what) {
+  auto report = [&](bool written, const std::string& path, const std::string& kind) {
     if (written)
     {
-      std::cout << "  wrote         " << path << " (" << what << ")\n";
+      std::cout << "  wrote         " << path << " (" << kind << ")\n";
     }
     else
     {
@@ -142,11 +162,13 @@ int runAndWrite(vtkCVTFilter* filter, const cvtcli::Options& options)
       status = Failed;
     }
   };
-  report(cvtcli::writeXML(cells, options.Output, message), options.Output, "cells");
-  if (!options.SitesOutput.empty())
+  report(cvtcli::writeXML(result, options.Output, message), options.Output, what);
+  for (const ExtraOutput& extra : extras)
   {
-    report(cvtcli::writeXML(filter->GetSitesOutput(), options.SitesOutput, message),
-      options.SitesOutput, "sites");
+    if (!extra.Path.empty())
+    {
+      report(cvtcli::writeXML(extra.Data, extra.Path, message), extra.Path, extra.What);
+    }
   }
   if (!options.HistoryOutput.empty())
   {
@@ -189,8 +211,9 @@ void checkDensityArray(vtkPointSet* domain, const cvtcli::Options& options)
 int notSupported(const cvtcli::Options& options, const char* what)
 {
   std::cerr << "cvt " << cvtcli::commandName(options.Kind) << ": " << what
-            << " are not supported by this build of vtkCVT yet (it has vtkCVTFilter for planar "
-               "domains: use 'cvt polygon')\n";
+            << " are not supported by this build of vtkCVT yet (this build has: cvt polygon"
+            << (VTKCVT_CLI_HAVE_VOLUME ? ", cvt volume" : "")
+            << (VTKCVT_CLI_HAVE_SURFACE ? ", cvt surface" : "") << ")\n";
   return NotSupported;
 }
 
@@ -201,7 +224,8 @@ int polygon(const cvtcli::Options& options)
   vtkNew<vtkCVTFilter> filter;
   filter->SetInputData(domain);
   configure(filter, options);
-  return runAndWrite(filter, options);
+  return runAndWrite(filter.Get(), options, "cells",
+    { { filter->GetSitesOutput(), options.SitesOutput, "sites" } });
 }
 
 int volume(const cvtcli::Options& options)
@@ -217,13 +241,42 @@ int volume(const cvtcli::Options& options)
   vtkNew<vtkCVTFilter> filter;
   filter->SetInputData(domain);
   configure(filter, options);
-  return runAndWrite(filter, options);
+  return runAndWrite(filter.Get(), options, "cells",
+    { { filter->GetSitesOutput(), options.SitesOutput, "sites" } });
 }
 
 int surface(const cvtcli::Options& options)
 {
+#if VTKCVT_CLI_HAVE_SURFACE
+  vtkSmartPointer<vtkPolyData> domain = cvtcli::readPolyData(options.Input);
+  checkDensityArray(domain, options);
+  vtkNew<vtkCCVTRemesher> remesher;
+  remesher->SetInputData(domain);
+  remesher->SetNumberOfSites(static_cast<vtkIdType>(options.Sites));
+  remesher->SetMethod(cvtcli::methodNumber(options.Method)); // lloyd or lbfgs (checked)
+  remesher->SetLBFGSMemory(options.Memory);
+  remesher->SetRandomSeed(options.Seed);
+  remesher->SetRelativeGradientTolerance(options.RelativeTolerance);
+  remesher->SetCornerAngle(options.CornerAngle);
+  if (options.ToleranceGiven) // else the remesher's defaults, made for remeshing
+  {
+    remesher->SetGradientTolerance(options.Tolerance);
+  }
+  if (options.MaxIterationsGiven)
+  {
+    remesher->SetMaximumNumberOfIterations(options.MaxIterations);
+  }
+  if (!options.DensityArray.empty())
+  {
+    remesher->SetDensityArrayName(options.DensityArray.c_str());
+  }
+  return runAndWrite(remesher.Get(), options, "remesh",
+    { { remesher->GetCellsOutput(), options.VoronoiOutput, "restricted Voronoi cells" } },
+    options.RelativeTolerance);
+#else
   cvtcli::readPolyData(options.Input);
   return notSupported(options, "surface remeshing (vtkCCVTRemesher)");
+#endif
 }
 
 } // namespace

@@ -17,6 +17,7 @@ import unittest
 
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkFiltersCore import vtkMassProperties
 from vtkmodules.vtkIOGeometry import vtkOBJWriter, vtkSTLWriter
 from vtkmodules.vtkIOPLY import vtkPLYWriter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
@@ -81,6 +82,29 @@ def write(writer_class, data, name):
     writer.SetFileName(path(name))
     writer.Write()
     return path(name)
+
+
+def read_off_triangles(off):
+    """A triangle-only .off file as vtkPolyData (an independent reader)."""
+    with open(off) as f:
+        words = [w for line in f for w in line.split("#")[0].split()]
+    nv, nf = int(words[1]), int(words[2])
+    points = vtkPoints()
+    points.SetDataTypeToDouble()
+    for i in range(nv):
+        points.InsertNextPoint(*(float(w) for w in words[4 + 3 * i:7 + 3 * i]))
+    polys = vtkCellArray()
+    at = 4 + 3 * nv
+    for _ in range(nf):
+        k = int(words[at])
+        polys.InsertNextCell(k)
+        for w in words[at + 1:at + 1 + k]:
+            polys.InsertCellPoint(int(w))
+        at += 1 + k
+    pd = vtkPolyData()
+    pd.SetPoints(points)
+    pd.SetPolys(polys)
+    return pd
 
 
 def read_cells(name):
@@ -186,6 +210,35 @@ class Runs(unittest.TestCase):
             else:
                 self.assertEqual(r.returncode, 3, r.stderr)
                 self.assertIn("not supported by this build", r.stderr)
+
+
+    @unittest.skipUnless(HAVE_SURFACE, "this build has no vtkCCVTRemesher")
+    def test_surface_remesh(self):
+        bunny = os.path.join(DATA, "bunny.off")  # closed, genus 0
+        r = run("surface", "-n", "60", "-s", "2", "-o", path("bunny_remesh.vtp"),
+                "--voronoi-output", path("bunny_voronoi.vtp"), "--history", path("bunny.csv"), bunny)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("|grad F|", r.stderr)  # the progress
+        remesh = read_cells("bunny_remesh.vtp")
+        self.assertEqual(remesh.GetNumberOfPoints(), 60)  # one vertex per site
+        self.assertGreater(remesh.GetNumberOfPolys(), 60)
+        self.assertIn("triangles", remesh.GetFieldData().GetAbstractArray("MeshReport").GetValue(0))
+        # The sites' cells partition the surface: their masses sum to its area.
+        mass = remesh.GetPointData().GetArray("Mass")
+        area = vtkMassProperties()
+        area.SetInputData(read_off_triangles(bunny))
+        area.Update()
+        self.assertAlmostEqual(sum(mass.GetValue(i) for i in range(60)), area.GetSurfaceArea(),
+                               delta=1e-9 * area.GetSurfaceArea())
+        self.assertEqual(site_count(read_cells("bunny_voronoi.vtp")), 60)
+        with open(path("bunny.csv")) as f:
+            self.assertGreater(len(f.readlines()), 2)
+        for args, words in ((("-m", "newton"), "lbfgs or lloyd"),
+                            (("--sites-output", path("s.vtp")), "remesh's vertices are the sites"),
+                            (("--corner-angle", "400"), "between 0 and 360")):
+            r = run("surface", *args, bunny)
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn(words, r.stderr)
 
 
 class BadInput(unittest.TestCase):
