@@ -1,5 +1,6 @@
 """Distributed CVT with the ParaView plugin: every MPI rank tessellates its
-own piece of a multi-piece domain.
+own piece of a multi-piece planar domain, and remeshes its own piece of a
+multi-piece surface.
 
     mpirun --allow-run-as-root --oversubscribe -np 2 \\
         pvbatch DistributedCVT.py PLUGIN OUTPUT_DIR [SITES_PER_PIECE]
@@ -13,7 +14,11 @@ sites (default 200) on each piece, tags the cells with the rank that made
 them (Process Ids) and writes them with the parallel writer
 (OUTPUT_DIR/cells.pvtp, one piece per rank). Then it checks each written
 piece: made by one rank, its sites all there, its masses summing to its
-polygon's area; a failed check raises (pvbatch then exits non-zero).
+polygon's area; a failed check raises (pvbatch then exits non-zero). The
+same for surfaces: OUTPUT_DIR/surface.pvtp (one sphere per piece) through
+"CVT Remesh" (SITES_PER_PIECE vertices per piece) into
+OUTPUT_DIR/remesh.pvtp, each piece checked: one rank, SITES_PER_PIECE
+vertices, masses summing to its sphere's area.
 
 What is distributed: the pieces, which are independent CVT problems, one per
 rank. What is not (yet): one CVT across pieces (sites do not see the sites of
@@ -115,6 +120,64 @@ for path in written:
     print("  %-40s rank %s: %5d cells, %4d sites, sum of masses %.12f (area %.12f) %s" %
           (os.path.relpath(path, output), sorted(ranks_in_piece), cells.GetNumberOfCells(),
            len(site_ids), mass, area, "ok" if fine else "WRONG"))
+
+# The same for surfaces: piece p is a sphere of radius 1 + p / 4.
+from vtkmodules.vtkFiltersCore import vtkMassProperties  # noqa: E402
+from vtkmodules.vtkFiltersSources import vtkSphereSource  # noqa: E402
+
+header = ['<VTKFile type="PPolyData" version="0.1" byte_order="LittleEndian">',
+          '  <PPolyData GhostLevel="0">',
+          '    <PPoints><PDataArray type="Float64" NumberOfComponents="3"/></PPoints>']
+sphere_area = {}
+for p in range(pieces):
+    sphere = vtkSphereSource()
+    sphere.SetRadius(1.0 + p / 4.0)
+    sphere.SetCenter(4.5 * p, 0.0, 0.0)
+    sphere.SetThetaResolution(32)
+    sphere.SetPhiResolution(24)
+    sphere.SetOutputPointsPrecision(1)  # double
+    sphere.Update()
+    area = vtkMassProperties()
+    area.SetInputData(sphere.GetOutput())
+    area.Update()
+    sphere_area[round(4.5 * p, 6)] = area.GetSurfaceArea()
+    writer = vtkXMLPolyDataWriter()
+    writer.SetInputData(sphere.GetOutput())
+    writer.SetFileName(os.path.join(output, "surface_%d.vtp" % p))
+    writer.Write()
+    header.append('    <Piece Source="surface_%d.vtp"/>' % p)
+header += ['  </PPolyData>', '</VTKFile>']
+with open(os.path.join(output, "surface.pvtp"), "w") as f:
+    f.write("\n".join(header) + "\n")
+
+surface = pvs.OpenDataFile(os.path.join(output, "surface.pvtp"))
+remesh = CVTRemesh(Input=surface, NumberOfSites=sites, MaximumNumberOfIterations=60)  # noqa: F821
+for old in glob.glob(os.path.join(output, "remesh*")):
+    if os.path.isfile(old):
+        os.remove(old)
+pvs.SaveData(os.path.join(output, "remesh.pvtp"), proxy=tag(Input=remesh))
+written = sorted(glob.glob(os.path.join(output, "remesh", "remesh_*.vtp")) +
+                 glob.glob(os.path.join(output, "remesh_*.vtp")))
+print("surfaces: %d pieces written" % len(written))
+ok = ok and len(written) == pieces
+for path in written:
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    mesh = reader.GetOutput()
+    tags = mesh.GetPointData().GetArray("ProcessId") or mesh.GetCellData().GetArray("ProcessId")
+    ranks_in_piece = {int(tags.GetValue(i)) for i in range(tags.GetNumberOfTuples())}
+    mass = sum(mesh.GetPointData().GetArray("Mass").GetValue(i) for i in range(mesh.GetNumberOfPoints()))
+    bounds = mesh.GetBounds()
+    area = min(sphere_area.items(), key=lambda kv: abs(kv[0] - 0.5 * (bounds[0] + bounds[1])))[1]
+    index = int(os.path.basename(path)[len("remesh_"):-len(".vtp")])
+    fine = (ranks_in_piece == {index} and mesh.GetNumberOfPoints() == sites and
+            abs(mass - area) <= 1e-9 * area)
+    ok = ok and fine
+    print("  %-40s rank %s: %5d vertices, %5d triangles, sum of masses %.12f (area %.12f) %s" %
+          (os.path.relpath(path, output), sorted(ranks_in_piece), mesh.GetNumberOfPoints(),
+           mesh.GetNumberOfPolys(), mass, area, "ok" if fine else "WRONG"))
+
 if not ok:
     # An exception ends pvbatch with a non-zero status (under mpirun too);
     # sys.exit would skip MPI's finalization.

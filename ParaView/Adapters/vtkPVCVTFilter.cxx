@@ -1,44 +1,24 @@
 #include "vtkPVCVTFilter.h"
 
-#include "vtkDataObject.h"
-#include "vtkInformation.h"
-#include "vtkInformationVector.h"
-#include "vtkObjectFactory.h"
-#include "vtkDataSet.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkPVCVTConventions.h"
 
-#include <cstring>
+#include "vtkObjectFactory.h"
 
 vtkStandardNewMacro(vtkPVCVTFilter);
 
 //------------------------------------------------------------------------------
 void vtkPVCVTFilter::SetDensityArrayName(const char* name)
 {
-  const bool none = !name || !*name || std::strcmp(name, NoArrayString()) == 0;
-  this->Superclass::SetDensityArrayName(none ? nullptr : name);
+  this->Superclass::SetDensityArrayName(vtkPVCVTConventions::arrayNameOrNull(name));
 }
 
 //------------------------------------------------------------------------------
 int vtkPVCVTFilter::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  const int pieces =
-    outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
-    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
-    : 1;
-  vtkDataSet* domain = vtkDataSet::GetData(inputVector[0], 0);
-  if (pieces > 1 && (!domain || domain->GetNumberOfPoints() == 0))
+  if (vtkPVCVTConventions::skipEmptyPiece(this, inputVector, outputVector))
   {
-    // This rank holds no part of the domain: nothing to tessellate here.
-    for (int port = 0; port < this->GetNumberOfOutputPorts(); ++port)
-    {
-      if (vtkDataObject* output = vtkDataObject::GetData(outputVector, port))
-      {
-        output->Initialize();
-      }
-    }
-    return 1;
+    return 1; // this rank holds no part of the domain
   }
   return this->Superclass::RequestData(request, inputVector, outputVector);
 }

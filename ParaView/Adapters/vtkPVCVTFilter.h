@@ -29,13 +29,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**
-   * The value the XML's array chooser sends for "no array".
-   */
-  static const char* NoArrayString() { return "None"; }
-
-  /**
-   * As vtkCVTFilter::SetDensityArrayName, with nullptr for NoArrayString()
-   * and for "".
+   * As vtkCVTFilter::SetDensityArrayName, with nullptr for "None" and "".
    */
   void SetDensityArrayName(const char* name) override;
 

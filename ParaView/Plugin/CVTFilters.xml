@@ -1,6 +1,7 @@
 <ServerManagerConfiguration>
-  <!-- vtkCVT's filters for ParaView. Every property of the VTK class is
-       exposed; the defaults are the VTK class's own (vtkCVTFilter.h). -->
+  <!-- vtkCVT's filters for ParaView. Every property of the VTK classes is
+       exposed; the defaults are the VTK classes' own (vtkCVTFilter.h,
+       vtkCCVTRemesher.h). -->
   <ProxyGroup name="filters">
     <!-- ================================================================ -->
     <SourceProxy name="CVTTessellation"
@@ -198,6 +199,197 @@
 
       <OutputPort index="0" name="Cells" />
       <OutputPort index="1" name="Sites" />
+      <OutputPort index="2" name="History" />
+      <Hints>
+        <ShowInMenu category="vtkCVT" />
+        <View type="XYChartView" port="2" />
+      </Hints>
+    </SourceProxy>
+    <!-- ================================================================ -->
+    <SourceProxy name="CVTRemesh"
+                 class="vtkPVCCVTRemesher"
+                 label="CVT Remesh">
+      <Documentation
+        long_help="Isotropic remeshing of a triangle surface by constrained centroidal Voronoi tessellation (Liu, Wang, Levy et al. 2009, section 6)."
+        short_help="Isotropic surface remeshing by constrained CVT.">
+        Turns a triangle surface (closed or with boundary, any genus) into
+        an isotropic, well-shaped triangle mesh with a chosen number of
+        vertices: the restricted Delaunay triangulation of a constrained
+        centroidal Voronoi tessellation of the surface. The sites minimise
+        the CVT energy over their cells restricted to the surface, with the
+        gradient projected on the tangent plane, by L-BFGS or Lloyd's
+        method. Boundary loops keep sites, so holes survive; vertices with a
+        large angle defect (spikes, corners) keep a fixed site. Outputs: the
+        remesh (point data Mass; field data Energy, GradientNorm,
+        Iterations, StopReason, MeshReport), the restricted Voronoi cells
+        (SiteId, Mass, Centroid, Energy) and the convergence history (a
+        table for a Line Chart View).
+      </Documentation>
+      <InputProperty name="Input"
+                     command="SetInputConnection"
+                     port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="density_arrays"
+                          attribute_type="point"
+                          number_of_components="1"
+                          optional="1" />
+        <Documentation>
+          The surface: polygons (triangulated) or triangle strips; manifold,
+          without zero-area triangles.
+        </Documentation>
+      </InputProperty>
+      <InputProperty name="InitialSites"
+                     label="Initial Sites"
+                     command="SetInputConnection"
+                     port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet" />
+        </DataTypeDomain>
+        <Hints>
+          <Optional />
+        </Hints>
+        <Documentation>
+          Optional initial sites, projected on the surface. Without them,
+          Number Of Sites random sites (by area and rho), or the input's
+          vertices with Use Input Vertices As Sites.
+        </Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Method"
+                         command="SetMethod"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Lloyd" />
+          <Entry value="1" text="L-BFGS" />
+        </EnumerationDomain>
+        <Documentation>
+          The optimization method: Lloyd's iteration (sites move to their
+          constrained centroids) or L-BFGS (the default).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfSites"
+                         label="Number Of Sites"
+                         command="SetNumberOfSites"
+                         number_of_elements="1"
+                         default_values="1000">
+        <IntRangeDomain name="range" min="1" max="100000" />
+        <Documentation>
+          Number of vertices of the remesh (at least 1, leaving room for 3
+          sites per boundary loop and one per corner).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="UseInputVerticesAsSites"
+                         label="Use Input Vertices As Sites"
+                         command="SetUseInputVerticesAsSites"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Start from the input's vertices instead of random sites: the
+          remesh has as many vertices as the input (paper section 6.3).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RandomSeed"
+                         label="Random Seed"
+                         command="SetSeed"
+                         number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>
+          Seed of the random initial sites: the same seed and input give the
+          same remesh.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaximumNumberOfIterations"
+                         label="Maximum Number Of Iterations"
+                         command="SetMaximumNumberOfIterations"
+                         number_of_elements="1"
+                         default_values="100">
+        <IntRangeDomain name="range" min="0" max="10000" />
+        <Documentation>
+          Iteration budget (remeshing needs a good CVT, not one converged to
+          rounding).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="GradientTolerance"
+                            label="Gradient Tolerance"
+                            command="SetGradientTolerance"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Stop when the constrained gradient norm is at most
+          max(Gradient Tolerance, Relative Gradient Tolerance x its initial
+          norm).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RelativeGradientTolerance"
+                            label="Relative Gradient Tolerance"
+                            command="SetRelativeGradientTolerance"
+                            number_of_elements="1"
+                            default_values="1e-3">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          The stopping bound relative to the initial gradient norm (see
+          Gradient Tolerance).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="LBFGSMemory"
+                         label="L-BFGS Memory"
+                         command="SetLBFGSMemory"
+                         number_of_elements="1"
+                         default_values="7">
+        <IntRangeDomain name="range" min="1" max="200" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="Method" value="1" />
+        </Hints>
+        <Documentation>
+          Number M of correction pairs kept by L-BFGS.
+        </Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="DensityArrayName"
+                            label="Density Array"
+                            command="SetDensityArrayName"
+                            number_of_elements="1"
+                            default_values="None">
+        <ArrayListDomain name="array_list"
+                         input_domain_name="density_arrays"
+                         none_string="None">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          A one-component point array of the input giving the density rho
+          at the vertices, linear on each triangle; sites gather where rho
+          is large (cell size ~ rho^(-1/4)). None: rho = 1.
+        </Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="CornerAngle"
+                            label="Corner Angle"
+                            command="SetCornerAngle"
+                            number_of_elements="1"
+                            default_values="45">
+        <DoubleRangeDomain name="range" min="0" max="360" />
+        <Documentation>
+          Input vertices whose angle defect is at least this many degrees
+          keep a fixed site, so that spikes and corners survive (0: none, the
+          paper's plain constrained CVT).
+        </Documentation>
+      </DoubleVectorProperty>
+      <OutputPort index="0" name="Remesh" />
+      <OutputPort index="1" name="Cells" />
       <OutputPort index="2" name="History" />
       <Hints>
         <ShowInMenu category="vtkCVT" />

@@ -1,7 +1,7 @@
-"""The ParaView plugin in pvbatch: it loads, "CVT Tessellation" runs on small
-domains, its outputs have the arrays and sizes vtkCVTFilter documents, its
-properties have the documented domains, and the history table goes into a
-Line Chart View.
+"""The ParaView plugin in pvbatch: it loads, "CVT Tessellation" and "CVT
+Remesh" run on small inputs, their outputs have the arrays and sizes
+vtkCVTFilter and vtkCCVTRemesher document, their properties have the
+documented domains, and the history table goes into a Line Chart View.
 
     pvbatch TestPluginFilters.py PLUGIN OUTPUT_DIR
 
@@ -13,10 +13,11 @@ import sys
 import unittest
 
 from paraview.simple import (CreateView, Delete, LoadPlugin, OutputPort, PolyLineSource,
-                             Render, SaveScreenshot, Show, XMLPolyDataReader)
+                             Render, SaveScreenshot, Show, Sphere, XMLPolyDataReader)
 from paraview import servermanager
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkFiltersCore import vtkMassProperties
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
 PLUGIN, OUTPUT = sys.argv[1], sys.argv[2]
@@ -209,6 +210,55 @@ class PluginFilterTest(unittest.TestCase):
             self.assertGreater(os.path.getsize(png), 5000)
         Delete(line)
         Delete(chart)
+
+
+class PluginRemeshTest(unittest.TestCase):
+    def test_domains_of_the_properties(self):
+        remesh = CVTRemesh(Input=Sphere())  # noqa: F821 (from the plugin)
+        self.assertEqual(remesh.GetProperty("Method").Available, ["Lloyd", "L-BFGS"])
+        self.assertEqual(remesh.Method, "L-BFGS")
+        self.assertEqual(remesh.NumberOfSites, 1000)
+        self.assertEqual(remesh.MaximumNumberOfIterations, 100)
+        self.assertAlmostEqual(remesh.RelativeGradientTolerance, 1e-3)
+        self.assertEqual(remesh.UseInputVerticesAsSites, 0)
+        self.assertEqual(remesh.CornerAngle, 45)
+        self.assertEqual(remesh.DensityArray, "None")
+        Delete(remesh)
+
+    def test_sphere(self):
+        n = 80
+        sphere = Sphere(ThetaResolution=24, PhiResolution=16)
+        remesh = CVTRemesh(Input=sphere, NumberOfSites=n, RandomSeed=3,  # noqa: F821
+                           MaximumNumberOfIterations=40)
+        remesh.UpdatePipeline()
+        mesh = servermanager.Fetch(remesh, idx=0)
+        cells = servermanager.Fetch(remesh, idx=1)
+        history = servermanager.Fetch(remesh, idx=2)
+        self.assertEqual(mesh.GetNumberOfPoints(), n)  # one vertex per site
+        self.assertGreater(mesh.GetNumberOfPolys(), n)
+        mass = mesh.GetPointData().GetArray("Mass")
+        self.assertEqual(mass.GetNumberOfTuples(), n)
+        area = vtkMassProperties()
+        area.SetInputData(servermanager.Fetch(sphere))
+        area.Update()
+        # The sites' restricted Voronoi cells partition the surface.
+        self.assertAlmostEqual(total(mass), area.GetSurfaceArea(), delta=1e-9 * area.GetSurfaceArea())
+        for name in ("Energy", "GradientNorm", "Iterations", "Evaluations"):
+            self.assertEqual(mesh.GetFieldData().GetArray(name).GetNumberOfTuples(), 1, name)
+        self.assertIsNotNone(mesh.GetFieldData().GetAbstractArray("MeshReport"))
+        site_ids = cells.GetCellData().GetArray("SiteId")
+        self.assertEqual({int(site_ids.GetValue(i)) for i in range(site_ids.GetNumberOfTuples())},
+                         set(range(n)))
+        for name, components in (("Mass", 1), ("Centroid", 3), ("Energy", 1)):
+            self.assertEqual(cells.GetCellData().GetArray(name).GetNumberOfComponents(), components)
+            self.assertEqual(cells.GetCellData().GetArray(name).GetNumberOfTuples(),
+                             cells.GetNumberOfCells())
+        self.assertEqual([history.GetColumnName(c) for c in range(history.GetNumberOfColumns())],
+                         ["Iteration", "Energy", "GradientNorm", "Evaluations", "Seconds"])
+        iterations = int(mesh.GetFieldData().GetArray("Iterations").GetValue(0))
+        self.assertGreaterEqual(history.GetNumberOfRows(), iterations + 1)
+        Delete(remesh)
+        Delete(sphere)
 
 
 if __name__ == "__main__":
