@@ -9,6 +9,7 @@
 #   convergence.png        F and |grad F| against iterations and seconds,
 #                          Lloyd vs L-BFGS vs P-L-BFGS (Fig. 8 (g)-(k));
 #                          the per-method histories in history/
+#   remeshed_surface.png   the bunny remeshed by constrained CVT, with edges
 #   scripts/demo.sh [output-dir]       (default ./out)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)

@@ -7,6 +7,9 @@
 #   convergence.png      F and |grad F| against iterations and seconds for
 #                        Lloyd, L-BFGS, P-L-BFGS (paper Fig. 8 (g)-(k)), from
 #                        history/example3_<method>.csv
+#   remeshed_surface.png the Stanford bunny and its constrained-CVT remesh
+#                        (vtkCCVTRemesher, 1500 vertices), edges drawn;
+#                        the remesh in bunny_remesh.vtp
 #   Examples/Pictures/make_pictures.sh BUILD_DIR OUTPUT_DIR
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
@@ -29,3 +32,6 @@ PYTHONPATH="$build/lib/python3/dist-packages" \
   render /usr/bin/python3 "$root/Examples/Pictures/example3_cells.py" "$out/example3_cells.png"
 /usr/bin/python3 "$root/Examples/Pictures/convergence.py" \
   "$build/Examples/Paper/cvt_paper_planar" "$out"
+PYTHONPATH="$build/lib/python3/dist-packages" \
+  render /usr/bin/python3 "$root/Examples/Pictures/remeshed_surface.py" \
+  "$root/Testing/Data/bunny.off" 1500 "$out/remeshed_surface.png" "$out/bunny_remesh.vtp"

@@ -38,7 +38,8 @@ class DemoPictures(unittest.TestCase):
         # name: (width, height, smallest plausible size in bytes)
         for name, (w, h, least) in {"cells.png": (1400, 1200, 100000),
                                     "example3_cells.png": (2290, 700, 200000),
-                                    "convergence.png": (1320, 935, 50000)}.items():
+                                    "convergence.png": (1320, 935, 50000),
+                                    "remeshed_surface.png": (1600, 800, 150000)}.items():
             path = os.path.join(OUT, name)
             self.assertTrue(os.path.isfile(path), name)
             self.assertEqual(png_size(path), (w, h), name)
@@ -47,7 +48,8 @@ class DemoPictures(unittest.TestCase):
     def test_data_files(self):
         for name, least in (("cells.vtp", 50000), ("sites.vtp", 10000), ("history.csv", 5000),
                             ("history/example3_lloyd.csv", 20000),
-                            ("history/example3_l_bfgs_7_.csv", 5000)):
+                            ("history/example3_l_bfgs_7_.csv", 5000),
+                            ("bunny_remesh.vtp", 20000)):
             path = os.path.join(OUT, name)
             self.assertTrue(os.path.isfile(path), name)
             self.assertGreater(os.path.getsize(path), least, name)
