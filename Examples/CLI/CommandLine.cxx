@@ -110,6 +110,11 @@ std::string helpText(Command command)
     methodLines +
     "                           (surface: lloyd or lbfgs)\n"
     "      --memory M           L-BFGS memory: correction pairs kept (default 7)\n"
+    "      --hessian-period T   plbfgs: the exact Hessian every T iterations (default 20)\n"
+    "      --switch-tolerance E lloyd-newton: Lloyd until no site is E from its centroid\n"
+    "                           (default 1e-6)\n"
+    "      --no-stability       skip the stability test of the result (smallest Hessian\n"
+    "                           eigenvalue; polygon and volume)\n"
     "  -t, --tolerance T        stop when |grad F| <= T (default 1e-7; surface 0)\n"
     "  -i, --max-iterations K   stop after K iterations at most (default 1000; surface 100)\n"
     "  -s, --seed S             seed of the random initial sites (default 0; same seed, same result)\n"
@@ -222,6 +227,18 @@ Options parseCommandLine(int argc, char* argv[])
     }
     else if (arg == "--memory")
       options.Memory = static_cast<int>(parseInteger(arg, value(), 1, 1000));
+    else if (arg == "--hessian-period")
+      options.HessianPeriod = static_cast<int>(parseInteger(arg, value(), 0, 100000));
+    else if (arg == "--switch-tolerance")
+    {
+      options.SwitchTolerance = parseReal(arg, value());
+      if (options.SwitchTolerance <= 0.0)
+      {
+        throw UsageError(arg + " must be positive");
+      }
+    }
+    else if (arg == "--no-stability")
+      options.Stability = false;
     else if (arg == "-t" || arg == "--tolerance")
     {
       options.Tolerance = parseReal(arg, value());

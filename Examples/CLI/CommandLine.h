@@ -31,6 +31,9 @@ struct Options
   long long Sites = 1000;
   std::string Method = "lbfgs";     ///< lloyd, lbfgs, plbfgs, newton, lloyd-newton
   int Memory = 7;
+  int HessianPeriod = 20;           ///< T of P-L-BFGS(M, T)
+  double SwitchTolerance = 1e-6;    ///< epsilon of Lloyd-Newton
+  bool Stability = true;            ///< test the result's Hessian
   double Tolerance = 1e-7;
   int MaxIterations = 1000;
   bool ToleranceGiven = false;      ///< else the surface remesher's own defaults

@@ -145,6 +145,12 @@ int runAndWrite(Filter* filter, const cvtcli::Options& options, const char* what
             << (last >= 0 ? history->GetValueByName(last, "Seconds").ToDouble() : 0.0) << "\n"
             << "  F             " << fieldNumber(fd, "Energy") << "\n"
             << "  |grad F|      " << fieldNumber(fd, "GradientNorm") << "\n";
+  if (fd->GetArray("IsStable"))
+  {
+    std::cout << "  stable        " << (fieldNumber(fd, "IsStable") != 0.0 ? "yes" : "no")
+              << " (smallest Hessian eigenvalue " << fieldNumber(fd, "SmallestHessianEigenvalue")
+              << ")\n";
+  }
   if (fd->GetAbstractArray("MeshReport"))
   {
     std::cout << "  mesh          " << fieldString(fd, "MeshReport") << "\n";
@@ -183,6 +189,9 @@ void configure(vtkCVTFilter* filter, const cvtcli::Options& options)
   filter->SetNumberOfSites(static_cast<vtkIdType>(options.Sites));
   filter->SetMethod(cvtcli::methodNumber(options.Method));
   filter->SetLBFGSMemory(options.Memory);
+  filter->SetHessianUpdatePeriod(options.HessianPeriod);
+  filter->SetLloydNewtonSwitchTolerance(options.SwitchTolerance);
+  filter->SetComputeStability(options.Stability);
   filter->SetGradientTolerance(options.Tolerance);
   filter->SetMaximumNumberOfIterations(options.MaxIterations);
   filter->SetRandomSeed(options.Seed);

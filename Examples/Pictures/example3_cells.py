@@ -1,7 +1,8 @@
 """Picture of the paper's Example 3 like its Fig. 8: the cells colored by
 mass, the non-hexagonal cells (more or fewer than six edges) marked in blue,
-for the initial random sites, Lloyd's method after 1000 iterations and
-L-BFGS(7) at |grad F| <= 1e-7, all from the same 2000 random sites.
+for the initial random sites, Lloyd's method after 1000 iterations, L-BFGS(7)
+and P-L-BFGS(20,20) at |grad F| <= 1e-7, all from the same 2000 random
+sites.
 
     PYTHONPATH=build/lib/python3/dist-packages xvfb-run -a /usr/bin/python3 example3_cells.py OUT.png
 
@@ -42,13 +43,16 @@ def octagon(radius=2.0):
     return pd
 
 
-def tessellate(method, iterations):
+def tessellate(method, iterations, memory=7):
     cvt = vtkcvt.vtkCVTFilter()
     cvt.SetInputData(octagon())
     cvt.SetNumberOfSites(SITES)
     cvt.SetRandomSeed(SEED)
     cvt.SetMethod(method)
     cvt.SetMaximumNumberOfIterations(iterations)
+    cvt.SetLBFGSMemory(memory)
+    cvt.SetHessianUpdatePeriod(20)
+    cvt.SetComputeStability(False)
     cvt.SetGradientTolerance(1e-7)
     cvt.Update()
     cells = cvt.GetOutput(0)
@@ -151,16 +155,17 @@ def panel(cells, title, lut, viewport):
 
 def main():
     output = sys.argv[1] if len(sys.argv) > 1 else "example3_cells.png"
-    runs = [("initial sites (2000, random)", vtkcvt.vtkCVTFilter.LLOYD, 0),
-            ("Lloyd, 1000 iterations", vtkcvt.vtkCVTFilter.LLOYD, 1000),
-            ("L-BFGS(7), |grad F| <= 1e-7", vtkcvt.vtkCVTFilter.LBFGS, 1000)]
+    runs = [("initial sites (2000, random)", vtkcvt.vtkCVTFilter.LLOYD, 0, 7),
+            ("Lloyd, 1000 iterations", vtkcvt.vtkCVTFilter.LLOYD, 1000, 7),
+            ("L-BFGS(7), |grad F| <= 1e-7", vtkcvt.vtkCVTFilter.LBFGS, 1000, 7),
+            ("P-L-BFGS(20,20), |grad F| <= 1e-7", vtkcvt.vtkCVTFilter.PLBFGS, 1000, 20)]
     results = []
-    for title, method, iterations in runs:
-        cells = tessellate(method, iterations)
+    for title, method, iterations, memory in runs:
+        cells = tessellate(method, iterations, memory)
         odd = mark_hexagons(cells)
         done = int(cells.GetFieldData().GetArray("Iterations").GetValue(0))
         results.append((cells, "%s\n%d iterations, %d non-hexagonal cells" % (title, done, odd)))
-        print("%-30s %5d iterations  F = %.8e  non-hexagonal cells: %d" % (
+        print("%-34s %5d iterations  F = %.8e  non-hexagonal cells: %d" % (
             title, done, cells.GetFieldData().GetArray("Energy").GetValue(0), odd))
     # One mass scale for all panels: the converged cells' range.
     mass_range = results[-1][0].GetCellData().GetArray("Mass").GetRange()

@@ -77,9 +77,11 @@
         <Documentation>
           The optimization method: Lloyd's fixed-point iteration (sites
           move to their cell centroids), L-BFGS (the default, quasi-Newton
-          with L-BFGS Memory correction pairs), preconditioned L-BFGS, Newton
-          with a modified-Cholesky Hessian, or Lloyd then Newton. A method
-          that this build of vtkCVT does not provide is reported as an error.
+          with L-BFGS Memory correction pairs), preconditioned L-BFGS
+          (P-L-BFGS(M, T), with the exact Hessian every Hessian Update Period
+          iterations), Newton with a modified-Cholesky Hessian, or Lloyd then
+          Newton (may stop with "failure", the loop of the paper's section
+          5.2).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfSites"
@@ -144,6 +146,53 @@
         <Documentation>
           Number M of correction pairs kept by L-BFGS (the paper compares 7
           and 20).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="HessianUpdatePeriod"
+                         label="Hessian Update Period"
+                         command="SetHessianUpdatePeriod"
+                         number_of_elements="1"
+                         default_values="20">
+        <IntRangeDomain name="range" min="0" max="200" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="Method" value="2" />
+        </Hints>
+        <Documentation>
+          T of P-L-BFGS(M, T): the exact Hessian is assembled and factored
+          every T iterations (0: every iteration) and its solve is L-BFGS's
+          initial inverse Hessian in between (the paper uses 20).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="LloydNewtonSwitchTolerance"
+                            label="Lloyd-Newton Switch Tolerance"
+                            command="SetLloydNewtonSwitchTolerance"
+                            number_of_elements="1"
+                            default_values="1e-6">
+        <DoubleRangeDomain name="range" min="0" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="Method" value="4" />
+        </Hints>
+        <Documentation>
+          Epsilon of Lloyd-Newton: Lloyd iterations run until no site is
+          farther than this from its centroid, then Newton's root finding
+          takes over. Must be positive.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ComputeStability"
+                         label="Compute Stability"
+                         command="SetComputeStability"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Test the result for stability: the smallest eigenvalue of the
+          Hessian at the final sites goes to the field data
+          SmallestHessianEigenvalue, and IsStable is 1 for a local minimum
+          of F (a stable CVT). Costs one Hessian and a sparse factorisation;
+          turn off for very large problems.
         </Documentation>
       </IntVectorProperty>
 

@@ -192,6 +192,19 @@ class Runs(unittest.TestCase):
             self.assertAlmostEqual(mass_sum(cells), 1.0, delta=1e-9, msg=domain)
             self.assertIn("maximum", r.stdout)  # Lloyd's 30 iterations ran out
 
+    def test_second_order_methods(self):
+        domain = write(vtkXMLPolyDataWriter, octagon(), "octagon_second.vtp")
+        for args in (("-m", "plbfgs", "--hessian-period", "10"), ("-m", "newton"),
+                     ("-m", "lloyd-newton", "--switch-tolerance", "1e-4")):
+            r = run("polygon", "-q", "-n", "60", "-o", path("second.vtp"), *args, domain)
+            self.assertIn(r.returncode, (0,), " ".join(args) + ": " + r.stderr)
+            self.assertIn("stable", r.stdout)  # the stability test ran
+            self.assertAlmostEqual(mass_sum(read_cells("second.vtp")), OCTAGON_AREA,
+                                   delta=1e-9 * OCTAGON_AREA)
+        r = run("polygon", "-q", "-n", "60", "--no-stability", "-o", path("second.vtp"), domain)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("stable", r.stdout)
+
     def test_density_array(self):
         domain = write(vtkXMLPolyDataWriter, unit_square_triangles(3), "square_rho.vtp")
         r = run("polygon", "-q", "-n", "25", "--density-array", "rho", "-o", path("rho_cells.vtp"),
@@ -288,6 +301,7 @@ class BadInput(unittest.TestCase):
         self.assertFails(run("polygon", "--sites", "0", domain), 2, "between 1 and")
         self.assertFails(run("polygon", "--method", "gradient-descent", domain), 2, "unknown method")
         self.assertFails(run("polygon", "--tolerance", "-1", domain), 2, "must not be negative")
+        self.assertFails(run("polygon", "--switch-tolerance", "0", domain), 2, "must be positive")
         self.assertFails(run("polygon", "--frobnicate", domain), 2, "unknown option --frobnicate")
         self.assertFails(run("polygon", domain, "-n"), 2, "-n needs a value")
         self.assertFails(run("polygon", "-o", path("cells.png"), domain), 2, "--output must end in .vtp")

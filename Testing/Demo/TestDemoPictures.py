@@ -37,7 +37,7 @@ class DemoPictures(unittest.TestCase):
     def test_pictures(self):
         # name: (width, height, smallest plausible size in bytes)
         for name, (w, h, least) in {"cells.png": (1400, 1200, 100000),
-                                    "example3_cells.png": (2290, 700, 200000),
+                                    "example3_cells.png": (2990, 700, 250000),
                                     "convergence.png": (1320, 935, 50000),
                                     "remeshed_surface.png": (1600, 800, 150000)}.items():
             path = os.path.join(OUT, name)

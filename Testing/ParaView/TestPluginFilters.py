@@ -121,6 +121,9 @@ class PluginFilterTest(unittest.TestCase):
         self.assertEqual(cvt.MaximumNumberOfIterations, 1000)
         self.assertAlmostEqual(cvt.GradientTolerance, 1e-7)
         self.assertEqual(cvt.LBFGSMemory, 7)
+        self.assertEqual(cvt.HessianUpdatePeriod, 20)
+        self.assertAlmostEqual(cvt.LloydNewtonSwitchTolerance, 1e-6)
+        self.assertEqual(cvt.ComputeStability, 1)
         self.assertEqual(cvt.DensityArray, "None")
         self.assertEqual(cvt.GetProperty("DensityFunction").Available,
                          ["None", "Quadric", "Plane", "Sphere", "Box", "Cylinder"])
@@ -134,10 +137,13 @@ class PluginFilterTest(unittest.TestCase):
         cvt.NumberOfSites = n
         cvt.RandomSeed = 4
         cvt.MaximumNumberOfIterations = 200
-        for method in ("L-BFGS", "Lloyd"):
+        for method in ("L-BFGS", "Lloyd", "P-L-BFGS", "Newton"):
             cvt.Method = method
             cvt.UpdatePipeline()
             cells, points, history = self.check_outputs(cvt, n)
+            stable = cells.GetFieldData().GetArray("IsStable")  # ComputeStability is on
+            self.assertIsNotNone(stable, method)
+            self.assertEqual(stable.GetNumberOfTuples(), 1)
             self.assertAlmostEqual(total(cells.GetCellData().GetArray("Mass")), OCTAGON_AREA,
                                    delta=1e-9 * OCTAGON_AREA)
             energies = [history.GetValue(r, 1).ToDouble() for r in range(history.GetNumberOfRows())]
