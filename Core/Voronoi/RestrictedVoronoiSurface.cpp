@@ -34,7 +34,44 @@ struct PolygonVertex
   Eigen::Vector3d P;
   int Label;
 };
-using Polygon = std::vector<PolygonVertex>;
+
+// A convex polygon in storage that grows only when needed, so that clipping
+// (a cut adds at most one vertex) does not allocate.
+class Polygon
+{
+public:
+  std::size_t size() const { return Size; }
+  bool empty() const { return Size == 0; }
+  void clear() { Size = 0; }
+  /// Room for n vertices; the contents are lost.
+  void prepare(std::size_t n)
+  {
+    Size = 0;
+    if (Storage.size() < n)
+    {
+      Storage.resize(std::max(n, 2 * Storage.size()));
+    }
+  }
+  /// Appends a vertex (within the room prepared).
+  void push(const Eigen::Vector3d& p, int label)
+  {
+    Storage[Size].P = p;
+    Storage[Size].Label = label;
+    ++Size;
+  }
+  const PolygonVertex& operator[](std::size_t k) const { return Storage[k]; }
+  const PolygonVertex* begin() const { return Storage.data(); }
+  const PolygonVertex* end() const { return Storage.data() + Size; }
+  void swap(Polygon& other)
+  {
+    Storage.swap(other.Storage);
+    std::swap(Size, other.Size);
+  }
+
+private:
+  std::vector<PolygonVertex> Storage;
+  std::size_t Size = 0;
+};
 
 struct PieceRecord
 {
@@ -50,6 +87,11 @@ struct PieceRecord
 // Neighbour lists are built this far beyond what the cells need, in units
 // of the cell size sqrt(area), so that they survive many small moves.
 constexpr double ListSkin = 0.5;
+// A list is renewed before an evaluation when the reach its cell needed at
+// the last one, times this margin, exceeds what the list still guarantees:
+// cells grow a little between evaluations, and a list found short during
+// the evaluation costs a second pass.
+constexpr double ListMargin = 1.1;
 // ... and with at least this many sites.
 constexpr int MinimumListSize = 12;
 
@@ -126,26 +168,35 @@ double squaredDistanceToTriangle(
   return (ap - v * ab - w * ac).squaredNorm();
 }
 
-// Clips `in` to the side of site i of its bisector with site j: the
-// half-space (p - x_i).n <= h, n = x_j - x_i, h = |n|^2 / 2. Points on the
-// plane count as inside, so exact ties create no zero-length edges.
-// Returns false when nothing is cut (then `out` is untouched).
-bool clipByBisector(const Polygon& in, Polygon& out, std::vector<double>& side,
-  const Eigen::Vector3d& xi, const Eigen::Vector3d& n, double h, int j)
+// Clips `in` (coordinates relative to x_i) to the side of site i of its
+// bisector with site j: the half-space p.n <= h, n = x_j - x_i, h = |n|^2 /
+// 2. Points on the plane count as inside, so exact ties create no
+// zero-length edges. Returns false when nothing is cut (then `out` is
+// untouched); otherwise `out` is the clipped polygon (empty if nothing is
+// left) and radius2 the largest |p|^2 of its vertices.
+template <typename Normal>
+bool clipByBisector(const Polygon& in, Polygon& out, std::vector<double>& side, const Normal& n,
+  double h, int j, double& radius2)
 {
   const std::size_t m = in.size();
   side.resize(m);
   bool anyOutside = false;
   for (std::size_t k = 0; k < m; ++k)
   {
-    side[k] = (in[k].P - xi).dot(n) - h;
+    side[k] = in[k].P.dot(n) - h;
     anyOutside = anyOutside || side[k] > 0.0;
   }
   if (!anyOutside)
   {
     return false;
   }
-  out.clear();
+  // A convex polygon cut by a plane gains at most one vertex.
+  out.prepare(m + 1);
+  radius2 = 0.0;
+  const auto emit = [&](const Eigen::Vector3d& p, int label) {
+    out.push(p, label);
+    radius2 = std::max(radius2, p.squaredNorm());
+  };
   for (std::size_t k = 0; k < m; ++k)
   {
     const std::size_t l = k + 1 == m ? 0 : k + 1;
@@ -157,24 +208,24 @@ bool clipByBisector(const Polygon& in, Polygon& out, std::vector<double>& side,
       {
         if (sp == 0.0)
         {
-          out.push_back({ p.P, j }); // leaves along the bisector from p itself
+          emit(p.P, j); // leaves along the bisector from p itself
         }
         else
         {
-          out.push_back(p);
-          out.push_back({ p.P + (sp / (sp - sq)) * (in[l].P - p.P), j });
+          emit(p.P, p.Label);
+          emit(p.P + (sp / (sp - sq)) * (in[l].P - p.P), j);
         }
       }
       else
       {
-        out.push_back(p);
+        emit(p.P, p.Label);
       }
     }
     else if (sq < 0.0)
     {
       // Enters through edge p-q, which keeps p's label; (sq == 0: q itself
       // is the entry point and is output in its own turn).
-      out.push_back({ p.P + (sp / (sp - sq)) * (in[l].P - p.P), p.Label });
+      emit(p.P + (sp / (sp - sq)) * (in[l].P - p.P), p.Label);
     }
   }
   if (out.size() < 3)
@@ -208,6 +259,10 @@ struct RestrictedVoronoiSurface::Impl
   SiteNeighborhoods Lists;
   std::vector<double> Needed2; // per site: (2R)^2 of its largest piece, last evaluation
   std::vector<int> VertexSeeds;
+  // Whether VertexSeeds[v] is certainly the nearest site: its list reaches
+  // twice the distance (then a nearer site would be listed, and the walk
+  // would have gone on).
+  std::vector<char> SeedCertain;
   bool SeedsValid = false;
 
   std::vector<Block> Blocks;
@@ -224,7 +279,7 @@ struct RestrictedVoronoiSurface::Impl
   void prepareDensity();
   void prepareTopology();
   void validateSites(const Eigen::VectorXd& sites);
-  void rebuildLists(const std::vector<std::pair<int, double>>& shortLists);
+  void rebuildLists(const std::vector<int>& sites);
   void locateVertices();
   void computeBlocks(const Request& request);
   int nearestSite(const Eigen::Vector3d& q, int start) const;
@@ -363,25 +418,36 @@ void RestrictedVoronoiSurface::Impl::validateSites(const Eigen::VectorXd& sites)
   }
 }
 
-// New neighbour lists reaching, for every site, beyond what its cells
-// needed at the last evaluation (or now, for the sites in `shortLists`),
-// by a skin of ListSkin cell sizes.
-void RestrictedVoronoiSurface::Impl::rebuildLists(const std::vector<std::pair<int, double>>& shortLists)
+// New neighbour lists for `sites` (all sites when none are built yet),
+// reaching beyond what their cells needed at the last evaluation (Needed2,
+// raised by the caller for lists found short) by ListMargin and a skin of
+// ListSkin cell sizes.
+void RestrictedVoronoiSurface::Impl::rebuildLists(const std::vector<int>& sites)
 {
   const Eigen::Index n = N;
-  for (const auto& [site, needed2] : shortLists)
-  {
-    Needed2[site] = std::max(Needed2[site], needed2);
-  }
   const double typicalArea = Domain.area() / static_cast<double>(n);
-  std::vector<double> radius2(static_cast<std::size_t>(n));
-  for (Eigen::Index i = 0; i < n; ++i)
-  {
+  std::vector<double> radius2(static_cast<std::size_t>(n), 0.0);
+  const auto reach = [&](Eigen::Index i) {
     const double cellArea = Areas.size() == n && Areas[i] > 0.0 ? Areas[i] : typicalArea;
-    const double r = std::sqrt(Needed2[i]) + ListSkin * std::sqrt(cellArea);
+    const double r = ListMargin * std::sqrt(Needed2[i]) + ListSkin * std::sqrt(cellArea);
     radius2[i] = r * r;
+  };
+  if (!Lists.built(n))
+  {
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+      reach(i);
+    }
+    Lists.build(X, radius2, MinimumListSize);
   }
-  Lists.rebuild(X, radius2, MinimumListSize);
+  else
+  {
+    for (int i : sites)
+    {
+      reach(i);
+    }
+    Lists.rebuild(X, sites, radius2, MinimumListSize);
+  }
   ++Stats.ListRebuilds;
 }
 
@@ -422,31 +488,38 @@ void RestrictedVoronoiSurface::Impl::locateVertices()
       VertexSeeds[vertex] = nearestSite(v[vertex], start);
     }
     SeedsValid = true;
-    return;
   }
-  tbb::parallel_for(tbb::blocked_range<int>(0, nv, 1024), [&](const tbb::blocked_range<int>& r) {
-    for (int vertex = r.begin(); vertex != r.end(); ++vertex)
-    {
-      VertexSeeds[vertex] = nearestSite(v[vertex], VertexSeeds[vertex]);
-    }
-  });
+  else
+  {
+    tbb::parallel_for(tbb::blocked_range<int>(0, nv, 1024), [&](const tbb::blocked_range<int>& r) {
+      for (int vertex = r.begin(); vertex != r.end(); ++vertex)
+      {
+        VertexSeeds[vertex] = nearestSite(v[vertex], VertexSeeds[vertex]);
+      }
+    });
+  }
+  SeedCertain.resize(static_cast<std::size_t>(nv));
+  for (int vertex = 0; vertex < nv; ++vertex)
+  {
+    const int site = VertexSeeds[vertex];
+    SeedCertain[vertex] = 4.0 * (v[vertex] - X[site]).squaredNorm() <= Lists.guaranteed2(site);
+  }
 }
 
 // The piece of cell i on triangle t into scratch.Current; false when empty.
 bool RestrictedVoronoiSurface::Impl::clipCell(int t, int i, Scratch& s) const
 {
+  // In coordinates relative to x_i: the bisector planes and the energy need
+  // only differences, and the polygon's radius around x_i is |p|.
   const Triangle& tri = Domain.triangles()[t];
   const std::vector<Point3>& v = Domain.vertices();
-  s.Current.clear();
-  s.Current.push_back({ v[tri[0]], -1 });
-  s.Current.push_back({ v[tri[1]], -2 });
-  s.Current.push_back({ v[tri[2]], -3 });
   const Eigen::Vector3d& xi = X[i];
-  double radius2 = 0.0;
-  for (const PolygonVertex& p : s.Current)
-  {
-    radius2 = std::max(radius2, (p.P - xi).squaredNorm());
-  }
+  s.Current.prepare(3);
+  s.Current.push(v[tri[0]] - xi, -1);
+  s.Current.push(v[tri[1]] - xi, -2);
+  s.Current.push(v[tri[2]] - xi, -3);
+  double radius2 = std::max(
+    { s.Current[0].P.squaredNorm(), s.Current[1].P.squaredNorm(), s.Current[2].P.squaredNorm() });
   for (int e = Lists.begin(i); e < Lists.end(i); ++e)
   {
     // The bisector is at distance |x_j - x_i| / 2 from x_i: beyond the
@@ -456,9 +529,7 @@ bool RestrictedVoronoiSurface::Impl::clipCell(int t, int i, Scratch& s) const
     {
       break;
     }
-    const int j = Lists.site(e);
-    const Eigen::Vector3d n = X[j] - xi;
-    if (clipByBisector(s.Current, s.Next, s.Side, xi, n, 0.5 * d2, j))
+    if (clipByBisector(s.Current, s.Next, s.Side, Lists.offset(e), 0.5 * d2, Lists.site(e), radius2))
     {
       s.Current.swap(s.Next);
       if (s.Current.empty())
@@ -467,11 +538,6 @@ bool RestrictedVoronoiSurface::Impl::clipCell(int t, int i, Scratch& s) const
         s.Needed2 = 0.0;
         s.Certified = true;
         return false;
-      }
-      radius2 = 0.0;
-      for (const PolygonVertex& p : s.Current)
-      {
-        radius2 = std::max(radius2, (p.P - xi).squaredNorm());
       }
     }
   }
@@ -494,9 +560,13 @@ void RestrictedVoronoiSurface::Impl::recordPiece(
   record.Site = i;
   record.Face = t;
   record.Area = 0.0;
+  record.Needed2 = 0.0; // set by the caller, who knows the clipping reach
+  // The polygon is relative to x_i: energies need nothing more, moments
+  // get m x_i added at the end, rho is evaluated at p + x_i.
   const Eigen::Vector3d& p0 = polygon[0].P;
-  const Eigen::Vector3d& corner = v[tri[0]];
-  const auto linear = [&](const Eigen::Vector3d& p) { return rho.Value + rho.Gradient.dot(p - corner); };
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  const double base = rho.Value + rho.Gradient.dot(xi - v[tri[0]]);
+  const auto linear = [&](const Eigen::Vector3d& p) { return base + rho.Gradient.dot(p); };
   const double r0 = rho.Kind == Density::Kind::PiecewiseLinear ? linear(p0) : 0.0;
   for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
   {
@@ -507,17 +577,33 @@ void RestrictedVoronoiSurface::Impl::recordPiece(
     switch (rho.Kind)
     {
       case Density::Kind::Constant:
-        integrateSpaceTriangleConstant(p0, p1, p2, area, xi, rho.Value, record.Moments);
+        integrateSpaceTriangleConstant(p0, p1, p2, area, zero, rho.Value, record.Moments);
         break;
       case Density::Kind::PiecewiseLinear:
-        integrateSpaceTriangleLinear(p0, p1, p2, area, r0, linear(p1), linear(p2), xi, record.Moments);
+        integrateSpaceTriangleLinear(p0, p1, p2, area, r0, linear(p1), linear(p2), zero, record.Moments);
         break;
       case Density::Kind::Function:
-        integrateSpaceTriangleQuadrature(p0, p1, p2, area, xi, Rho, Rho.subdivisions(), record.Moments);
+      {
+        // Quadrature points in space, moments about the origin: undo the
+        // shift that is added below.
+        SpaceMoments absolute;
+        integrateSpaceTriangleQuadrature(p0 + xi, p1 + xi, p2 + xi, area, xi, Rho, Rho.subdivisions(), absolute);
+        absolute.Moment -= absolute.Mass * xi;
+        record.Moments += absolute;
         break;
+      }
     }
   }
-  record.FaceDistance2 = squaredDistanceToTriangle(xi, v[tri[0]], v[tri[1]], v[tri[2]]);
+  record.Moments.Moment += record.Moments.Mass * xi;
+  // The face the site lies on has it in its plane; the exact distance to
+  // the triangle is needed only for such faces (the plane distance, a
+  // lower bound, tells the others apart).
+  const double planeDistance = normal.dot(xi - v[tri[0]]);
+  record.FaceDistance2 = planeDistance * planeDistance;
+  if (record.FaceDistance2 <= 1e-12 * Domain.areas()[t])
+  {
+    record.FaceDistance2 = squaredDistanceToTriangle(xi, v[tri[0]], v[tri[1]], v[tri[2]]);
+  }
   record.Loop = -1;
   for (const PolygonVertex& p : polygon)
   {
@@ -537,7 +623,7 @@ void RestrictedVoronoiSurface::Impl::recordPiece(
     points.reserve(polygon.size());
     for (const PolygonVertex& p : polygon)
     {
-      points.push_back(p.P);
+      points.push_back(p.P + xi);
     }
     block.Polygons.push_back(std::move(points));
   }
@@ -577,6 +663,24 @@ void RestrictedVoronoiSurface::Impl::processTriangle(
       s.Visited.push_back(site);
     }
   };
+  // A triangle whose corners all lie in cell i lies in it (cells are
+  // convex): the piece is the triangle, no other cell meets it. Clipping
+  // would find the same (no bisector cuts), so this is only a shortcut.
+  const int i0 = VertexSeeds[tri[0]];
+  if (i0 == VertexSeeds[tri[1]] && i0 == VertexSeeds[tri[2]] && SeedCertain[tri[0]] &&
+    SeedCertain[tri[1]] && SeedCertain[tri[2]])
+  {
+    const std::vector<Point3>& v = Domain.vertices();
+    const Eigen::Vector3d& xi = X[i0];
+    s.Current.prepare(3);
+    s.Current.push(v[tri[0]] - xi, -1);
+    s.Current.push(v[tri[1]] - xi, -2);
+    s.Current.push(v[tri[2]] - xi, -3);
+    recordPiece(t, i0, s.Current, request, block);
+    block.Pieces.back().Needed2 = 4.0 *
+      std::max({ s.Current[0].P.squaredNorm(), s.Current[1].P.squaredNorm(), s.Current[2].P.squaredNorm() });
+    return;
+  }
   // The nearest sites of the corners: their pieces contain the corners.
   for (int k = 0; k < 3; ++k)
   {
@@ -774,18 +878,21 @@ void RestrictedVoronoiSurface::compute(const Eigen::VectorXd& sites, const Reque
     }
     else
     {
-      // The sites moved: keep the lists unless some cell is predicted to
-      // outgrow its list (it needed more at the last evaluation than the
-      // list now guarantees).
+      // The sites moved: keep the lists, but renew those predicted to fall
+      // short (their cell needed, at the last evaluation, about as much as
+      // they now guarantee).
       d.Lists.update(d.X);
-      bool predictedShort = false;
-      for (Eigen::Index i = 0; i < d.N && !predictedShort; ++i)
+      std::vector<int> renew;
+      for (Eigen::Index i = 0; i < d.N; ++i)
       {
-        predictedShort = d.Needed2[i] > d.Lists.guaranteed2(i);
+        if (ListMargin * ListMargin * d.Needed2[i] > d.Lists.guaranteed2(i))
+        {
+          renew.push_back(static_cast<int>(i));
+        }
       }
-      if (predictedShort)
+      if (!renew.empty())
       {
-        d.rebuildLists({});
+        d.rebuildLists(renew);
       }
     }
     d.locateVertices();
@@ -796,10 +903,14 @@ void RestrictedVoronoiSurface::compute(const Eigen::VectorXd& sites, const Reque
     for (int pass = 0;; ++pass)
     {
       d.computeBlocks(request);
-      std::vector<std::pair<int, double>> shortLists;
+      std::vector<int> shortLists;
       for (const Block& block : d.Blocks)
       {
-        shortLists.insert(shortLists.end(), block.ShortLists.begin(), block.ShortLists.end());
+        for (const auto& [site, needed2] : block.ShortLists)
+        {
+          d.Needed2[site] = std::max(d.Needed2[site], needed2);
+          shortLists.push_back(site);
+        }
       }
       if (shortLists.empty())
       {
@@ -809,6 +920,8 @@ void RestrictedVoronoiSurface::compute(const Eigen::VectorXd& sites, const Reque
       {
         throw NumericalError("restricted Voronoi diagram: neighbour lists keep falling short");
       }
+      std::sort(shortLists.begin(), shortLists.end());
+      shortLists.erase(std::unique(shortLists.begin(), shortLists.end()), shortLists.end());
       ++d.Stats.ShortListPasses;
       d.rebuildLists(shortLists);
       d.locateVertices();
@@ -822,6 +935,8 @@ void RestrictedVoronoiSurface::compute(const Eigen::VectorXd& sites, const Reque
     throw;
   }
   ++d.Stats.Evaluations;
+  d.Stats.ListsBuilt = d.Lists.listsBuilt();
+  d.Stats.ListEntries = d.N > 0 ? d.Lists.end(d.N - 1) : 0;
   d.gather(request);
 }
 

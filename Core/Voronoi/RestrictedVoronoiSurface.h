@@ -124,7 +124,9 @@ public:
     long long Pieces = 0;           ///< in the last compute()
     long long WideSearches = 0;     ///< triangles whose flood needed extra seeds (all computes)
     long long IncompleteTriangles = 0; ///< triangles not covered even then (all computes)
-    long long ListRebuilds = 0;     ///< neighbour lists built (all computes)
+    long long ListRebuilds = 0;     ///< times neighbour lists were (re)built (all computes)
+    long long ListsBuilt = 0;       ///< site lists built, summed over those times
+    long long ListEntries = 0;      ///< entries of all lists, last compute
     long long ShortListPasses = 0;  ///< computes repeated after a list fell short
   };
   const Statistics& statistics() const;

@@ -12,12 +12,14 @@
 // whole restricted diagram (see BENCHMARKS.md).
 //
 // Lists are Verlet lists: built with a kd-tree (nanoflann) from radii
-// r_i, they stay valid while the sites move; after moves d_i since the
-// build, every site within g_i = r_i - d_i - max_j d_j of x_i is still
-// listed. update() re-sorts the lists by the current distances and
-// recomputes g_i; rebuild() makes new lists with the radii the caller
-// asks for (the restricted diagram asks for 2R of its cells plus a skin).
-// Ties in distance are ordered by site index: the lists, hence the
+// r_i, they stay valid while the sites move. With M the sum over updates of
+// the largest move of any site, a site j not listed by i when i's list was
+// built (when M was M_i) is now at least r_i - |x_i - x_i(built)| - (M -
+// M_i) away: that is the guaranteed radius g_i. update() re-sorts the lists
+// by the current distances and recomputes g_i; rebuild() makes new lists
+// for the sites the caller names (the others keep theirs), with the radii
+// it asks for (the restricted diagram asks for 2R of its cells plus a
+// skin). Ties in distance are ordered by site index: the lists, hence the
 // clipping order, depend only on the current sites.
 #ifndef CVT_VORONOI_SITENEIGHBORHOODS_H
 #define CVT_VORONOI_SITENEIGHBORHOODS_H
@@ -41,14 +43,19 @@ public:
   /// Whether lists exist for `n` sites.
   bool built(Eigen::Index n) const;
 
-  /// New lists for the sites `x`: site i lists every other site within
-  /// sqrt(radius2[i]) of it, and at least its `minimum` nearest. Throws
-  /// InvalidSitesError for coincident sites.
-  void rebuild(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& radius2,
-    int minimum);
+  /// New lists for every site of `x`: site i lists every other site
+  /// within sqrt(radius2[i]) of it, and at least its `minimum` nearest.
+  /// Throws InvalidSitesError for coincident sites.
+  void build(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& radius2, int minimum);
+
+  /// New lists for `sites` only (radius2 per site of the whole set, read
+  /// for those), at the positions of the last build() or update().
+  void rebuild(const std::vector<Eigen::Vector3d>& x, const std::vector<int>& sites,
+    const std::vector<double>& radius2, int minimum);
 
   /// The sites moved to `x` (same number): re-sorts each list by distance
-  /// and updates the guaranteed radii.
+  /// and updates the guaranteed radii. Throws InvalidSitesError when two
+  /// listed sites coincide.
   void update(const std::vector<Eigen::Vector3d>& x);
 
   /// List of site i: entries [begin(i), end(i)).
@@ -57,18 +64,33 @@ public:
   int site(int e) const { return Sites[e]; }
   /// Squared current distance of entry e from its list's site.
   double distance2(int e) const { return Distances2[e]; }
+  /// x_j - x_i for entry e (site j) of the list of site i, current positions:
+  /// the normal of their bisector plane.
+  const Eigen::Vector3d& offset(int e) const { return Offsets3[e]; }
   /// g_i^2: every site within g_i of x_i is listed (infinite when the list
   /// holds every other site).
   double guaranteed2(Eigen::Index i) const { return Guaranteed2[i]; }
 
-  /// Number of rebuilds so far.
-  long long rebuilds() const { return Rebuilds; }
+  /// Lists built so far (by build() and rebuild(), all sites counted).
+  long long listsBuilt() const { return ListsBuilt; }
 
 private:
+  using Entry = std::pair<double, int>; // (squared distance, site)
+  void query(const std::vector<Eigen::Vector3d>& x, const std::vector<int>& sites,
+    const std::vector<double>& radius2, int minimum, std::vector<std::vector<Entry>>& lists,
+    std::vector<double>& radius) const;
+  void store(const std::vector<std::vector<Entry>>& lists);
+  void refreshGuarantees(int site);
+  void refreshOffsets(int site);
+
   std::vector<int> Offsets, Sites;
-  std::vector<double> Distances2, Guaranteed2, BuildRadius;
-  std::vector<Eigen::Vector3d> BuildPositions;
-  long long Rebuilds = 0;
+  std::vector<double> Distances2, Guaranteed2;
+  std::vector<Eigen::Vector3d> Offsets3;
+  // Per site: the radius, position and M of its list's build.
+  std::vector<double> BuildRadius, BuildDrift;
+  std::vector<Eigen::Vector3d> BuildPositions, Current;
+  double Drift = 0.0; // M: sum over updates of the largest move
+  long long ListsBuilt = 0;
 };
 
 } // namespace cvt

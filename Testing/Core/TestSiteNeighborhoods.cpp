@@ -53,7 +53,7 @@ TEST(SiteNeighborhoods, GuaranteeHoldsAfterBuildAndMoves)
   EXPECT_FALSE(lists.built(n));
   std::vector<double> radius2(n, 0.04);
   radius2[7] = 0.5; // one site asks for more
-  lists.rebuild(x, radius2, 8);
+  lists.build(x, radius2, 8);
   EXPECT_TRUE(lists.built(n));
   EXPECT_GE(lists.guaranteed2(7), 0.5);
   for (int i = 0; i < n; ++i)
@@ -61,7 +61,7 @@ TEST(SiteNeighborhoods, GuaranteeHoldsAfterBuildAndMoves)
     EXPECT_GE(lists.end(i) - lists.begin(i), 8);
   }
   expectGuarantee(lists, x);
-  for (int step = 0; step < 3; ++step)
+  for (int step = 0; step < 6; ++step)
   {
     for (Eigen::Vector3d& p : x)
     {
@@ -69,24 +69,32 @@ TEST(SiteNeighborhoods, GuaranteeHoldsAfterBuildAndMoves)
     }
     lists.update(x);
     expectGuarantee(lists, x);
+    // Renew a few lists (with a larger reach for one): the others keep theirs.
+    const std::vector<int> renew = { step, 50 + step, 7 };
+    radius2[7] = 0.6;
+    const double before = lists.guaranteed2(123);
+    lists.rebuild(x, renew, radius2, 8);
+    EXPECT_EQ(lists.guaranteed2(123), before);
+    EXPECT_GE(lists.guaranteed2(7), 0.6);
+    expectGuarantee(lists, x);
   }
-  EXPECT_EQ(lists.rebuilds(), 1);
+  EXPECT_EQ(lists.listsBuilt(), n + 6 * 3);
 }
 
 TEST(SiteNeighborhoods, SmallSetsListEveryoneAndCoincidencesAreErrors)
 {
   std::vector<Eigen::Vector3d> x = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 2, 0 } };
   SiteNeighborhoods lists;
-  lists.rebuild(x, { 0.0, 0.0, 0.0 }, 12);
+  lists.build(x, { 0.0, 0.0, 0.0 }, 12);
   for (int i = 0; i < 3; ++i)
   {
     EXPECT_EQ(lists.end(i) - lists.begin(i), 2);
     EXPECT_TRUE(std::isinf(lists.guaranteed2(i)));
   }
   x.push_back(x[1]);
-  EXPECT_THROW(lists.rebuild(x, { 0.0, 0.0, 0.0, 0.0 }, 12), InvalidSitesError);
+  EXPECT_THROW(lists.build(x, { 0.0, 0.0, 0.0, 0.0 }, 12), InvalidSitesError);
   std::vector<Eigen::Vector3d> y = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 2, 0 } };
-  lists.rebuild(y, { 0.0, 0.0, 0.0 }, 12);
+  lists.build(y, { 0.0, 0.0, 0.0 }, 12);
   y[2] = y[0];
   EXPECT_THROW(lists.update(y), InvalidSitesError);
 }
