@@ -9,4 +9,6 @@ foreach (benchmark_source IN LISTS cvt_benchmarks)
   target_link_libraries(cvt_benchmark_${name} PRIVATE cvtcore TBB::tbb benchmark::benchmark)
   target_compile_definitions(cvt_benchmark_${name} PRIVATE
     VTKCVT_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")
+  # Examples/Common: helpers shared by the examples (e.g. the OFF reader).
+  target_include_directories(cvt_benchmark_${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
 endforeach ()
