@@ -13,6 +13,7 @@
 //
 //   cvt_paper_planar [--example 3|4|4r|all] [--sites N] [--seed S] [--threads T]
 //                    [--history DIR]   (writes DIR/exampleE_<method>.csv)
+//                    [--method LABEL]  (only that row, e.g. "P-L-BFGS(20,20)"; repeatable)
 #include "Common/Errors.h"
 #include "Density/Density.h"
 #include "Domain/PolygonDomain.h"
@@ -24,6 +25,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <cstring>
 #include <ctime>
 #include <fstream>
@@ -109,7 +111,8 @@ std::string fileLabel(const std::string& label)
   return out;
 }
 
-void run(const Example& example, long long sites, std::uint64_t seed, const std::string& historyDir)
+void run(const Example& example, long long sites, std::uint64_t seed, const std::string& historyDir,
+  const std::vector<std::string>& only)
 {
   const Eigen::VectorXd start = cvt::randomSites(example.Domain, example.Rho, sites, seed);
   std::printf("\nExample %s: %lld sites, seed %llu (paper rows: iterations, calls, seconds, F, |grad F|)\n",
@@ -118,6 +121,10 @@ void run(const Example& example, long long sites, std::uint64_t seed, const std:
     "cpu s", "F_final", "|grad F|", "s/iter", "paper");
   for (const Row& row : example.Rows)
   {
+    if (!only.empty() && std::find(only.begin(), only.end(), row.Label) == only.end())
+    {
+      continue;
+    }
     cvt::MethodParameters parameters;
     parameters.LBFGSMemory = row.Memory > 0 ? row.Memory : parameters.LBFGSMemory;
     parameters.HessianUpdatePeriod = row.Period > 0 ? row.Period : parameters.HessianUpdatePeriod;
@@ -162,6 +169,7 @@ void run(const Example& example, long long sites, std::uint64_t seed, const std:
 int main(int argc, char** argv)
 {
   std::string which = "all", historyDir;
+  std::vector<std::string> only;
   long long sites = 2000;
   std::uint64_t seed = 1;
   int threads = 1;
@@ -179,10 +187,12 @@ int main(int argc, char** argv)
       threads = std::atoi(argv[++a]);
     else if (arg == "--history" && hasValue)
       historyDir = argv[++a];
+    else if (arg == "--method" && hasValue)
+      only.emplace_back(argv[++a]);
     else
     {
       std::fprintf(stderr,
-        "usage: %s [--example 3|4|4r|all] [--sites N] [--seed S] [--threads T] [--history DIR]\n",
+        "usage: %s [--example 3|4|4r|all] [--sites N] [--seed S] [--threads T] [--history DIR] [--method LABEL]\n",
         argv[0]);
       return 2;
     }
@@ -193,7 +203,7 @@ int main(int argc, char** argv)
     if (which == "3" || which == "all")
     {
       run({ "3", cvt::PolygonDomain({ regularPolygon(8, 2.0) }), cvt::Density(), rows(false) },
-        sites, seed, historyDir);
+        sites, seed, historyDir, only);
     }
     const cvt::Density rho = cvt::Density::function(exampleFourDensity, 1);
     if (which == "4" || which == "all")
@@ -206,7 +216,7 @@ int main(int argc, char** argv)
     {
       // The same hexagon turned by 30 degrees: bounding box [-1.732,1.732] x [-2,2].
       run({ "4r", cvt::PolygonDomain({ regularPolygon(6, 2.0, M_PI / 6) }), rho, rows(true) },
-        sites, seed, historyDir);
+        sites, seed, historyDir, only);
     }
   }
   catch (const cvt::Error& e)
