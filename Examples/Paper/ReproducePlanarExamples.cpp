@@ -210,7 +210,7 @@ int main(int argc, char** argv)
     {
       // Regular hexagon with vertices at radius 2: bounding box [-2,2] x [-1.732,1.732].
       run({ "4", cvt::PolygonDomain({ regularPolygon(6, 2.0) }), rho, rows(true) }, sites, seed,
-        historyDir);
+        historyDir, only);
     }
     if (which == "4r" || which == "all")
     {
