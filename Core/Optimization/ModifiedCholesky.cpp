@@ -1,10 +1,10 @@
 #include "Optimization/ModifiedCholesky.h"
 
 #include "Common/Errors.h"
+#include "Optimization/BlockLDLT.h"
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/OrderingMethods>
-#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <cmath>
@@ -25,21 +25,25 @@ constexpr int ExtraAttemptsBeyondCap = 8;
 // Eigen's IncompleteCholesky doubles its shift ten times; raising the
 // initial shift tenfold this often covers any scaled matrix (|b_ij| <= 1).
 constexpr int IncompleteRestarts = 6;
+// Fill growth (blocks of L) beyond which the fill-reducing order is
+// recomputed for a changed pattern.
+constexpr double RefillFactor = 1.2;
 
 } // namespace
 
 struct ModifiedCholesky::Impl
 {
-  // ShiftedLDLT. B is stored permuted (P B P^T, lower triangle) so that the
-  // factorisation runs in natural order with our block ordering.
-  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>> LDLT;
+  // ShiftedLDLT: P B P^T, upper block triangle, factored in natural order
+  // after our block ordering.
+  BlockLDLT LDLT;
   std::vector<int> PatternOuter, PatternInner; // pattern of h last analysed
   bool Analysed = false;
-  std::vector<int> Permutation;    // scalar unknown i -> position P[i]
-  std::vector<Eigen::Index> Slot;  // entry k of h -> value slot in B, or -1 (upper part)
-  std::vector<Eigen::Index> DiagonalSlot; // unknown i -> slot of B(P[i], P[i])
-  SparseMatrix B;
-  Eigen::VectorXd Scaling;         // S = diag(w_i)^(-1/2)
+  std::vector<int> Permutation;         // scalar unknown i -> position P[i]
+  std::vector<Eigen::Index> Slot;       // entry k of h -> value of B at (P[r], P[c]), or -1
+  std::vector<Eigen::Index> MirrorSlot; // ... at (P[c], P[r]), or -1
+  std::vector<Eigen::Index> DiagonalSlot; // unknown i -> value of B(P[i], P[i])
+  std::vector<double> Values;           // blocks of P B P^T (BlockLDLT's layout)
+  Eigen::VectorXd Scaling;              // S = diag(w_i)^(-1/2)
   double LastShift = 0.0;
   // IncompleteCholesky
   Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>> Incomplete;
@@ -51,46 +55,63 @@ struct ModifiedCholesky::Impl
       std::equal(PatternOuter.begin(), PatternOuter.end(), h.outerIndexPtr()) &&
       std::equal(PatternInner.begin(), PatternInner.end(), h.innerIndexPtr());
   }
-  void analyse(const SparseMatrix& h, int blockSize);
+  // Ordering kept across patterns: the Delaunay graph changes by a few
+  // flips between Hessian refreshes, and the previous AMD order stays good
+  // for it; it is recomputed when the factor grew by more than
+  // RefillFactor since the last ordering.
+  std::vector<int> BlockPosition; // block -> position of the last AMD
+  long long OrderedFill = 0;      // blocks of L right after that ordering
+  void analyse(const SparseMatrix& h, int blockSize, bool reuseOrdering);
 };
 
-void ModifiedCholesky::Impl::analyse(const SparseMatrix& h, int blockSize)
+void ModifiedCholesky::Impl::analyse(const SparseMatrix& h, int blockSize, bool reuseOrdering)
 {
   const Eigen::Index n = h.rows();
   PatternOuter.assign(h.outerIndexPtr(), h.outerIndexPtr() + h.outerSize() + 1);
   PatternInner.assign(h.innerIndexPtr(), h.innerIndexPtr() + h.nonZeros());
-  const int bs = blockSize >= 1 && n % blockSize == 0 ? blockSize : 1;
+  const int bs = blockSize >= 1 && blockSize <= 3 && n % blockSize == 0 ? blockSize : 1;
 
-  // AMD on the block graph (symmetric pattern of h, blocks of bs unknowns),
-  // expanded to the unknowns with each block kept contiguous.
-  const Eigen::Index blocks = n / bs;
-  std::vector<Eigen::Triplet<double>> pattern;
-  pattern.reserve(static_cast<std::size_t>(h.nonZeros() / (bs * bs) + blocks));
-  for (Eigen::Index c = 0; c < n; ++c)
+  // AMD on the block graph (pattern of h, blocks of bs unknowns; Eigen's
+  // AMD orders the pattern of G + G^T), expanded to the unknowns with each
+  // block kept contiguous.
+  const int blocks = static_cast<int>(n / bs);
+  std::vector<int> marker(static_cast<std::size_t>(blocks), -1);
+  std::vector<int> graphStart(static_cast<std::size_t>(blocks) + 1, 0), graphRows;
+  graphRows.reserve(static_cast<std::size_t>(h.nonZeros() / (bs * bs) + blocks));
+  for (int bc = 0; bc < blocks; ++bc)
   {
-    for (SparseMatrix::InnerIterator it(h, c); it; ++it)
+    for (Eigen::Index c = bc * bs; c < (bc + 1) * bs; ++c)
     {
-      if (it.row() % bs == 0 && c % bs == 0)
+      for (Eigen::Index k = h.outerIndexPtr()[c]; k < h.outerIndexPtr()[c + 1]; ++k)
       {
-        pattern.emplace_back(it.row() / bs, c / bs, 1.0);
-        pattern.emplace_back(c / bs, it.row() / bs, 1.0);
+        const int br = static_cast<int>(h.innerIndexPtr()[k] / bs);
+        if (marker[static_cast<std::size_t>(br)] != bc)
+        {
+          marker[static_cast<std::size_t>(br)] = bc;
+          graphRows.push_back(br);
+        }
       }
     }
+    graphStart[static_cast<std::size_t>(bc) + 1] = static_cast<int>(graphRows.size());
   }
-  for (Eigen::Index b = 0; b < blocks; ++b)
+  reuseOrdering = reuseOrdering && BlockPosition.size() == static_cast<std::size_t>(blocks);
+  if (!reuseOrdering)
   {
-    pattern.emplace_back(b, b, 1.0);
+    SparseMatrix graph(blocks, blocks);
+    graph.resizeNonZeros(static_cast<Eigen::Index>(graphRows.size()));
+    std::copy(graphStart.begin(), graphStart.end(), graph.outerIndexPtr());
+    std::copy(graphRows.begin(), graphRows.end(), graph.innerIndexPtr());
+    std::fill(graph.valuePtr(), graph.valuePtr() + graph.nonZeros(), 1.0);
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> order;
+    // Eigen's orderings return the elimination order: indices()[new] = old.
+    Eigen::AMDOrdering<int>()(graph, order);
+    BlockPosition.resize(static_cast<std::size_t>(blocks));
+    for (int p = 0; p < blocks; ++p)
+    {
+      BlockPosition[static_cast<std::size_t>(order.indices()[p])] = p;
+    }
   }
-  SparseMatrix graph(blocks, blocks);
-  graph.setFromTriplets(pattern.begin(), pattern.end());
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> order;
-  // Eigen's orderings return the elimination order: indices()[new] = old.
-  Eigen::AMDOrdering<int>()(graph, order);
-  std::vector<int> position(static_cast<std::size_t>(blocks));
-  for (Eigen::Index p = 0; p < blocks; ++p)
-  {
-    position[static_cast<std::size_t>(order.indices()[p])] = static_cast<int>(p);
-  }
+  const std::vector<int>& position = BlockPosition;
   Permutation.resize(static_cast<std::size_t>(n));
   for (Eigen::Index i = 0; i < n; ++i)
   {
@@ -98,61 +119,89 @@ void ModifiedCholesky::Impl::analyse(const SparseMatrix& h, int blockSize)
       position[static_cast<std::size_t>(i / bs)] * bs + static_cast<int>(i % bs);
   }
 
-  // Pattern of P B P^T (lower triangle, every diagonal entry stored); the
-  // values carry the index k of the entry of h (diagonals missing in h: -1).
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(static_cast<std::size_t>(h.nonZeros() / 2 + n));
-  std::vector<char> hasDiagonal(static_cast<std::size_t>(n), 0);
+  // Upper block triangle of P B P^T by block columns, from both triangles
+  // of the block graph, with every diagonal block.
+  std::vector<int> start(static_cast<std::size_t>(blocks) + 1, 0);
+  const auto forEachUpper = [&](auto&& visit) {
+    for (int bc = 0; bc < blocks; ++bc)
+    {
+      const int pc = position[static_cast<std::size_t>(bc)];
+      visit(pc, pc);
+      for (int q = graphStart[static_cast<std::size_t>(bc)]; q < graphStart[static_cast<std::size_t>(bc) + 1]; ++q)
+      {
+        const int pr = position[static_cast<std::size_t>(graphRows[static_cast<std::size_t>(q)])];
+        if (pr != pc)
+        {
+          visit(std::min(pr, pc), std::max(pr, pc));
+        }
+      }
+    }
+  };
+  std::vector<int> counts(static_cast<std::size_t>(blocks), 0);
+  forEachUpper([&](int, int col) { ++counts[static_cast<std::size_t>(col)]; });
+  for (int c = 0; c < blocks; ++c)
+  {
+    start[static_cast<std::size_t>(c) + 1] = start[static_cast<std::size_t>(c)] + counts[static_cast<std::size_t>(c)];
+  }
+  std::vector<int> rows(static_cast<std::size_t>(start.back()));
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  forEachUpper([&](int row, int col) { rows[static_cast<std::size_t>(fill[static_cast<std::size_t>(col)]++)] = row; });
+  // Sorted, duplicates (an edge seen from both ends) removed.
+  int kept = 0;
+  for (int c = 0; c < blocks; ++c)
+  {
+    const auto first = rows.begin() + start[static_cast<std::size_t>(c)];
+    const auto last = rows.begin() + start[static_cast<std::size_t>(c) + 1];
+    std::sort(first, last);
+    const auto unique = std::unique(first, last);
+    start[static_cast<std::size_t>(c)] = kept;
+    kept = static_cast<int>(std::copy(first, unique, rows.begin() + kept) - rows.begin());
+  }
+  start[static_cast<std::size_t>(blocks)] = kept;
+  rows.resize(static_cast<std::size_t>(kept));
+  LDLT.analyze(bs, start, rows);
+  if (!reuseOrdering)
+  {
+    OrderedFill = LDLT.factorBlocks();
+  }
+  Values.assign(rows.size() * static_cast<std::size_t>(bs * bs), 0.0);
+
+  // Where each entry of h goes: block (pr / bs, pc / bs) at offsets
+  // (pr % bs, pc % bs), column-major, when that block is stored.
+  const auto slotOf = [&](int pr, int pc) -> Eigen::Index {
+    const int br = pr / bs, bc = pc / bs;
+    if (br > bc)
+    {
+      return -1;
+    }
+    const auto first = rows.begin() + start[static_cast<std::size_t>(bc)];
+    const auto last = rows.begin() + start[static_cast<std::size_t>(bc) + 1];
+    const Eigen::Index block = std::lower_bound(first, last, br) - rows.begin();
+    return block * bs * bs + (pc % bs) * bs + (pr % bs);
+  };
+  Slot.assign(static_cast<std::size_t>(h.nonZeros()), -1);
+  MirrorSlot.assign(static_cast<std::size_t>(h.nonZeros()), -1);
   for (Eigen::Index c = 0; c < n; ++c)
   {
     for (Eigen::Index k = h.outerIndexPtr()[c]; k < h.outerIndexPtr()[c + 1]; ++k)
     {
       const Eigen::Index r = h.innerIndexPtr()[k];
+      if (r < c)
+      {
+        continue; // the lower triangle is read, mirrored
+      }
       const int pr = Permutation[static_cast<std::size_t>(r)];
       const int pc = Permutation[static_cast<std::size_t>(c)];
-      if (pr >= pc)
-      {
-        triplets.emplace_back(pr, pc, static_cast<double>(k));
-      }
-      if (r == c)
-      {
-        hasDiagonal[static_cast<std::size_t>(c)] = 1;
-      }
+      Slot[static_cast<std::size_t>(k)] = slotOf(pr, pc);
+      MirrorSlot[static_cast<std::size_t>(k)] = slotOf(pc, pr);
     }
   }
+  DiagonalSlot.resize(static_cast<std::size_t>(n));
   for (Eigen::Index i = 0; i < n; ++i)
   {
-    if (!hasDiagonal[static_cast<std::size_t>(i)])
-    {
-      const int p = Permutation[static_cast<std::size_t>(i)];
-      triplets.emplace_back(p, p, -1.0);
-    }
+    const int p = Permutation[static_cast<std::size_t>(i)];
+    DiagonalSlot[static_cast<std::size_t>(i)] = slotOf(p, p);
   }
-  B.resize(n, n);
-  B.setFromTriplets(triplets.begin(), triplets.end());
-  Slot.assign(static_cast<std::size_t>(h.nonZeros()), -1);
-  DiagonalSlot.assign(static_cast<std::size_t>(n), -1);
-  std::vector<int> inverse(static_cast<std::size_t>(n));
-  for (Eigen::Index i = 0; i < n; ++i)
-  {
-    inverse[static_cast<std::size_t>(Permutation[static_cast<std::size_t>(i)])] = static_cast<int>(i);
-  }
-  for (Eigen::Index c = 0; c < n; ++c)
-  {
-    for (Eigen::Index k = B.outerIndexPtr()[c]; k < B.outerIndexPtr()[c + 1]; ++k)
-    {
-      const double source = B.valuePtr()[k];
-      if (source >= 0.0)
-      {
-        Slot[static_cast<std::size_t>(source)] = k;
-      }
-      if (B.innerIndexPtr()[k] == c)
-      {
-        DiagonalSlot[static_cast<std::size_t>(inverse[static_cast<std::size_t>(c)])] = k;
-      }
-    }
-  }
-  LDLT.analyzePattern(B);
   Analysed = true;
 }
 
@@ -229,7 +278,11 @@ void ModifiedCholesky::factorize(const SparseMatrix& h)
   Stats.ReusedAnalysis = d.samePattern(h);
   if (!Stats.ReusedAnalysis)
   {
-    d.analyse(h, Params.BlockSize);
+    d.analyse(h, Params.BlockSize, true);
+    if (static_cast<double>(d.LDLT.factorBlocks()) > RefillFactor * static_cast<double>(d.OrderedFill))
+    {
+      d.analyse(h, Params.BlockSize, false);
+    }
   }
   Eigen::VectorXd weight = Eigen::VectorXd::Zero(n);
   for (Eigen::Index c = 0; c < n; ++c)
@@ -245,48 +298,47 @@ void ModifiedCholesky::factorize(const SparseMatrix& h)
     d.Scaling[i] = weight[i] > 0.0 ? 1.0 / std::sqrt(std::sqrt(weight[i])) : 1.0;
   }
 
-  // Values of P B P^T.
-  SparseMatrix& b = d.B;
-  double* values = b.valuePtr();
-  std::fill(values, values + b.nonZeros(), 0.0);
+  // Values of P B P^T, and the Gershgorin bound from the lower triangle
+  // of h (each off-diagonal entry counts in its row and its column).
+  std::vector<double>& values = d.Values;
+  std::fill(values.begin(), values.end(), 0.0);
+  Eigen::VectorXd offDiagonalSum = Eigen::VectorXd::Zero(n);
   for (Eigen::Index c = 0; c < n; ++c)
   {
     for (Eigen::Index k = h.outerIndexPtr()[c]; k < h.outerIndexPtr()[c + 1]; ++k)
     {
-      const Eigen::Index slot = d.Slot[static_cast<std::size_t>(k)];
-      if (slot >= 0)
+      const Eigen::Index r = h.innerIndexPtr()[k];
+      if (r < c)
       {
-        values[slot] = d.Scaling[h.innerIndexPtr()[k]] * h.valuePtr()[k] * d.Scaling[c];
+        continue;
       }
-    }
-  }
-  Eigen::VectorXd bDiagonal(n);
-  Eigen::VectorXd offDiagonalSum = Eigen::VectorXd::Zero(n);
-  for (Eigen::Index c = 0; c < n; ++c)
-  {
-    for (Eigen::Index k = b.outerIndexPtr()[c]; k < b.outerIndexPtr()[c + 1]; ++k)
-    {
-      const Eigen::Index r = b.innerIndexPtr()[k];
+      const double v = d.Scaling[r] * h.valuePtr()[k] * d.Scaling[c];
+      for (const Eigen::Index slot :
+        { d.Slot[static_cast<std::size_t>(k)], d.MirrorSlot[static_cast<std::size_t>(k)] })
+      {
+        if (slot >= 0)
+        {
+          values[static_cast<std::size_t>(slot)] = v;
+        }
+      }
       if (r != c)
       {
-        offDiagonalSum[r] += std::abs(values[k]);
-        offDiagonalSum[c] += std::abs(values[k]);
+        offDiagonalSum[r] += std::abs(v);
+        offDiagonalSum[c] += std::abs(v);
       }
     }
   }
   double minimumDiagonal = std::numeric_limits<double>::infinity();
-  double gershgorin = 0.0; // max_i (sum_{j != i} |b_ij| - b_ii), permuted order
+  double gershgorin = 0.0; // max_i (sum_{j != i} |b_ij| - b_ii)
   for (Eigen::Index i = 0; i < n; ++i)
   {
-    const Eigen::Index slot = d.DiagonalSlot[static_cast<std::size_t>(i)];
+    double& diagonal = values[static_cast<std::size_t>(d.DiagonalSlot[static_cast<std::size_t>(i)])];
     if (!(weight[i] > 0.0))
     {
-      values[slot] = 1.0; // decoupled empty row
+      diagonal = 1.0; // decoupled empty row
     }
-    bDiagonal[i] = values[slot];
-    minimumDiagonal = std::min(minimumDiagonal, bDiagonal[i]);
-    gershgorin = std::max(gershgorin,
-      offDiagonalSum[d.Permutation[static_cast<std::size_t>(i)]] - bDiagonal[i]);
+    minimumDiagonal = std::min(minimumDiagonal, diagonal);
+    gershgorin = std::max(gershgorin, offDiagonalSum[i] - diagonal);
   }
   const double beta = Params.InitialShift;
   const double cap = std::max(gershgorin, 0.0) + beta;
@@ -294,7 +346,9 @@ void ModifiedCholesky::factorize(const SparseMatrix& h)
   // tau = 0 when the diagonal allows it (H may be positive definite); then
   // from the last successful shift (a quarter of it: the Hessian changes
   // slowly between iterations) or beta, at least enough to make the
-  // diagonal positive, doubled up to the Gershgorin cap.
+  // diagonal positive, doubled up to the Gershgorin cap. A failed try stops
+  // at its first non-positive pivot (BlockLDLT), so it costs only part of a
+  // factorisation.
   const double warmStart = std::max(beta, 0.25 * d.LastShift);
   double tau = 0.0;
   if (!(minimumDiagonal > Params.PivotTolerance))
@@ -304,14 +358,8 @@ void ModifiedCholesky::factorize(const SparseMatrix& h)
   int triesBeyondCap = 0;
   for (;;)
   {
-    for (Eigen::Index i = 0; i < n; ++i)
-    {
-      values[d.DiagonalSlot[static_cast<std::size_t>(i)]] = bDiagonal[i] + tau;
-    }
-    d.LDLT.factorize(b);
     ++Stats.Attempts;
-    if (d.LDLT.info() == Eigen::Success && d.LDLT.vectorD().minCoeff() > Params.PivotTolerance &&
-      d.LDLT.vectorD().allFinite())
+    if (d.LDLT.factorize(values.data(), tau, Params.PivotTolerance) < 0)
     {
       break;
     }
@@ -352,7 +400,7 @@ void ModifiedCholesky::solve(const Eigen::VectorXd& r, Eigen::VectorXd& out) con
   {
     work[d.Permutation[static_cast<std::size_t>(i)]] = d.Scaling[i] * r[i];
   }
-  work = d.LDLT.solve(work);
+  d.LDLT.solve(work.data());
   out.resize(Rows);
   for (Eigen::Index i = 0; i < Rows; ++i)
   {

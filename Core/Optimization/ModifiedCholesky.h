@@ -7,7 +7,7 @@
 // - ShiftedLDLT (default): the scaled B = S H S, S = diag(w_i)^(-1/2) with
 //   w_i = |H e_i| (column norms, as Lin & Moré scale: |b_ij| <= 1 whatever
 //   the diagonal, which can be near zero far from a CVT), factored exactly
-//   (Eigen's SimplicialLDLT) as B + tau I with tau = 0 first (H positive
+//   (BlockLDLT: d x d blocks, stops at a failing pivot) as B + tau I with tau = 0 first (H positive
 //   definite: Ĥ = H, pure Newton) and else the shift sequence of Nocedal &
 //   Wright, Algorithm 3.3 (tau0 = beta, doubled until every LDL^T pivot
 //   exceeds PivotTolerance). In the unscaled variables Ĥ = H + tau diag(w_i):
