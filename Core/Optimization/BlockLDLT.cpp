@@ -50,6 +50,19 @@ bool pivotsArePositive(const Eigen::Matrix<double, D, D>& m, double tolerance)
   }
   return true;
 }
+// Sizes a buffer whose contents need not survive, with room to grow: the
+// factor's size changes a little at every refresh, and on virtual machines
+// the page faults of a fresh allocation cost as much as the factorisation.
+template <typename T>
+void resizeKeepingCapacity(std::vector<T>& buffer, std::size_t size)
+{
+  if (buffer.capacity() < size)
+  {
+    std::vector<T>().swap(buffer); // no copy of the old contents
+    buffer.reserve(2 * size);
+  }
+  buffer.resize(size);
+}
 } // namespace
 
 void BlockLDLT::analyze(int blockSize, const std::vector<int>& start, const std::vector<int>& rows)
@@ -113,9 +126,9 @@ void BlockLDLT::reserveNumeric()
   // resize() keeps the capacity: the memory of earlier, larger factors is
   // reused without new page faults.
   const std::size_t area = static_cast<std::size_t>(Size) * static_cast<std::size_t>(Size);
-  Row.resize(static_cast<std::size_t>(Start[Blocks]));
-  Value.resize(static_cast<std::size_t>(Start[Blocks]) * area);
-  InverseD.resize(static_cast<std::size_t>(Blocks) * area);
+  resizeKeepingCapacity(Row, static_cast<std::size_t>(Start[Blocks]));
+  resizeKeepingCapacity(Value, static_cast<std::size_t>(Start[Blocks]) * area);
+  resizeKeepingCapacity(InverseD, static_cast<std::size_t>(Blocks) * area);
   Accumulator.assign(static_cast<std::size_t>(Blocks) * area, 0.0);
   Pattern.resize(static_cast<std::size_t>(Blocks));
 }

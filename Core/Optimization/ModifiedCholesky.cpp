@@ -28,6 +28,8 @@ constexpr int IncompleteRestarts = 6;
 // Fill growth (blocks of L) beyond which the fill-reducing order is
 // recomputed for a changed pattern.
 constexpr double RefillFactor = 1.2;
+// Share of changed block-graph entries beyond which it is recomputed.
+constexpr double ReorderChangedFraction = 0.05;
 
 } // namespace
 
@@ -55,24 +57,65 @@ struct ModifiedCholesky::Impl
       std::equal(PatternOuter.begin(), PatternOuter.end(), h.outerIndexPtr()) &&
       std::equal(PatternInner.begin(), PatternInner.end(), h.innerIndexPtr());
   }
-  // Ordering kept across patterns: the Delaunay graph changes by a few
-  // flips between Hessian refreshes, and the previous AMD order stays good
-  // for it; it is recomputed when the factor grew by more than
-  // RefillFactor since the last ordering.
-  std::vector<int> BlockPosition; // block -> position of the last AMD
-  long long OrderedFill = 0;      // blocks of L right after that ordering
+  // Ordering kept across patterns: near convergence the Delaunay graph
+  // changes by a few flips between Hessian refreshes, and the previous AMD
+  // order stays good for it. It is recomputed when more than
+  // ReorderChangedFraction of the block graph's entries changed since that
+  // ordering, or when the factor grew by more than RefillFactor.
+  std::vector<int> BlockPosition;               // block -> position of the last AMD
+  std::vector<int> OrderedStart, OrderedRows;   // block graph of the last AMD
+  long long OrderedFill = 0;                    // blocks of L right after it
   void analyse(const SparseMatrix& h, int blockSize, bool reuseOrdering);
+
+  // Entries in exactly one of the block graph and the graph of the last
+  // ordering (rows sorted within columns in both).
+  long long changedEntries(const std::vector<int>& start, const std::vector<int>& rows) const
+  {
+    if (OrderedStart.size() != start.size())
+    {
+      return static_cast<long long>(rows.size()) + 1;
+    }
+    long long changed = 0;
+    for (std::size_t c = 0; c + 1 < start.size(); ++c)
+    {
+      int p = start[c], q = OrderedStart[c];
+      const int pEnd = start[c + 1], qEnd = OrderedStart[c + 1];
+      while (p < pEnd && q < qEnd)
+      {
+        if (rows[static_cast<std::size_t>(p)] == OrderedRows[static_cast<std::size_t>(q)])
+        {
+          ++p;
+          ++q;
+        }
+        else if (rows[static_cast<std::size_t>(p)] < OrderedRows[static_cast<std::size_t>(q)])
+        {
+          ++p;
+          ++changed;
+        }
+        else
+        {
+          ++q;
+          ++changed;
+        }
+      }
+      changed += (pEnd - p) + (qEnd - q);
+    }
+    return changed;
+  }
 };
 
 void ModifiedCholesky::Impl::analyse(const SparseMatrix& h, int blockSize, bool reuseOrdering)
 {
   const Eigen::Index n = h.rows();
   PatternOuter.assign(h.outerIndexPtr(), h.outerIndexPtr() + h.outerSize() + 1);
+  if (PatternInner.capacity() < static_cast<std::size_t>(h.nonZeros()))
+  {
+    PatternInner.reserve(static_cast<std::size_t>(h.nonZeros() + h.nonZeros() / 4));
+  }
   PatternInner.assign(h.innerIndexPtr(), h.innerIndexPtr() + h.nonZeros());
   const int bs = blockSize >= 1 && blockSize <= 3 && n % blockSize == 0 ? blockSize : 1;
 
-  // AMD on the block graph (pattern of h, blocks of bs unknowns; Eigen's
-  // AMD orders the pattern of G + G^T), expanded to the unknowns with each
+  // AMD on the block graph (pattern of h, blocks of bs unknowns), expanded to the unknowns with each
   // block kept contiguous.
   const int blocks = static_cast<int>(n / bs);
   std::vector<int> marker(static_cast<std::size_t>(blocks), -1);
@@ -94,9 +137,13 @@ void ModifiedCholesky::Impl::analyse(const SparseMatrix& h, int blockSize, bool 
     }
     graphStart[static_cast<std::size_t>(bc) + 1] = static_cast<int>(graphRows.size());
   }
-  reuseOrdering = reuseOrdering && BlockPosition.size() == static_cast<std::size_t>(blocks);
+  reuseOrdering = reuseOrdering && BlockPosition.size() == static_cast<std::size_t>(blocks) &&
+    changedEntries(graphStart, graphRows) <=
+      ReorderChangedFraction * static_cast<double>(graphRows.size());
   if (!reuseOrdering)
   {
+    OrderedStart = graphStart;
+    OrderedRows = graphRows;
     SparseMatrix graph(blocks, blocks);
     graph.resizeNonZeros(static_cast<Eigen::Index>(graphRows.size()));
     std::copy(graphStart.begin(), graphStart.end(), graph.outerIndexPtr());
@@ -104,7 +151,9 @@ void ModifiedCholesky::Impl::analyse(const SparseMatrix& h, int blockSize, bool 
     std::fill(graph.valuePtr(), graph.valuePtr() + graph.nonZeros(), 1.0);
     Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> order;
     // Eigen's orderings return the elimination order: indices()[new] = old.
-    Eigen::AMDOrdering<int>()(graph, order);
+    // The block graph is symmetric already (h is), so the AMD kernel is
+    // called directly: AMDOrdering would first form G + G^T.
+    Eigen::internal::minimum_degree_ordering(graph, order);
     BlockPosition.resize(static_cast<std::size_t>(blocks));
     for (int p = 0; p < blocks; ++p)
     {
@@ -164,7 +213,12 @@ void ModifiedCholesky::Impl::analyse(const SparseMatrix& h, int blockSize, bool 
   {
     OrderedFill = LDLT.factorBlocks();
   }
-  Values.assign(rows.size() * static_cast<std::size_t>(bs * bs), 0.0);
+  const std::size_t valueCount = rows.size() * static_cast<std::size_t>(bs * bs);
+  if (Values.capacity() < valueCount)
+  {
+    Values.reserve(valueCount + valueCount / 4);
+  }
+  Values.assign(valueCount, 0.0);
 
   // Where each entry of h goes: block (pr / bs, pc / bs) at offsets
   // (pr % bs, pc % bs), column-major, when that block is stored.
@@ -179,8 +233,16 @@ void ModifiedCholesky::Impl::analyse(const SparseMatrix& h, int blockSize, bool 
     const Eigen::Index block = std::lower_bound(first, last, br) - rows.begin();
     return block * bs * bs + (pc % bs) * bs + (pr % bs);
   };
-  Slot.assign(static_cast<std::size_t>(h.nonZeros()), -1);
-  MirrorSlot.assign(static_cast<std::size_t>(h.nonZeros()), -1);
+  // Headroom: the pattern grows and shrinks by a few flips between calls.
+  const std::size_t entries = static_cast<std::size_t>(h.nonZeros());
+  for (std::vector<Eigen::Index>* slots : { &Slot, &MirrorSlot })
+  {
+    if (slots->capacity() < entries)
+    {
+      slots->reserve(entries + entries / 4);
+    }
+    slots->assign(entries, -1);
+  }
   for (Eigen::Index c = 0; c < n; ++c)
   {
     for (Eigen::Index k = h.outerIndexPtr()[c]; k < h.outerIndexPtr()[c + 1]; ++k)
