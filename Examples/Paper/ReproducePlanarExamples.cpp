@@ -14,6 +14,7 @@
 //   cvt_paper_planar [--example 3|4|4r|all] [--sites N] [--seed S] [--threads T]
 //                    [--history DIR]   (writes DIR/exampleE_<method>.csv)
 //                    [--method LABEL]  (only that row, e.g. "P-L-BFGS(20,20)"; repeatable)
+//                    [--repeat R]      (each row R times, the fastest CPU time shown)
 #include "Common/Errors.h"
 #include "Density/Density.h"
 #include "Domain/PolygonDomain.h"
@@ -112,7 +113,7 @@ std::string fileLabel(const std::string& label)
 }
 
 void run(const Example& example, long long sites, std::uint64_t seed, const std::string& historyDir,
-  const std::vector<std::string>& only)
+  const std::vector<std::string>& only, int repeat)
 {
   const Eigen::VectorXd start = cvt::randomSites(example.Domain, example.Rho, sites, seed);
   std::printf("\nExample %s: %lld sites, seed %llu (paper rows: iterations, calls, seconds, F, |grad F|)\n",
@@ -138,12 +139,26 @@ void run(const Example& example, long long sites, std::uint64_t seed, const std:
       std::printf("%-17s (not available: %s)\n", row.Label.c_str(), e.what());
       continue;
     }
-    cvt::PlanarCVTObjective objective(example.Domain, example.Rho, sites);
-    Eigen::VectorXd x = start;
-    const double cpuStart = cpuSeconds();
-    const cvt::OptimizationResult result = optimizer->minimize(objective, x);
-    const double cpu = cpuSeconds() - cpuStart;
-    const cvt::IterationRecord& last = result.final();
+    // The fastest of `repeat` identical runs (deterministic: same result),
+    // each in a fresh objective: later runs find the heap warm.
+    cvt::OptimizationResult result;
+    double cpu = 0.0, wall = 0.0;
+    for (int r = 0; r < std::max(repeat, 1); ++r)
+    {
+      cvt::PlanarCVTObjective objective(example.Domain, example.Rho, sites);
+      Eigen::VectorXd x = start;
+      const double cpuStart = cpuSeconds();
+      cvt::OptimizationResult run = optimizer->minimize(objective, x);
+      const double runCpu = cpuSeconds() - cpuStart;
+      if (r == 0 || runCpu < cpu)
+      {
+        cpu = runCpu;
+        wall = run.final().Seconds;
+      }
+      result = std::move(run);
+    }
+    cvt::IterationRecord last = result.final();
+    last.Seconds = wall;
     std::printf("%-17s %6d %6lld %9.3f %9.3f %15.8e %11.3e %9.5f   %s\n", row.Label.c_str(),
       last.Iteration, last.Evaluations, last.Seconds, cpu, last.Energy, last.GradientNorm,
       last.Iteration > 0 ? last.Seconds / last.Iteration : 0.0, row.Paper);
@@ -173,6 +188,7 @@ int main(int argc, char** argv)
   long long sites = 2000;
   std::uint64_t seed = 1;
   int threads = 1;
+  int repeat = 1;
   for (int a = 1; a < argc; ++a)
   {
     const std::string arg = argv[a];
@@ -189,10 +205,12 @@ int main(int argc, char** argv)
       historyDir = argv[++a];
     else if (arg == "--method" && hasValue)
       only.emplace_back(argv[++a]);
+    else if (arg == "--repeat" && hasValue)
+      repeat = std::atoi(argv[++a]);
     else
     {
       std::fprintf(stderr,
-        "usage: %s [--example 3|4|4r|all] [--sites N] [--seed S] [--threads T] [--history DIR] [--method LABEL]\n",
+        "usage: %s [--example 3|4|4r|all] [--sites N] [--seed S] [--threads T] [--history DIR] [--method LABEL] [--repeat R]\n",
         argv[0]);
       return 2;
     }
@@ -203,20 +221,20 @@ int main(int argc, char** argv)
     if (which == "3" || which == "all")
     {
       run({ "3", cvt::PolygonDomain({ regularPolygon(8, 2.0) }), cvt::Density(), rows(false) },
-        sites, seed, historyDir, only);
+        sites, seed, historyDir, only, repeat);
     }
     const cvt::Density rho = cvt::Density::function(exampleFourDensity, 1);
     if (which == "4" || which == "all")
     {
       // Regular hexagon with vertices at radius 2: bounding box [-2,2] x [-1.732,1.732].
       run({ "4", cvt::PolygonDomain({ regularPolygon(6, 2.0) }), rho, rows(true) }, sites, seed,
-        historyDir, only);
+        historyDir, only, repeat);
     }
     if (which == "4r" || which == "all")
     {
       // The same hexagon turned by 30 degrees: bounding box [-1.732,1.732] x [-2,2].
       run({ "4r", cvt::PolygonDomain({ regularPolygon(6, 2.0, M_PI / 6) }), rho, rows(true) },
-        sites, seed, historyDir, only);
+        sites, seed, historyDir, only, repeat);
     }
   }
   catch (const cvt::Error& e)
