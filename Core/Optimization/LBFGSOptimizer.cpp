@@ -1,11 +1,11 @@
 #include "Optimization/LBFGSOptimizer.h"
 
 #include "Common/Errors.h"
+#include "Common/FormatNumber.h"
 #include "Optimization/CorrectionMemory.h"
 #include "Optimization/SiteStepControl.h"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -19,13 +19,6 @@ namespace
 // sensible quasi-Newton step, yet it bounds the search on functions that are
 // unbounded below: a step cut here is accepted and the next iteration goes on.
 constexpr double MaximumStepFactor = 1e3;
-
-std::string formatNumber(double value)
-{
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value);
-  return buffer;
-}
 
 } // namespace
 

@@ -1,13 +1,13 @@
 #include "Optimization/LloydNewtonOptimizer.h"
 
 #include "Common/Errors.h"
+#include "Common/FormatNumber.h"
 #include "Optimization/LloydMapJacobian.h"
 
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseLU>
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -19,13 +19,6 @@ namespace
 // A Newton update that moves no coordinate by more than this many ulps of
 // the largest coordinate is rounding (as in LloydOptimizer): stagnation.
 constexpr double StagnationUlps = 4.0;
-
-std::string formatNumber(double value)
-{
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value);
-  return buffer;
-}
 
 /// max_i |c_i - x_i| with c = T(x), or 1/2 sum_i |c_i - x_i|^2.
 double siteCentroidDifference(const Eigen::VectorXd& x, const Eigen::VectorXd& next, int dimension,

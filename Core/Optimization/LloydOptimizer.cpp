@@ -1,9 +1,9 @@
 #include "Optimization/LloydOptimizer.h"
 
 #include "Common/Errors.h"
+#include "Common/FormatNumber.h"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -17,13 +17,6 @@ namespace
 // themselves only that accurate, so the iterate is a fixed point to working
 // precision and further iterations cannot make progress.
 constexpr double StagnationUlps = 4.0;
-
-std::string formatNumber(double value)
-{
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value);
-  return buffer;
-}
 
 } // namespace
 

@@ -1,10 +1,10 @@
 #include "Optimization/NewtonOptimizer.h"
 
 #include "Common/Errors.h"
+#include "Common/FormatNumber.h"
 #include "Optimization/SiteStepControl.h"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -16,13 +16,6 @@ namespace
 // As in LBFGSOptimizer: the search may extrapolate up to this multiple of
 // the unit Newton step (the domain's step control may cut it further).
 constexpr double MaximumStepFactor = 1e3;
-
-std::string formatNumber(double value)
-{
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value);
-  return buffer;
-}
 
 } // namespace
 
