@@ -750,6 +750,11 @@ BoundaryPoint SurfaceDomain::closestBoundaryPoint(const Point3& p, int loop, int
   return Internals->Projection->closestBoundaryPoint(p, loop, hintSegment);
 }
 
+void SurfaceDomain::trianglesWithin(const Point3& center, double radius, std::vector<int>& faces) const
+{
+  Internals->Projection->trianglesWithin(center, radius, faces);
+}
+
 Eigen::Vector3d SurfaceDomain::boundaryTangent(int loop, int segment) const
 {
   const std::vector<int>& l = Internals->Loops.at(static_cast<std::size_t>(loop));

@@ -148,6 +148,9 @@ public:
   /// Nearest point of boundary loop `loop`.
   BoundaryPoint closestBoundaryPoint(const Point3& p, int loop, int hintSegment = -1) const;
 
+  /// The triangles within distance `radius` of `center`, by increasing index.
+  void trianglesWithin(const Point3& center, double radius, std::vector<int>& faces) const;
+
   /// Unit direction of boundary segment (loop, segment).
   Eigen::Vector3d boundaryTangent(int loop, int segment) const;
 

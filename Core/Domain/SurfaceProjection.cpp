@@ -8,6 +8,8 @@
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Simple_cartesian.h>
 
+#include <algorithm>
+#include <iterator>
 #include <string>
 
 namespace cvt
@@ -134,6 +136,29 @@ BoundaryPoint SurfaceProjection::closestBoundaryPoint(
   result.Loop = loop;
   result.Segment = static_cast<int>(best.second - l.Segments.cbegin());
   return result;
+}
+
+void SurfaceProjection::trianglesWithin(const Point3& center, double radius, std::vector<int>& faces) const
+{
+  // The tree's sphere queries mean the sphere's surface (a triangle inside
+  // the ball does not count): query the ball's box instead, then keep the
+  // triangles within the radius.
+  const Impl& d = *Internals;
+  const CGAL::Bbox_3 box(center.x() - radius, center.y() - radius, center.z() - radius,
+    center.x() + radius, center.y() + radius, center.z() + radius);
+  std::vector<TriangleTree::Primitive_id> found;
+  d.Tree.all_intersected_primitives(box, std::back_inserter(found));
+  faces.clear();
+  const CPoint c = toCgal(center);
+  const double r2 = radius * radius;
+  for (const TriangleIterator& t : found)
+  {
+    if (CGAL::squared_distance(c, *t) <= r2)
+    {
+      faces.push_back(static_cast<int>(t - d.Triangles.cbegin()));
+    }
+  }
+  std::sort(faces.begin(), faces.end());
 }
 
 } // namespace cvt

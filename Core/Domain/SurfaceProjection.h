@@ -29,6 +29,10 @@ public:
   /// Nearest point of boundary loop `loop`; `hintSegment` (or -1) seeds it.
   BoundaryPoint closestBoundaryPoint(const Point3& p, int loop, int hintSegment) const;
 
+  /// The triangles within distance `radius` of `center` (touching the
+  /// closed ball), in increasing index order, into `faces`.
+  void trianglesWithin(const Point3& center, double radius, std::vector<int>& faces) const;
+
 private:
   struct Impl;
   std::unique_ptr<Impl> Internals;
