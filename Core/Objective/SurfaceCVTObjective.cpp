@@ -6,6 +6,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -17,6 +18,9 @@ SurfaceCVTObjective::SurfaceCVTObjective(
   const SurfaceDomain& domain, const Density& density, std::vector<int> constraints)
   : Domain(domain)
   , Constraints(std::move(constraints))
+  // Lists reach half a cell size beyond the triangle a site is on.
+  , Nearby(Domain, static_cast<Eigen::Index>(Constraints.size()),
+      0.5 * std::sqrt(domain.area() / static_cast<double>(std::max<std::size_t>(Constraints.size(), 1))))
   , Diagram(domain, density)
   , BoundarySegments(Constraints.size(), -1)
 {
@@ -97,7 +101,7 @@ Point3 SurfaceCVTObjective::project(Eigen::Index i, const Point3& p) const
   }
   const std::vector<int>& faces = Diagram.siteFaces();
   const int hint = static_cast<std::size_t>(i) < faces.size() ? faces[i] : -1;
-  return Domain.closestPoint(p, hint).Position;
+  return Nearby.closestPoint(i, p, hint).Position;
 }
 
 void SurfaceCVTObjective::retract(Eigen::VectorXd& x) const

@@ -11,7 +11,8 @@
 // is zero.
 //
 // The constraint is kept by the retraction (Objective::retract): after a
-// step every site moves to its nearest surface point (CGAL AABB tree), a
+// step every site moves to its nearest surface point (Domain/NearbyTriangles.h
+// over the CGAL AABB tree), a
 // boundary site to its nearest point of its own loop. This makes F∘retract
 // the function the optimizers see; on a face interior its gradient is
 // exactly the projected gradient, so the line search's slopes are
@@ -26,6 +27,7 @@
 #ifndef CVT_OBJECTIVE_SURFACECVTOBJECTIVE_H
 #define CVT_OBJECTIVE_SURFACECVTOBJECTIVE_H
 
+#include "Domain/NearbyTriangles.h"
 #include "Optimization/Objective.h"
 #include "Voronoi/RestrictedVoronoiSurface.h"
 
@@ -84,6 +86,9 @@ private:
 
   const SurfaceDomain Domain;
   std::vector<int> Constraints;
+  // Per site, the triangles near it: exact nearest points without a tree
+  // traversal per query (written by retract/lloydMap, one site per thread).
+  mutable NearbyTriangles Nearby;
   RestrictedVoronoiSurface Diagram;
   Eigen::VectorXd SpatialGradient;
   std::vector<int> BoundarySegments; // per site: its loop segment at the last evaluation
