@@ -76,10 +76,7 @@ int main(int argc, char** argv)
       q.Vertices, q.Triangles, result.Mesh.isManifold() ? "manifold" : "NOT manifold",
       result.Mesh.isClosedManifold() ? "closed" : "not closed", result.Mesh.BoundaryLoops,
       input.boundaryLoops().size(), result.Mesh.IsolatedSites, result.BoundarySitesAdded);
-    if (!result.Mesh.describe().empty())
-    {
-      std::printf("remesh defects: %s\n", result.Mesh.describe().c_str());
-    }
+    std::printf("restricted Delaunay triangulation: %s\n", result.Mesh.describe().c_str());
     std::printf("valence 6: %.1f%% of %lld interior vertices\n", 100.0 * q.InteriorValence6, q.InteriorVertices);
     std::printf("smallest angle: %.1f degrees (mean of the smallest angles %.1f)\n", q.MinimumAngle,
       q.MeanMinimumAngle);
