@@ -211,6 +211,7 @@ struct PolyhedronDomain::Impl
 {
   std::vector<Point3> Vertices;
   std::vector<Tetrahedron> Tetrahedra;
+  std::vector<std::array<int, 4>> TetrahedronNeighbors; // across face f (opposite vertex f)
   std::vector<Triangle> Boundary;
   std::vector<Plane> Planes;
   std::vector<Triangle> PlaneTriangles; // a boundary triangle on each plane (exact tests)
@@ -230,9 +231,10 @@ struct PolyhedronDomain::Impl
       orient(a, b, d, p) != CGAL::POSITIVE && orient(a, c, b, p) != CGAL::POSITIVE;
   }
 
-  // Bounding box, convexity, planes and the search grids, from Vertices,
-  // Boundary and Tetrahedra.
+  // Bounding box, convexity, planes, tetrahedron neighbours and the search
+  // grids, from Vertices, Boundary and Tetrahedra.
   void finish();
+  void findTetrahedronNeighbors();
   void detectConvexity();
 };
 
@@ -322,6 +324,7 @@ void PolyhedronDomain::Impl::finish()
     }
   }
   detectConvexity();
+  findTetrahedronNeighbors();
 
   std::vector<Eigen::AlignedBox3d> boxes;
   boxes.reserve(Tetrahedra.size());
@@ -344,6 +347,50 @@ void PolyhedronDomain::Impl::finish()
     boxes.push_back(box);
   }
   BoundaryGrid.build(boxes, Lower, Upper);
+}
+
+void PolyhedronDomain::Impl::findTetrahedronNeighbors()
+{
+  // Faces as sorted vertex triples; equal keys are adjacent after sorting.
+  // The meshes are conforming (checked by fromTetrahedra, guaranteed by the
+  // fan and TetGen), so a key occurs once (boundary) or twice.
+  struct FaceKey
+  {
+    std::array<int, 3> Key;
+    int Tetrahedron, Face;
+  };
+  std::vector<FaceKey> faces;
+  faces.reserve(4 * Tetrahedra.size());
+  for (std::size_t t = 0; t < Tetrahedra.size(); ++t)
+  {
+    for (int f = 0; f < 4; ++f)
+    {
+      std::array<int, 3> key;
+      for (int k = 0, m = 0; k < 4; ++k)
+      {
+        if (k != f)
+        {
+          key[m++] = Tetrahedra[t][k];
+        }
+      }
+      std::sort(key.begin(), key.end());
+      faces.push_back({ key, static_cast<int>(t), f });
+    }
+  }
+  std::sort(faces.begin(), faces.end(), [](const FaceKey& a, const FaceKey& b) {
+    return a.Key != b.Key ? a.Key < b.Key : a.Tetrahedron < b.Tetrahedron;
+  });
+  TetrahedronNeighbors.assign(Tetrahedra.size(), { -1, -1, -1, -1 });
+  for (std::size_t i = 0; i + 1 < faces.size(); ++i)
+  {
+    if (faces[i].Key == faces[i + 1].Key)
+    {
+      const FaceKey &a = faces[i], &b = faces[i + 1];
+      TetrahedronNeighbors[a.Tetrahedron][a.Face] = b.Tetrahedron;
+      TetrahedronNeighbors[b.Tetrahedron][b.Face] = a.Tetrahedron;
+      ++i;
+    }
+  }
 }
 
 PolyhedronDomain::PolyhedronDomain() : Internals(std::make_unique<Impl>()) {}
@@ -849,6 +896,10 @@ const std::vector<Point3>& PolyhedronDomain::vertices() const
 const std::vector<Tetrahedron>& PolyhedronDomain::tetrahedra() const
 {
   return Internals->Tetrahedra;
+}
+const std::vector<std::array<int, 4>>& PolyhedronDomain::tetrahedronNeighbors() const
+{
+  return Internals->TetrahedronNeighbors;
 }
 const std::vector<Triangle>& PolyhedronDomain::boundaryTriangles() const
 {

@@ -89,6 +89,10 @@ public:
   /// Positively oriented tetrahedra covering the domain without overlap.
   const std::vector<Tetrahedron>& tetrahedra() const;
 
+  /// For tetrahedron t, the tetrahedron across its face f (the face
+  /// opposite vertex f), or -1 where that face is on the boundary.
+  const std::vector<std::array<int, 4>>& tetrahedronNeighbors() const;
+
   /// Boundary triangles, oriented with outward normals (right-hand rule).
   const std::vector<Triangle>& boundaryTriangles() const;
 

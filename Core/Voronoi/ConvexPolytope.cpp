@@ -65,7 +65,102 @@ void ConvexPolytope::bounds(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const
   }
 }
 
-bool ConvexPolytope::clip(const Eigen::Vector3d& normal, double offset, int label)
+bool ConvexPolytope::chainCap(const Eigen::Vector3d& normal, const std::vector<Eigen::Vector3d>& points)
+{
+  const std::size_t n = Cap.size();
+  if (CapEdges.size() != n)
+  {
+    return false;
+  }
+  // Every cap vertex on exactly two cap edges.
+  for (int v : Cap)
+  {
+    int uses = 0;
+    for (const auto& e : CapEdges)
+    {
+      uses += (e[0] == v) + (e[1] == v);
+    }
+    if (uses != 2)
+    {
+      return false;
+    }
+  }
+  const std::size_t start = NextFaceVertices.size();
+  int previousEdge = -1, current = CapEdges[0][0];
+  for (std::size_t step = 0; step < n; ++step)
+  {
+    NextFaceVertices.push_back(current);
+    int next = -1;
+    for (int e = 0; e < static_cast<int>(CapEdges.size()) && next < 0; ++e)
+    {
+      if (e != previousEdge && (CapEdges[e][0] == current || CapEdges[e][1] == current))
+      {
+        next = CapEdges[e][0] == current ? CapEdges[e][1] : CapEdges[e][0];
+        previousEdge = e;
+      }
+    }
+    current = next;
+  }
+  if (current != CapEdges[0][0])
+  {
+    NextFaceVertices.resize(start); // not one cycle through all
+    return false;
+  }
+  // Counter-clockwise about the outward normal, as the angle sort gives.
+  Eigen::Vector3d newell = Eigen::Vector3d::Zero();
+  for (std::size_t k = start; k < NextFaceVertices.size(); ++k)
+  {
+    const std::size_t l = k + 1 < NextFaceVertices.size() ? k + 1 : start;
+    newell += points[NextFaceVertices[k]].cross(points[NextFaceVertices[l]]);
+  }
+  if (newell.dot(normal) < 0.0)
+  {
+    std::reverse(NextFaceVertices.begin() + static_cast<std::ptrdiff_t>(start), NextFaceVertices.end());
+  }
+  return true;
+}
+
+bool ConvexPolytope::isClosed() const
+{
+  std::vector<std::pair<int, int>> edges;
+  for (int f = 0; f < numberOfFaces(); ++f)
+  {
+    for (int k = FaceOffsets[f]; k < FaceOffsets[f + 1]; ++k)
+    {
+      const int a = FaceVertices[k], b = FaceVertices[k + 1 < FaceOffsets[f + 1] ? k + 1 : FaceOffsets[f]];
+      edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t i = 0; i < edges.size(); i += 2)
+  {
+    if (i + 1 >= edges.size() || edges[i] != edges[i + 1] ||
+      (i + 2 < edges.size() && edges[i + 2] == edges[i]))
+    {
+      return false;
+    }
+  }
+  return !edges.empty();
+}
+
+double ConvexPolytope::volume() const
+{
+  const Eigen::Vector3d r = vertexMean();
+  double sum = 0.0;
+  for (int f = 0; f < numberOfFaces(); ++f)
+  {
+    const int begin = FaceOffsets[f], end = FaceOffsets[f + 1];
+    const Eigen::Vector3d a = Vertices[FaceVertices[begin]] - r;
+    for (int k = begin + 1; k + 1 < end; ++k)
+    {
+      // |det| / 6: faces are cycles of either orientation; r is inside.
+      sum += std::abs(a.dot((Vertices[FaceVertices[k]] - r).cross(Vertices[FaceVertices[k + 1]] - r)));
+    }
+  }
+  return sum / 6.0;
+}
+
+bool ConvexPolytope::clip(const Eigen::Vector3d& normal, double offset, int label, double snap)
 {
   if (empty())
   {
@@ -77,6 +172,10 @@ bool ConvexPolytope::clip(const Eigen::Vector3d& normal, double offset, int labe
   for (int v = 0; v < n; ++v)
   {
     Distance[v] = normal.dot(Vertices[v]) - offset;
+    if (std::abs(Distance[v]) <= snap)
+    {
+      Distance[v] = 0.0;
+    }
     outside += Distance[v] > 0.0;
   }
   if (outside == 0)
@@ -101,6 +200,7 @@ bool ConvexPolytope::clip(const Eigen::Vector3d& normal, double offset, int labe
   }
   CutEdges.clear();
   Cap.clear();
+  CapEdges.clear();
   // The vertex where the plane cuts the edge (a, b), a inside, b outside;
   // computed once per edge, from the (min, max) ordered pair.
   const auto cut = [&](int a, int b)
@@ -140,6 +240,7 @@ bool ConvexPolytope::clip(const Eigen::Vector3d& normal, double offset, int labe
         NextFaceVertices.push_back(v);
       }
     };
+    int exitVertex = -1, entryVertex = -1;
     for (int k = begin; k < end; ++k)
     {
       const int a = FaceVertices[k], b = FaceVertices[k + 1 < end ? k + 1 : begin];
@@ -150,8 +251,17 @@ bool ConvexPolytope::clip(const Eigen::Vector3d& normal, double offset, int labe
       }
       if (aIn != bIn)
       {
-        emit(aIn ? cut(a, b) : cut(b, a));
+        const int c = aIn ? cut(a, b) : cut(b, a);
+        emit(c);
+        (aIn ? exitVertex : entryVertex) = c;
       }
+    }
+    // The face leaves the kept side at exitVertex and comes back at
+    // entryVertex (a convex face crosses the plane at most twice): the
+    // segment between them is an edge of the cut face.
+    if (exitVertex >= 0 && entryVertex >= 0 && exitVertex != entryVertex)
+    {
+      CapEdges.push_back({ exitVertex, entryVertex });
     }
     if (NextFaceVertices.size() - start > 1 && NextFaceVertices.back() == NextFaceVertices[start])
     {
@@ -168,10 +278,17 @@ bool ConvexPolytope::clip(const Eigen::Vector3d& normal, double offset, int labe
     }
   }
 
-  // The cut face: its vertices sorted by angle about their mean.
+  // The cut face: the cycle of the edges the cut faces gave, so that it
+  // agrees with them even where cut vertices nearly coincide; sorting by
+  // angle about the mean is the fallback when they do not form one cycle.
   std::sort(Cap.begin(), Cap.end());
   Cap.erase(std::unique(Cap.begin(), Cap.end()), Cap.end());
-  if (Cap.size() >= 3)
+  if (Cap.size() >= 3 && chainCap(normal, NextVertices))
+  {
+    NextFaceOffsets.push_back(static_cast<int>(NextFaceVertices.size()));
+    NextFaceLabels.push_back(label);
+  }
+  else if (Cap.size() >= 3)
   {
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     for (int v : Cap)

@@ -5,8 +5,9 @@
 // bisector carries the face, or -1 for the domain boundary). clip() keeps
 // {x : n.x <= offset}: every vertex is classified once by the sign of
 // n.x - offset, so the faces sharing an edge agree on it, and the cut edges
-// share one new vertex; the new face is the cycle of those vertices sorted
-// by angle around their mean. Vertices exactly on the plane are kept and
+// share one new vertex; the new face is the cycle of the segments the cut
+// faces gain (by angle around the mean only when those do not form one
+// cycle). Vertices exactly on the plane are kept and
 // reused (no zero-length edges). Written by hand because no library offers
 // a small, allocation-free clipper with face labels (CGAL's Nef polyhedra
 // and convex hulls are exact but orders of magnitude slower).
@@ -33,8 +34,10 @@ public:
   void addFace(const int* vertices, int count, int label);
 
   /// Keeps the part where normal . x <= offset; the cut face gets `label`.
-  /// Returns false when nothing is left.
-  bool clip(const Eigen::Vector3d& normal, double offset, int label);
+  /// Vertices within `snap` of the plane (in units of |normal|) count as on
+  /// it, so that no cut vertex is made next to them. Returns false when
+  /// nothing is left.
+  bool clip(const Eigen::Vector3d& normal, double offset, int label, double snap = 0.0);
 
   bool empty() const { return FaceOffsets.size() <= 1; }
   int numberOfVertices() const { return static_cast<int>(Vertices.size()); }
@@ -52,6 +55,13 @@ public:
   /// Bounding box of the vertices.
   void bounds(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const;
 
+  /// Volume: the fan of tetrahedra from the vertex mean over every face.
+  double volume() const;
+
+  /// Whether every edge is shared by exactly two faces (rounding in near-
+  /// degenerate cuts can break this; output code checks before use).
+  bool isClosed() const;
+
 private:
   std::vector<Eigen::Vector3d> Vertices;
   std::vector<int> FaceVertices, FaceOffsets{ 0 }, FaceLabels;
@@ -63,7 +73,12 @@ private:
   std::vector<int> NextFaceVertices, NextFaceOffsets, NextFaceLabels;
   std::vector<std::array<int, 3>> CutEdges; // (a, b, new vertex), a < b
   std::vector<int> Cap;
+  std::vector<std::array<int, 2>> CapEdges; // the cut face's edges, from the cut faces
   std::vector<std::pair<double, int>> CapAngles;
+
+  // Appends the cut face as the cycle of CapEdges; false if they do not
+  // form one cycle through every cap vertex.
+  bool chainCap(const Eigen::Vector3d& normal, const std::vector<Eigen::Vector3d>& points);
 };
 
 } // namespace cvt

@@ -5,6 +5,7 @@
 #include "Integration/TetrahedronIntegrals.h"
 #include "Integration/TriangleMoments3D.h"
 #include "Voronoi/ConvexPolytope.h"
+#include "Voronoi/MergeCellPieces3D.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -15,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace cvt
 {
@@ -53,7 +55,120 @@ struct Scratch
   ConvexPolytope Cell, Piece;
   std::vector<std::pair<int, int>> LocalVertex; // (Delaunay cell, polytope vertex)
   std::vector<int> Face, Tetrahedra;
+  std::vector<CellPiece3D> Pieces; // one cell's pieces, for output
 };
+
+// Orients the faces of a closed polyhedron outward. Combinatorially where
+// the faces form a closed manifold: faces sharing an edge must run through it
+// in opposite directions (breadth-first from face 0), then all are flipped if
+// the divergence-theorem volume is negative. Per-face orientation against
+// the vertex mean (Newell normal) is unreliable for the thin faces of
+// slivers, so it is only the fallback for surfaces that are not closed.
+void orientOutward(const std::vector<Point3>& vertices, std::vector<std::vector<int>>& faces)
+{
+  const auto newell = [&](const std::vector<int>& face)
+  {
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+    for (std::size_t k = 0; k < face.size(); ++k)
+    {
+      normal += vertices[face[k]].cross(vertices[face[(k + 1) % face.size()]]);
+    }
+    return normal;
+  };
+  // Undirected edge -> (face, forward) uses.
+  std::map<std::pair<int, int>, std::vector<std::pair<int, bool>>> uses;
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    const auto& face = faces[f];
+    for (std::size_t k = 0; k < face.size(); ++k)
+    {
+      const int a = face[k], b = face[(k + 1) % face.size()];
+      uses[{ std::min(a, b), std::max(a, b) }].emplace_back(static_cast<int>(f), a < b);
+    }
+  }
+  bool manifold = !faces.empty();
+  for (const auto& u : uses)
+  {
+    manifold = manifold && u.second.size() == 2 && u.second[0].first != u.second[1].first;
+  }
+  if (manifold)
+  {
+    std::vector<int> flip(faces.size(), -1); // 1: reverse face f
+    std::vector<int> queue = { 0 };
+    flip[0] = 0;
+    for (std::size_t q = 0; q < queue.size(); ++q)
+    {
+      const int f = queue[q];
+      const auto& face = faces[f];
+      for (std::size_t k = 0; k < face.size(); ++k)
+      {
+        const int a = face[k], b = face[(k + 1) % face.size()];
+        for (const auto& [g, forward] : uses[{ std::min(a, b), std::max(a, b) }])
+        {
+          if (g == f)
+          {
+            continue;
+          }
+          // After flipping, f runs a->b iff (a < b) == !flip[f]; g must run the other way.
+          const bool fForward = (a < b) != (flip[f] == 1);
+          const int want = (forward == fForward) ? 1 : 0;
+          if (flip[g] < 0)
+          {
+            flip[g] = want;
+            queue.push_back(g);
+          }
+          else if (flip[g] != want)
+          {
+            manifold = false; // not orientable: fall back below
+          }
+        }
+      }
+    }
+    for (int value : flip)
+    {
+      manifold = manifold && value >= 0; // connected
+    }
+    if (manifold)
+    {
+      double volume = 0.0;
+      for (std::size_t f = 0; f < faces.size(); ++f)
+      {
+        if (flip[f] == 1)
+        {
+          std::reverse(faces[f].begin(), faces[f].end());
+        }
+        volume += vertices[faces[f][0]].dot(newell(faces[f]));
+      }
+      if (volume < 0.0)
+      {
+        for (auto& face : faces)
+        {
+          std::reverse(face.begin(), face.end());
+        }
+      }
+      return;
+    }
+  }
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const Point3& v : vertices)
+  {
+    centre += v;
+  }
+  centre /= std::max<double>(1.0, static_cast<double>(vertices.size()));
+  for (auto& face : faces)
+  {
+    Eigen::Vector3d faceCentre = Eigen::Vector3d::Zero();
+    for (int v : face)
+    {
+      faceCentre += vertices[v];
+    }
+    faceCentre /= static_cast<double>(face.size());
+    if (newell(face).dot(faceCentre - centre) < 0.0)
+    {
+      std::reverse(face.begin(), face.end());
+    }
+  }
+}
 
 } // namespace
 
@@ -109,19 +224,13 @@ struct RestrictedVoronoi3D::Impl
     ConvexMode = domain.isConvex() && density.kind() != Density::Kind::PiecewiseLinear;
     if (ConvexMode)
     {
-      std::vector<int> local(vertices.size(), -1);
-      for (const auto& t : domain.boundaryTriangles())
+      // The box cut by the distinct face planes: one face per plane (the
+      // boundary triangles of one flat side would give coplanar faces).
+      const Eigen::Vector3d margin = Eigen::Vector3d::Constant(0.01 * Scale);
+      DomainPolytope.setBox(domain.lowerCorner() - margin, domain.upperCorner() + margin, -1);
+      for (const auto& plane : domain.facePlanes())
       {
-        int face[3];
-        for (int k = 0; k < 3; ++k)
-        {
-          if (local[t[k]] < 0)
-          {
-            local[t[k]] = DomainPolytope.addVertex(vertices[t[k]]);
-          }
-          face[k] = local[t[k]];
-        }
-        DomainPolytope.addFace(face, 3, -1);
+        DomainPolytope.clip(plane.Normal, plane.Offset, -1);
       }
     }
     else
@@ -398,6 +507,7 @@ struct RestrictedVoronoi3D::Impl
         {
           s.Cell.bounds(lo, hi);
           Domain.tetrahedraOverlapping(lo, hi, s.Tetrahedra);
+          s.Pieces.clear();
           for (int t : s.Tetrahedra)
           {
             s.Piece = s.Cell;
@@ -405,11 +515,43 @@ struct RestrictedVoronoi3D::Impl
             for (int f = 0; f < 4 && nonEmpty; ++f)
             {
               const Eigen::Vector4d& plane = TetrahedronPlanes[t][f];
-              nonEmpty = s.Piece.clip(plane.head<3>(), plane[3], -1);
+              nonEmpty = s.Piece.clip(plane.head<3>(), plane[3], tetrahedronFaceLabel(t, f));
             }
-            if (nonEmpty)
+            if (!nonEmpty)
+            {
+              continue;
+            }
+            if (!sink)
             {
               emit(s.Piece, t);
+              continue;
+            }
+            CellPiece3D piece;
+            addPiece(s.Piece, i, t, piece.Moments, hessian, hii, triplets);
+            m += piece.Moments;
+            piece.Shape = s.Piece;
+            piece.Volume = s.Piece.volume();
+            piece.Tetrahedra.push_back(t);
+            s.Pieces.push_back(std::move(piece));
+          }
+          if (sink)
+          {
+            // Output only: one polyhedron per convex union of pieces.
+            const auto integrate = [&](const ConvexPolytope& part, int t)
+            {
+              CellMoments moments;
+              Eigen::Matrix3d unused;
+              std::vector<Triplet> none;
+              addPiece(part, i, t, moments, false, unused, none);
+              return moments;
+            };
+            mergeCellPieces(s.Cell,
+              TetrahedronFaces{ TetrahedronPlanes, Domain.tetrahedronNeighbors() }, Scale,
+              integrate, s.Pieces);
+            for (CellPiece3D& piece : s.Pieces)
+            {
+              sink->Pieces.push_back(makePiece(piece.Shape, i, piece.Moments));
+              sink->Pieces.back().Tetrahedra = std::move(piece.Tetrahedra);
             }
           }
         }
@@ -432,35 +574,82 @@ struct RestrictedVoronoi3D::Impl
     }
   }
 
-  // A piece as an output polyhedron: faces oriented outward.
+  // A piece as an output polyhedron: vertices closer than 1e-9 of the
+  // domain's diameter welded (co-spherical sites give several Delaunay cells
+  // with one circumcentre, so a cell can repeat a vertex up to rounding, and
+  // planes that differ by rounding, e.g. of a float surface, leave edges of
+  // that length, which VTK's cell checks trip over), faces left with fewer
+  // than 3 vertices dropped, faces oriented outward; labels of tetrahedron
+  // faces become -1.
   CellPiece makePiece(const ConvexPolytope& p, int i, const CellMoments& m) const
   {
     CellPiece piece;
     piece.Site = i;
-    piece.Vertices = p.vertices();
-    const Eigen::Vector3d centre = p.vertexMean();
+    const int nv = p.numberOfVertices();
+    const double weld = 1e-9 * Scale;
+    std::vector<int> index(nv, -1);
+    for (int v = 0; v < nv; ++v)
+    {
+      for (int w = 0; w < v && index[v] < 0; ++w)
+      {
+        if (index[w] >= 0 && (p.vertex(v) - p.vertex(w)).lpNorm<Eigen::Infinity>() <= weld)
+        {
+          index[v] = index[w];
+        }
+      }
+      if (index[v] < 0)
+      {
+        index[v] = static_cast<int>(piece.Vertices.size());
+        piece.Vertices.push_back(p.vertex(v));
+      }
+    }
+    std::vector<int> used(piece.Vertices.size(), 0);
     for (int f = 0; f < p.numberOfFaces(); ++f)
     {
-      std::vector<int> face(
-        p.numberOfVertices() ? p.faceEnd(f) - p.faceBegin(f) : 0);
-      Eigen::Vector3d normal = Eigen::Vector3d::Zero(), faceCentre = Eigen::Vector3d::Zero();
+      std::vector<int> face;
       for (int k = p.faceBegin(f); k < p.faceEnd(f); ++k)
       {
-        face[k - p.faceBegin(f)] = p.faceVertex(k);
-        const Eigen::Vector3d& a = p.vertex(p.faceVertex(k));
-        const Eigen::Vector3d& b =
-          p.vertex(p.faceVertex(k + 1 < p.faceEnd(f) ? k + 1 : p.faceBegin(f)));
-        normal += a.cross(b); // Newell
-        faceCentre += a;
+        const int v = index[p.faceVertex(k)];
+        if (face.empty() || face.back() != v)
+        {
+          face.push_back(v);
+        }
       }
-      faceCentre /= static_cast<double>(face.size());
-      if (normal.dot(faceCentre - centre) < 0.0)
+      while (face.size() > 1 && face.back() == face.front())
       {
-        std::reverse(face.begin(), face.end());
+        face.pop_back();
+      }
+      if (face.size() < 3)
+      {
+        continue;
+      }
+      for (int v : face)
+      {
+        used[v] = 1;
       }
       piece.Faces.push_back(std::move(face));
-      piece.FaceNeighbors.push_back(p.faceLabel(f));
+      piece.FaceNeighbors.push_back(std::max(p.faceLabel(f), -1));
     }
+    // Keep the vertices some face uses, in order.
+    std::vector<int> compact(piece.Vertices.size(), -1);
+    std::vector<Point3> vertices;
+    for (std::size_t v = 0; v < piece.Vertices.size(); ++v)
+    {
+      if (used[v])
+      {
+        compact[v] = static_cast<int>(vertices.size());
+        vertices.push_back(piece.Vertices[v]);
+      }
+    }
+    piece.Vertices = std::move(vertices);
+    for (std::vector<int>& face : piece.Faces)
+    {
+      for (int& v : face)
+      {
+        v = compact[v];
+      }
+    }
+    orientOutward(piece.Vertices, piece.Faces);
     piece.Mass = m.Mass;
     piece.Centroid = m.Mass > 0.0 ? Eigen::Vector3d(site(i) + m.FirstMoment / m.Mass) : site(i);
     piece.Energy = m.SecondMoment;

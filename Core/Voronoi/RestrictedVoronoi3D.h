@@ -60,10 +60,10 @@ public:
   /// Exact Hessian (paper §4.3); valid after compute(sites, true).
   const Eigen::SparseMatrix<double>& hessian() const;
 
-  /// One convex piece of a cell: Omega_i ∩ (the domain, or one of its
-  /// tetrahedra). Faces are vertex cycles, counter-clockwise seen from
-  /// outside; FaceNeighbors[f] is the site across face f, -1 on the domain
-  /// boundary or an internal tetrahedron face.
+  /// One convex piece of a cell, as an output polyhedron. Faces are
+  /// vertex cycles, counter-clockwise seen from outside; FaceNeighbors[f] is
+  /// the site across face f, -1 on the domain boundary or an internal
+  /// tetrahedron face (a seam, see cellPieces()).
   struct CellPiece
   {
     int Site = -1;
@@ -73,12 +73,21 @@ public:
     double Mass = 0.0;
     Point3 Centroid = Point3::Zero();
     double Energy = 0.0;
+    /// The domain tetrahedra the piece is the union of cell parts in
+    /// (ascending); empty when the cell was not clipped by tetrahedra.
+    std::vector<int> Tetrahedra;
   };
 
   /// The pieces of every cell of the last compute(), in site order (every
   /// cell recomputed serially, collecting its geometry: not for concurrent
-  /// use with compute()). In a domain clipped by tetrahedra a cell comes as
-  /// one piece per tetrahedron it meets (not merged).
+  /// use with compute()). A cell clipped by the face planes of a convex
+  /// domain, or not clipped, is one piece. A cell clipped by tetrahedra
+  /// (non-convex domains, piecewise-linear rho) is cut into one convex part
+  /// per tetrahedron; these are merged back across internal tetrahedron
+  /// faces wherever the union stays convex (MergeCellPieces3D.h), so a
+  /// cell ∩ domain that is convex is one piece, and a non-convex one comes
+  /// as few convex pieces with seams on internal tetrahedron faces. Vertices
+  /// closer than 1e-9 of the domain's diameter are welded.
   std::vector<CellPiece> cellPieces() const;
 
   /// Delaunay neighbours of each site (the Hessian's sparsity pattern).

@@ -185,6 +185,28 @@ double polyhedronVolume(const RestrictedVoronoi3D::CellPiece& p)
   return volume / 6.0;
 }
 
+// Largest distance of a vertex outside the plane of a face (Newell normal
+// through the face's first vertex): 0 up to rounding for a convex polyhedron
+// with outward faces.
+double convexityDefect(const RestrictedVoronoi3D::CellPiece& p)
+{
+  double worst = 0.0;
+  for (const auto& f : p.Faces)
+  {
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+    for (std::size_t k = 0; k < f.size(); ++k)
+    {
+      normal += p.Vertices[f[k]].cross(p.Vertices[f[(k + 1) % f.size()]]);
+    }
+    normal.normalize();
+    for (const Point3& v : p.Vertices)
+    {
+      worst = std::max(worst, normal.dot(v - p.Vertices[f[0]]));
+    }
+  }
+  return worst;
+}
+
 } // namespace
 
 TEST(RestrictedVoronoi3D, GradientInCube)
@@ -316,6 +338,74 @@ TEST(RestrictedVoronoi3D, CellPiecesArePolyhedraThatPartitionTheDomain)
     }
     EXPECT_NEAR(total, domain.volume(), 1e-12 * domain.volume());
     EXPECT_LT((perSite - rvd.masses()).norm(), 1e-13);
+  }
+}
+
+TEST(RestrictedVoronoi3D, CellPiecesAreMergedAcrossTetrahedraWhereConvex)
+{
+  // A convex box meshed in 162 tetrahedra with piecewise-linear rho: cells
+  // are clipped tetrahedron by tetrahedron, yet every cell ∩ box is convex,
+  // so each site must come back as exactly one convex polyhedron.
+  {
+    const MeshCase c;
+    RestrictedVoronoi3D rvd(c.Domain, c.linearDensity());
+    const Eigen::VectorXd x = cvt::randomSitesInVolume(c.Domain, Density(), 40, 11);
+    rvd.compute(x);
+    const auto pieces = rvd.cellPieces();
+    ASSERT_EQ(pieces.size(), 40u);
+    double volume = 0.0;
+    std::size_t spanning = 0;
+    for (std::size_t k = 0; k < pieces.size(); ++k)
+    {
+      EXPECT_EQ(pieces[k].Site, static_cast<int>(k));
+      EXPECT_LT(convexityDefect(pieces[k]), 1e-12);
+      EXPECT_NEAR(pieces[k].Mass, rvd.masses()[k], 1e-14);
+      volume += polyhedronVolume(pieces[k]);
+      spanning += pieces[k].Tetrahedra.size() > 1;
+    }
+    EXPECT_NEAR(volume, 2.0, 1e-12);
+    EXPECT_GT(spanning, 30u);
+  }
+  // The L-shaped prism (TetGen): a cell ∩ prism is convex unless it meets
+  // the reflex edge x = y = 1, so every other cell must be one piece; the
+  // pieces are convex and add up to the volume.
+  {
+    CVT_REQUIRE_TETGEN();
+    const PolyhedronDomain domain = lPrism();
+    RestrictedVoronoi3D rvd(domain, Density());
+    const Eigen::VectorXd x = cvt::randomSitesInVolume(domain, Density(), 80, 4);
+    rvd.compute(x);
+    const auto pieces = rvd.cellPieces();
+    std::vector<int> count(80, 0);
+    std::vector<char> onReflexEdge(80, 0);
+    std::size_t tetrahedronParts = 0;
+    double volume = 0.0;
+    for (const auto& p : pieces)
+    {
+      ++count[p.Site];
+      tetrahedronParts += std::max<std::size_t>(1, p.Tetrahedra.size());
+      for (const Point3& v : p.Vertices)
+      {
+        onReflexEdge[p.Site] |= std::abs(v.x() - 1.0) < 1e-9 && std::abs(v.y() - 1.0) < 1e-9;
+      }
+      const double v = polyhedronVolume(p);
+      EXPECT_NEAR(v, p.Mass, 1e-12);
+      EXPECT_LT(convexityDefect(p), 1e-12);
+      volume += v;
+    }
+    EXPECT_NEAR(volume, 3.0, 1e-12);
+    int split = 0;
+    for (int i = 0; i < 80; ++i)
+    {
+      EXPECT_GE(count[i], 1) << "site " << i;
+      if (!onReflexEdge[i])
+      {
+        EXPECT_EQ(count[i], 1) << "site " << i << " is convex but was left in pieces";
+      }
+      split += count[i] > 1;
+    }
+    EXPECT_GT(split, 0); // the cells around the reflex edge stay split
+    EXPECT_GT(tetrahedronParts, pieces.size()); // some were merged
   }
 }
 

@@ -1,0 +1,399 @@
+#include "Voronoi/MergeCellPieces3D.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cvt
+{
+
+namespace
+{
+
+// A plane normalised: |Normal| = 1, inside Normal . x <= Offset.
+struct UnitPlane
+{
+  Eigen::Vector3d Normal;
+  double Offset;
+};
+
+class Decomposition
+{
+public:
+  Decomposition(const ConvexPolytope& cell, const TetrahedronFaces& faces, double scale,
+    const PieceIntegrator& integrate, std::vector<CellPiece3D>& out)
+    : Cell(cell)
+    , Faces(faces)
+    , Integrate(integrate)
+    , Distance(1e-12 * scale)
+    , Shallow(1e-7 * scale)
+    , Sliver(1e-14 * scale * scale)
+    , CutBase(-2 - 4 * static_cast<int>(faces.Planes.size()))
+    , Out(out)
+  {
+  }
+
+  // Splits `pieces` (each in one tetrahedron, distinct, ascending) into
+  // face-connected components and emits each as convex parts.
+  void run(std::vector<CellPiece3D>& pieces, int depth)
+  {
+    const int n = static_cast<int>(pieces.size());
+    std::vector<int> tets(n);
+    for (int p = 0; p < n; ++p)
+    {
+      tets[p] = pieces[p].Tetrahedra.front();
+    }
+    std::vector<char> seen(n, 0);
+    std::vector<int> component;
+    for (int seed = 0; seed < n; ++seed)
+    {
+      if (seen[seed])
+      {
+        continue;
+      }
+      component.assign(1, seed);
+      seen[seed] = 1;
+      for (std::size_t k = 0; k < component.size(); ++k)
+      {
+        for (int label : tetrahedronLabels(pieces[component[k]].Shape))
+        {
+          const int q = pieceAcross(label, tets);
+          if (q >= 0 && !seen[q])
+          {
+            seen[q] = 1;
+            component.push_back(q);
+          }
+        }
+      }
+      std::sort(component.begin(), component.end());
+      std::vector<CellPiece3D> parts;
+      for (int p : component)
+      {
+        parts.push_back(std::move(pieces[p]));
+      }
+      decompose(parts, depth);
+    }
+  }
+
+private:
+  // One face-connected component: its union if convex, else cut by the
+  // plane of its largest boundary face that cuts it, and each side again.
+  void decompose(std::vector<CellPiece3D>& parts, int depth)
+  {
+    ConvexPolytope shape;
+    if (parts.size() == 1)
+    {
+      Out.push_back(std::move(parts.front()));
+      return;
+    }
+    if (convexUnion(parts, shape, Distance) || convexUnion(parts, shape, Shallow))
+    {
+      CellPiece3D merged;
+      merged.Shape = std::move(shape);
+      for (CellPiece3D& p : parts)
+      {
+        merged.Moments += p.Moments;
+        merged.Volume += p.Volume;
+        merged.Tetrahedra.push_back(p.Tetrahedra.front());
+      }
+      Out.push_back(std::move(merged));
+      return;
+    }
+    if (depth < MaximumDepth)
+    {
+      for (const UnitPlane& cut : cuts(parts))
+      {
+        std::vector<CellPiece3D> inside, outside;
+        if (split(parts, cut, inside, outside))
+        {
+          run(inside, depth + 1);
+          run(outside, depth + 1);
+          return;
+        }
+      }
+    }
+    for (CellPiece3D& p : parts) // no cut worked: the parts as they are
+    {
+      Out.push_back(std::move(p));
+    }
+  }
+
+  // The parts on either side of `cut` (clipped where they straddle it, and
+  // integrated anew); false, leaving `parts` as they were, when a clipped
+  // part does not come out closed (rounding at a vertex on the plane).
+  bool split(std::vector<CellPiece3D>& parts, const UnitPlane& cut,
+    std::vector<CellPiece3D>& inside, std::vector<CellPiece3D>& outside)
+  {
+    const int inner = addCut(cut), outer = addCut({ -cut.Normal, -cut.Offset });
+    std::vector<std::pair<int, CellPiece3D>> halves; // (side, part) of straddling parts
+    std::vector<int> side(parts.size(), -1);         // 0 inside, 1 outside, 2 straddles
+    for (std::size_t k = 0; k < parts.size(); ++k)
+    {
+      const CellPiece3D& p = parts[k];
+      double lo = INFINITY, hi = -INFINITY;
+      for (const Eigen::Vector3d& v : p.Shape.vertices())
+      {
+        const double d = cut.Normal.dot(v) - cut.Offset;
+        lo = std::min(lo, d);
+        hi = std::max(hi, d);
+      }
+      side[k] = hi <= Shallow ? 0 : lo >= -Shallow ? 1 : 2;
+      if (side[k] != 2)
+      {
+        continue;
+      }
+      const int t = p.Tetrahedra.front();
+      for (int s = 0; s < 2; ++s)
+      {
+        CellPiece3D half;
+        half.Shape = p.Shape;
+        const int index = s == 0 ? inner : outer;
+        if (half.Shape.clip(Cuts[index].Normal, Cuts[index].Offset, cutLabel(index), Distance))
+        {
+          if (!half.Shape.isClosed())
+          {
+            return false;
+          }
+          half.Moments = Integrate(half.Shape, t);
+          half.Volume = half.Shape.volume();
+          half.Tetrahedra.push_back(t);
+          halves.emplace_back(s, std::move(half));
+        }
+      }
+    }
+    std::size_t h = 0;
+    for (std::size_t k = 0; k < parts.size(); ++k)
+    {
+      if (side[k] != 2)
+      {
+        (side[k] == 0 ? inside : outside).push_back(std::move(parts[k]));
+        continue;
+      }
+      // The halves of part k, in order: keep each side sorted by tetrahedron.
+      const int t = parts[k].Tetrahedra.front();
+      while (h < halves.size() && halves[h].second.Tetrahedra.front() == t)
+      {
+        (halves[h].first == 0 ? inside : outside).push_back(std::move(halves[h].second));
+        ++h;
+      }
+    }
+    return true;
+  }
+
+  // Whether the union of `parts` is convex up to dents `depth` deep; if so,
+  // `shape` is that union. Every part inside every plane of a face that
+  // glues no two parts (then the union lies in C, the cell cut by those
+  // planes, up to `depth`), and vol(C) = vol(union) to 1e-11 or, for dents
+  // deeper than the strict Distance, short of it by at most the dents'
+  // volume (depth times the area of those faces): then C is the union, or
+  // the union without its shallow dents.
+  bool convexUnion(const std::vector<CellPiece3D>& parts, ConvexPolytope& shape, double depth)
+  {
+    std::vector<int> tets;
+    for (const CellPiece3D& p : parts)
+    {
+      tets.push_back(p.Tetrahedra.front());
+    }
+    std::vector<UnitPlane> planes;
+    double volume = 0.0, area = 0.0;
+    for (const CellPiece3D& p : parts)
+    {
+      volume += p.Volume;
+      for (int f = 0; f < p.Shape.numberOfFaces(); ++f)
+      {
+        const int label = p.Shape.faceLabel(f);
+        if (label >= -1 || (!isCut(label) && pieceAcross(label, tets) >= 0))
+        {
+          continue; // a Voronoi face, or glued to another part
+        }
+        const double a = faceArea(p.Shape, f);
+        if (a <= Sliver)
+        {
+          // A sliver left where a cut met the face up to rounding. Leaving
+          // a plane out can only make C larger, which the volume test
+          // catches.
+          continue;
+        }
+        area += a;
+        const UnitPlane h = plane(label);
+        bool repeated = false;
+        for (const UnitPlane& g : planes)
+        {
+          repeated = repeated ||
+            ((g.Normal - h.Normal).lpNorm<Eigen::Infinity>() <= 1e-12 &&
+              std::abs(g.Offset - h.Offset) <= Distance);
+        }
+        if (!repeated)
+        {
+          planes.push_back(h);
+        }
+      }
+    }
+    for (const UnitPlane& h : planes)
+    {
+      for (const CellPiece3D& p : parts)
+      {
+        if (outside(p.Shape, h) > depth)
+        {
+          return false;
+        }
+      }
+    }
+    shape = Cell;
+    for (const UnitPlane& h : planes)
+    {
+      if (!shape.clip(h.Normal, h.Offset, -1, Distance))
+      {
+        return false;
+      }
+    }
+    if (!shape.isClosed())
+    {
+      return false; // the many cuts met a rounding corner case: keep the parts
+    }
+    const double difference = shape.volume() - volume;
+    if (depth <= Distance)
+    {
+      return std::abs(difference) <= 1e-11 * volume;
+    }
+    return difference <= 1e-11 * volume && -difference <= depth * area;
+  }
+
+  // The planes of the domain-boundary faces of `parts` that cut another
+  // part (a reflex edge between them), largest face first.
+  std::vector<UnitPlane> cuts(const std::vector<CellPiece3D>& parts) const
+  {
+    std::vector<std::pair<double, UnitPlane>> found;
+    for (const CellPiece3D& p : parts)
+    {
+      for (int f = 0; f < p.Shape.numberOfFaces(); ++f)
+      {
+        const int label = p.Shape.faceLabel(f);
+        if (!isTetrahedronFace(label) ||
+          Faces.Neighbors[labelTetrahedron(label)][labelFace(label)] >= 0)
+        {
+          continue;
+        }
+        const UnitPlane h = plane(label);
+        for (const CellPiece3D& q : parts)
+        {
+          if (outside(q.Shape, h) > Shallow)
+          {
+            found.emplace_back(faceArea(p.Shape, f), h);
+            break;
+          }
+        }
+      }
+    }
+    std::stable_sort(found.begin(), found.end(),
+      [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::vector<UnitPlane> result;
+    for (const auto& f : found)
+    {
+      result.push_back(f.second);
+    }
+    return result;
+  }
+
+  static double faceArea(const ConvexPolytope& shape, int f)
+  {
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+    const Eigen::Vector3d& a = shape.vertex(shape.faceVertex(shape.faceBegin(f)));
+    for (int k = shape.faceBegin(f) + 1; k + 1 < shape.faceEnd(f); ++k)
+    {
+      normal += (shape.vertex(shape.faceVertex(k)) - a)
+                  .cross(shape.vertex(shape.faceVertex(k + 1)) - a);
+    }
+    return 0.5 * normal.norm();
+  }
+
+  // Largest distance of a vertex of `shape` outside h.
+  static double outside(const ConvexPolytope& shape, const UnitPlane& h)
+  {
+    double worst = -INFINITY;
+    for (const Eigen::Vector3d& v : shape.vertices())
+    {
+      worst = std::max(worst, h.Normal.dot(v) - h.Offset);
+    }
+    return worst;
+  }
+
+  bool isCut(int label) const { return label <= CutBase; }
+  bool isTetrahedronFace(int label) const { return label <= -2 && label > CutBase; }
+  int cutLabel(int index) const { return CutBase - index; }
+  int addCut(const UnitPlane& h)
+  {
+    Cuts.push_back(h);
+    return static_cast<int>(Cuts.size()) - 1;
+  }
+
+  // The tetrahedron-face labels of `shape`'s faces.
+  std::vector<int> tetrahedronLabels(const ConvexPolytope& shape) const
+  {
+    std::vector<int> labels;
+    for (int f = 0; f < shape.numberOfFaces(); ++f)
+    {
+      if (isTetrahedronFace(shape.faceLabel(f)))
+      {
+        labels.push_back(shape.faceLabel(f));
+      }
+    }
+    return labels;
+  }
+
+  // Among the parts in tetrahedra `tets` (ascending), the one across the
+  // tetrahedron face `label`, or -1.
+  int pieceAcross(int label, const std::vector<int>& tets) const
+  {
+    if (!isTetrahedronFace(label))
+    {
+      return -1;
+    }
+    const int t = Faces.Neighbors[labelTetrahedron(label)][labelFace(label)];
+    const auto it = std::lower_bound(tets.begin(), tets.end(), t);
+    return t >= 0 && it != tets.end() && *it == t ? static_cast<int>(it - tets.begin()) : -1;
+  }
+
+  UnitPlane plane(int label) const
+  {
+    if (isCut(label))
+    {
+      return Cuts[CutBase - label];
+    }
+    const Eigen::Vector4d& p = Faces.Planes[labelTetrahedron(label)][labelFace(label)];
+    const double length = p.head<3>().norm();
+    return { p.head<3>() / length, p[3] / length };
+  }
+
+  static constexpr int MaximumDepth = 64;
+  const ConvexPolytope& Cell;
+  const TetrahedronFaces& Faces;
+  const PieceIntegrator& Integrate;
+  const double Distance; // vertices this far outside a plane count as on it
+  const double Shallow;  // dents up to this deep are rounding, not reflex edges
+  const double Sliver;   // faces of less area are rounding remains of a cut
+  const int CutBase;     // labels <= CutBase are cut planes
+  std::vector<UnitPlane> Cuts;
+  std::vector<CellPiece3D>& Out;
+};
+
+} // namespace
+
+void mergeCellPieces(const ConvexPolytope& cell, const TetrahedronFaces& faces, double scale,
+  const PieceIntegrator& integrate, std::vector<CellPiece3D>& pieces)
+{
+  if (pieces.size() < 2)
+  {
+    return;
+  }
+  std::vector<CellPiece3D> out;
+  Decomposition decomposition(cell, faces, scale, integrate, out);
+  decomposition.run(pieces, 0);
+  // Site order is kept by the caller; order the parts by their first
+  // tetrahedron so that the output does not depend on the recursion.
+  std::stable_sort(out.begin(), out.end(), [](const CellPiece3D& a, const CellPiece3D& b) {
+    return a.Tetrahedra < b.Tetrahedra;
+  });
+  pieces = std::move(out);
+}
+
+} // namespace cvt
