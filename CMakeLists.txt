@@ -41,6 +41,7 @@ if (VTKCVT_BUILD_FILTERS)
     CommonCore CommonDataModel CommonExecutionModel
     WrappingPythonCore Python
     OPTIONAL_COMPONENTS
+    FiltersGeneral FiltersSources # tests (vtkCellValidator, vtkSphereSource)
     IOXML IOImage IOGeometry IOPLY FiltersGeometry RenderingCore RenderingOpenGL2 RenderingAnnotation
     RenderingFreeType InteractionStyle)
   vtk_module_scan(

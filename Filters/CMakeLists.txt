@@ -6,9 +6,13 @@ set(classes
   vtkCVTFilter)
 
 set(private_sources
-  vtkCVTConversion.cxx)
+  vtkCVTConversion.cxx
+  vtkCVTProblem.cxx
+  vtkCVTVolumeConversion.cxx)
 set(private_headers
-  vtkCVTConversion.h)
+  vtkCVTConversion.h
+  vtkCVTProblem.h
+  vtkCVTVolumeConversion.h)
 
 vtk_module_add_module(vtkCVT::FiltersCVT
   CLASSES ${classes}

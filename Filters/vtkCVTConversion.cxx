@@ -94,7 +94,8 @@ std::vector<vtkIdType> usedPoints(vtkPolyData* input)
 }
 
 // Least-squares plane of the used points (principal axes of their
-// covariance; the normal is the axis of least variance).
+// covariance; the normal is the axis of least variance). Throws only for
+// non-finite coordinates; checkPlanar() tests the fit.
 PlaneFrame fitPlane(vtkPoints* points, const std::vector<vtkIdType>& ids)
 {
   PlaneFrame frame;
@@ -137,20 +138,41 @@ PlaneFrame fitPlane(vtkPoints* points, const std::vector<vtkIdType>& ids)
   frame.Normal = eigen.eigenvectors().col(0).normalized(); // eigenvalues ascend
   frame.U = eigen.eigenvectors().col(2).normalized();
   frame.V = frame.Normal.cross(frame.U).normalized();
+  return frame;
+}
 
+// The used point farthest from the frame's plane (id -1 when all are within
+// its tolerance) and its distance.
+std::pair<vtkIdType, double> farthestOffPlane(
+  vtkPoints* points, const std::vector<vtkIdType>& ids, const PlaneFrame& frame)
+{
+  std::pair<vtkIdType, double> worst(-1, 0.0);
+  if (frame.IsAxisAligned)
+  {
+    return worst; // all points share z
+  }
   for (vtkIdType id : ids)
   {
-    const Eigen::Vector3d p = pointOf(points, id);
-    const double d = frame.distance(p);
-    if (d > frame.Tolerance)
+    const double d = frame.distance(pointOf(points, id));
+    if (d > frame.Tolerance && d > worst.second)
     {
-      std::ostringstream msg;
-      msg << "the domain is not planar: point " << id << " " << describe(p) << " is " << d
-          << " away from the best-fit plane (tolerance " << frame.Tolerance << ")";
-      throw cvt::InvalidDomainError(msg.str());
+      worst = { id, d };
     }
   }
-  return frame;
+  return worst;
+}
+
+void checkPlanar(vtkPoints* points, const std::vector<vtkIdType>& ids, const PlaneFrame& frame)
+{
+  const std::pair<vtkIdType, double> worst = farthestOffPlane(points, ids, frame);
+  if (worst.first >= 0)
+  {
+    std::ostringstream msg;
+    msg << "the domain is not planar: point " << worst.first << " "
+        << describe(pointOf(points, worst.first)) << " is " << worst.second
+        << " away from the best-fit plane (tolerance " << frame.Tolerance << ")";
+    throw cvt::InvalidDomainError(msg.str());
+  }
 }
 
 using Edge = std::pair<vtkIdType, vtkIdType>;
@@ -263,6 +285,29 @@ double PlaneFrame::distance(const Eigen::Vector3d& p) const
   return std::abs((p - Origin).dot(Normal));
 }
 
+bool isPlanarDomain(vtkPolyData* input)
+{
+  if (!input || input->GetNumberOfPoints() == 0 ||
+    input->GetNumberOfPolys() + input->GetNumberOfLines() == 0)
+  {
+    return true;
+  }
+  try
+  {
+    const std::vector<vtkIdType> ids = usedPoints(input);
+    if (ids.empty())
+    {
+      return true;
+    }
+    const PlaneFrame frame = fitPlane(input->GetPoints(), ids);
+    return farthestOffPlane(input->GetPoints(), ids, frame).first < 0;
+  }
+  catch (const cvt::Error&)
+  {
+    return true; // unreadable: convertPlanarDomain says why
+  }
+}
+
 PlanarDomain convertPlanarDomain(vtkPolyData* input, bool keepTriangulation)
 {
   if (!input || input->GetNumberOfPoints() == 0 ||
@@ -285,6 +330,7 @@ PlanarDomain convertPlanarDomain(vtkPolyData* input, bool keepTriangulation)
 
   PlanarDomain result;
   result.Frame = fitPlane(points, ids);
+  checkPlanar(points, ids, result.Frame);
 
   // A polygon mesh shares edges between polygons; boundary loops never do.
   std::map<Edge, int> edgeUse;

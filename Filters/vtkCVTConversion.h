@@ -66,6 +66,12 @@ struct PlanarDomain
   std::vector<vtkIdType> MeshPointIds;
 };
 
+/// Whether the points that the cells of `input` use lie in one plane, within
+/// the tolerance convertPlanarDomain() accepts (1e-6 of the bounding-box
+/// diagonal). Inputs it cannot read (empty, bad point ids, non-finite
+/// points) count as planar, so that convertPlanarDomain() names the problem.
+bool isPlanarDomain(vtkPolyData* input);
+
 /// Reads the domain: fits its plane (throws InvalidDomainError when the
 /// points are not coplanar or not finite), then either takes polygons and
 /// closed polylines as boundary loops or, for a polygon mesh, its boundary.

@@ -1,12 +1,11 @@
 #include "vtkCVTFilter.h"
 
 #include "vtkCVTConversion.h"
+#include "vtkCVTProblem.h"
 
 #include "Common/Errors.h"
-#include "Objective/PlanarCVTObjective.h"
 #include "Optimization/OptimizerFactory.h"
 #include "Optimization/Stability.h"
-#include "Sampling/RandomSites.h"
 
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
@@ -20,6 +19,7 @@
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
 #include "vtkTable.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <cstdio>
 #include <exception>
@@ -36,6 +36,23 @@ enum OutputPort
   SitesPort = 1,
   HistoryPort = 2
 };
+
+// Output 0 of the type `kind` needs, made (or replaced) when it has another.
+vtkDataObject* cellsOutputFor(vtkInformationVector* outputVector, vtkCVTProblem::Kind kind)
+{
+  vtkInformation* info = outputVector->GetInformationObject(CellsPort);
+  vtkDataObject* current = info->Get(vtkDataObject::DATA_OBJECT());
+  if (current && current->IsA(vtkCVTProblem::cellsTypeName(kind)))
+  {
+    return current;
+  }
+  vtkDataObject* cells = kind == vtkCVTProblem::Kind::Volume
+    ? static_cast<vtkDataObject*>(vtkUnstructuredGrid::New())
+    : static_cast<vtkDataObject*>(vtkPolyData::New());
+  info->Set(vtkDataObject::DATA_OBJECT(), cells);
+  cells->FastDelete();
+  return cells;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -126,7 +143,9 @@ int vtkCVTFilter::FillInputPortInformation(int port, vtkInformation* info)
 {
   if (port == 0)
   {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
     return 1;
   }
   if (port == 1)
@@ -161,8 +180,10 @@ int vtkCVTFilter::FillOutputPortInformation(int port, vtkInformation* info)
 int vtkCVTFilter::RequestDataObject(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // Planar (vtkPolyData) domains give polygonal cells. Volume domains will
-  // give a vtkUnstructuredGrid of polyhedra here.
+  // Output 0's type follows the domain (vtkCVTProblem::kindOf). A domain
+  // from an upstream filter that has not run yet is empty here: then the
+  // current type stays (a vtkPolyData at first), and RequestData replaces
+  // the object if the data turn out to be a volume.
   auto ensure = [outputVector](int port, const char* type, auto makeObject) {
     vtkInformation* info = outputVector->GetInformationObject(port);
     vtkDataObject* current = info->Get(vtkDataObject::DATA_OBJECT());
@@ -174,12 +195,27 @@ int vtkCVTFilter::RequestDataObject(
     }
   };
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
-  if (input && !vtkPolyData::SafeDownCast(input))
+  if (input && !vtkPolyData::SafeDownCast(input) && !vtkUnstructuredGrid::SafeDownCast(input))
   {
-    vtkErrorMacro("the domain must be a vtkPolyData, got a " << input->GetClassName());
+    vtkErrorMacro("the domain must be a vtkPolyData (planar polygons or a closed surface) or a "
+                  "vtkUnstructuredGrid (tetrahedra), got a "
+      << input->GetClassName());
     return 0;
   }
-  ensure(CellsPort, "vtkPolyData", [] { return vtkPolyData::New(); });
+  auto* polyData = vtkPolyData::SafeDownCast(input);
+  vtkDataObject* current = outputVector->GetInformationObject(CellsPort)->Get(vtkDataObject::DATA_OBJECT());
+  const bool unknown = polyData && polyData->GetNumberOfPoints() == 0;
+  if (!(unknown && current && (current->IsA("vtkPolyData") || current->IsA("vtkUnstructuredGrid"))))
+  {
+    if (vtkCVTProblem::kindOf(input) == vtkCVTProblem::Kind::Volume)
+    {
+      ensure(CellsPort, "vtkUnstructuredGrid", [] { return vtkUnstructuredGrid::New(); });
+    }
+    else
+    {
+      ensure(CellsPort, "vtkPolyData", [] { return vtkPolyData::New(); });
+    }
+  }
   ensure(SitesPort, "vtkPolyData", [] { return vtkPolyData::New(); });
   ensure(HistoryPort, "vtkTable", [] { return vtkTable::New(); });
   return 1;
@@ -189,9 +225,9 @@ int vtkCVTFilter::RequestDataObject(
 int vtkCVTFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
   vtkPointSet* initialSites = vtkPointSet::GetData(inputVector[1], 0);
-  vtkPolyData* cells = vtkPolyData::GetData(outputVector, CellsPort);
+  vtkDataObject* cells = cellsOutputFor(outputVector, vtkCVTProblem::kindOf(input));
   vtkPolyData* sites = vtkPolyData::GetData(outputVector, SitesPort);
   vtkTable* history = vtkTable::GetData(outputVector, HistoryPort);
   if (!cells || !sites || !history)
@@ -219,15 +255,11 @@ int vtkCVTFilter::RequestData(
         "NumberOfSites must be >= 1, got " + std::to_string(this->NumberOfSites));
     }
 
-    const bool densityOnMesh = this->DensityArrayName && *this->DensityArrayName;
-    const vtkCVTConversion::PlanarDomain domain =
-      vtkCVTConversion::convertPlanarDomain(input, densityOnMesh);
-    const cvt::Density density = vtkCVTConversion::convertDensity(input, domain,
-      this->DensityArrayName, this->DensityFunction, this->DensitySubdivisions);
-
-    Eigen::VectorXd x = initialSites
-      ? vtkCVTConversion::convertSites(initialSites, domain)
-      : cvt::randomSites(*domain.Domain, density, this->NumberOfSites, this->RandomSeed);
+    // The domain (planar or volume) with its density; everything below is
+    // the same for both.
+    const std::unique_ptr<vtkCVTProblem> problem = vtkCVTProblem::New(
+      input, this->DensityArrayName, this->DensityFunction, this->DensitySubdivisions);
+    Eigen::VectorXd x = problem->initialSites(initialSites, this->NumberOfSites, this->RandomSeed);
 
     cvt::MethodParameters parameters;
     parameters.LBFGSMemory = this->LBFGSMemory;
@@ -251,7 +283,7 @@ int vtkCVTFilter::RequestData(
       return this->GetAbortExecute() == 0;
     });
 
-    cvt::PlanarCVTObjective objective(*domain.Domain, density, x.size() / 2);
+    cvt::Objective& objective = problem->objective(x.size() / problem->dimension());
     const cvt::OptimizationResult result = optimizer->minimize(objective, x);
 
     // One evaluation at the returned sites, so that every output describes
@@ -259,8 +291,8 @@ int vtkCVTFilter::RequestData(
     Eigen::VectorXd gradient;
     const double energy = objective.evaluate(x, gradient);
 
-    vtkCVTConversion::fillCells(objective.diagram().cellPieces(), domain.Frame, cells);
-    vtkCVTConversion::fillSites(x, objective.masses(), gradient, domain.Frame, sites);
+    problem->fillCells(cells);
+    problem->fillSites(x, gradient, sites);
     vtkCVTConversion::fillHistory(result.History, history);
     vtkCVTConversion::addSummary(
       energy, gradient.norm(), result, optimizer->name().c_str(), cells->GetFieldData());

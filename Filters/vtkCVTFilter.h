@@ -1,6 +1,6 @@
 /**
  * @class   vtkCVTFilter
- * @brief   centroidal Voronoi tessellation of a planar polygonal domain
+ * @brief   centroidal Voronoi tessellation of a planar or volume domain
  *
  * vtkCVTFilter computes a centroidal Voronoi tessellation (CVT): sites
  * x_1..x_n in a domain Omega such that every site is the centroid (for the
@@ -10,9 +10,22 @@
  * (default, Liu, Wang, Levy et al. 2009) or Lloyd's method; the mathematics
  * lives in the VTK-free vtkCVT Core, this class only converts.
  *
- * Input 0 (required): the domain, a vtkPolyData lying in one plane (any
- * plane: it is fitted, the problem solved in 2D plane coordinates and the
- * results mapped back). Either
+ * Input 0 (required): the domain, planar or a volume. The rule:
+ *  - a vtkUnstructuredGrid is a volume: a tetrahedral mesh, every cell
+ *    VTK_TETRA (other cell types are an error: vtkDataSetTriangleFilter
+ *    makes tetrahedra). Negatively oriented tetrahedra are re-oriented;
+ *    degenerate ones, non-conforming faces and non-finite points are errors.
+ *  - a vtkPolyData whose points lie in one plane (within 1e-6 of its
+ *    bounding-box diagonal) is planar (2D), see below;
+ *  - a vtkPolyData that is not planar is a volume when its polygons close a
+ *    surface (every edge shared by two polygons, no lines): the solid it
+ *    bounds, convex or not. Polygons are triangulated; the surface must be
+ *    manifold, consistently orientable (either orientation), free of
+ *    self-intersections and of non-zero volume. Non-convex solids are
+ *    tetrahedralised once (TetGen, keeping the surface exact). A non-planar
+ *    vtkPolyData that is not closed is an error saying both.
+ * Planar domains, in any plane (it is fitted, the problem solved in 2D
+ * plane coordinates and the results mapped back), are either
  *  - polygons and/or closed polyline loops (a polyline is closed when its
  *    first and last points coincide; loose line segments are chained into
  *    loops). Loops may be convex or not; a loop inside another is a hole, a
@@ -21,22 +34,36 @@
  *    vtkTriangleFilter): the domain is the area it covers. With
  *    DensityArrayName such a mesh carries a piecewise-linear density.
  * Input 1 (optional): initial sites, any vtkPointSet whose points lie in the
- * domain's plane. Without it, NumberOfSites random sites are drawn with
- * probability proportional to rho from RandomSeed.
+ * domain (in its plane for a planar domain). Without it, NumberOfSites
+ * random sites are drawn with probability proportional to rho from
+ * RandomSeed.
  *
- * Outputs (the types are fixed per input type; RequestDataObject makes them):
- *  - 0, the cells: vtkPolyData (for planar input; volume input will give a
- *    vtkUnstructuredGrid of polyhedra). One polygon per connected piece of a
- *    restricted Voronoi cell (in a non-convex domain a cell can have several
- *    pieces). Cell data: SiteId (vtkIdType), Mass (\int rho over the piece),
- *    Centroid (3 components), Energy (\int rho |x - x_i|^2 over the piece).
- *    Field data: Energy, GradientNorm, Iterations, Evaluations (numbers),
- *    StopReason, StopMessage, Optimizer (strings), all of the final sites;
+ * Outputs (RequestDataObject makes them; output 0's type follows the
+ * domain's kind):
+ *  - 0, the cells: for a planar domain a vtkPolyData, one polygon per
+ *    connected piece of a restricted Voronoi cell (in a non-convex domain a
+ *    cell can have several pieces). For a volume domain a
+ *    vtkUnstructuredGrid of VTK_POLYHEDRON cells, each with its own points
+ *    and outward faces, valid for vtkCellValidator (which in VTK 9.1 also
+ *    demands convexity): a cell clipped by a convex domain is one
+ *    polyhedron; in a non-convex domain (or with a density array) the
+ *    pieces that the domain's tetrahedra cut are merged back wherever their
+ *    union is convex, so a non-convex cell comes as a few convex
+ *    polyhedra sharing seam faces. Cell data for both: SiteId (vtkIdType),
+ *    Mass (\int rho over the piece), Centroid (3 components), Energy
+ *    (\int rho |x - x_i|^2 over the piece). Field data: Energy,
+ *    GradientNorm, Iterations, Evaluations (numbers), StopReason,
+ *    StopMessage, Optimizer (strings), all of the final sites;
  *    with ComputeStability, SmallestHessianEigenvalue (double) and IsStable
  *    (int, 1 for a stable CVT).
+ *    A domain that comes from an upstream filter is known only when that
+ *    filter has run: on the first update output 0 may be replaced by an
+ *    object of the other type (get it after Update(); consumers that
+ *    demand one type, such as vtkXMLUnstructuredGridWriter, may need an
+ *    Update() of this filter before their own first update).
  *  - 1, the sites: vtkPolyData with one vertex cell per site. Point data:
  *    Mass (m_i, summed over the cell's pieces), Gradient (dF/dx_i, 3
- *    components, in the plane).
+ *    components; in the plane for planar domains).
  *  - 2, the convergence history: vtkTable with one row per iteration (row 0
  *    is the initial sites): Iteration, Energy, GradientNorm, Evaluations
  *    (cumulative energy evaluations), Seconds (wall time).
@@ -45,8 +72,10 @@
  * stops at the next iteration when AbortExecute is set (e.g. from a
  * ProgressEvent observer); the outputs then describe the sites reached.
  *
- * Bad input (an empty, degenerate, self-intersecting or non-planar domain,
- * non-finite coordinates, a missing or non-positive density, invalid sites,
+ * Bad input (an empty, degenerate or self-intersecting domain, a non-planar
+ * one that is not closed, an open or non-manifold surface, wrong cell
+ * types, degenerate tetrahedra, non-finite coordinates, a missing or
+ * non-positive density, invalid sites or sites outside the domain,
  * out-of-range parameters) gives a vtkErrorMacro naming the problem, empty
  * outputs and a failed update; it never crashes.
  *
@@ -187,11 +216,13 @@ public:
 
   ///@{
   /**
-   * The density rho, evaluated at points of the domain's plane (default
-   * none: rho = 1, unless DensityArrayName is set). Values must be finite
-   * and > 0 on the domain. Cell integrals use a degree-5 triangle
-   * quadrature, each triangle split DensitySubdivisions times (4^s parts).
-   * Evaluated from one thread (implicit functions may cache state).
+   * The density rho, evaluated at points of the domain's plane, or in
+   * space for a volume domain (default none: rho = 1, unless
+   * DensityArrayName is set). Values must be finite and > 0 on the domain.
+   * Cell integrals use a degree-5 quadrature, 7 points per triangle (4^s
+   * parts after DensitySubdivisions = s splits) in the plane, 14 per
+   * tetrahedron (8^s parts) in a volume. Evaluated from one thread
+   * (implicit functions may cache state).
    */
   virtual void SetDensityFunction(vtkImplicitFunction*);
   vtkGetObjectMacro(DensityFunction, vtkImplicitFunction);
@@ -199,8 +230,9 @@ public:
 
   ///@{
   /**
-   * Subdivisions of each quadrature triangle for DensityFunction, in [0, 6]
-   * (default 0).
+   * Subdivisions of each quadrature triangle or tetrahedron for
+   * DensityFunction, in [0, 6] (default 0; in a volume each level costs 8
+   * times more).
    */
   vtkSetClampMacro(DensitySubdivisions, int, 0, 6);
   vtkGetMacro(DensitySubdivisions, int);
@@ -211,8 +243,10 @@ public:
    * Name of a one-component point array on the domain giving rho at the
    * domain's vertices, linear in between (on each triangle of a triangle
    * mesh input; on the domain's own triangulation of its loop vertices for
-   * polygon input). Default none. Values must be finite and > 0. Setting
-   * both this and DensityFunction is an error.
+   * polygon input; on each tetrahedron of a tetrahedral mesh). A closed
+   * surface cannot carry it (values on the boundary do not say what rho is
+   * inside): that is an error. Default none. Values must be finite and > 0.
+   * Setting both this and DensityFunction is an error.
    */
   vtkSetStringMacro(DensityArrayName);
   vtkGetStringMacro(DensityArrayName);

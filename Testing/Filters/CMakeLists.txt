@@ -5,5 +5,6 @@ foreach (test_source IN LISTS cvt_filter_tests)
   string(REGEX REPLACE "^Test" "" test_name "${test_name}")
   string(TOLOWER "${test_name}" test_name)
   cvt_add_gtest(test_filters_${test_name} "${test_source}"
-    LIBS vtkCVT::FiltersCVT VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+    LIBS vtkCVT::FiltersCVT VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+      VTK::FiltersGeneral VTK::FiltersSources VTK::IOXML)
 endforeach ()

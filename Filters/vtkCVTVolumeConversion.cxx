@@ -1,0 +1,526 @@
+#include "vtkCVTVolumeConversion.h"
+
+#include "Common/Errors.h"
+#include "Sampling/RandomSitesInVolume.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkCellTypes.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImplicitFunction.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolygon.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <utility>
+
+namespace vtkCVTVolumeConversion
+{
+
+namespace
+{
+
+Eigen::Vector3d pointOf(vtkPoints* points, vtkIdType id)
+{
+  double p[3];
+  points->GetPoint(id, p);
+  return Eigen::Vector3d(p[0], p[1], p[2]);
+}
+
+std::string describe(const Eigen::Vector3d& p)
+{
+  std::ostringstream s;
+  s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return s.str();
+}
+
+// The input points the cells use, as Core vertices: the identity when every
+// point is used, else the used ones in ascending order. `index` maps an
+// input point id to its Core vertex.
+void selectPoints(vtkPoints* points, const std::vector<char>& used, VolumeDomain& domain,
+  std::vector<cvt::Point3>& vertices, std::vector<int>& index)
+{
+  const vtkIdType n = points->GetNumberOfPoints();
+  const bool all = std::all_of(used.begin(), used.end(), [](char u) { return u != 0; });
+  index.assign(static_cast<std::size_t>(n), -1);
+  for (vtkIdType id = 0; id < n; ++id)
+  {
+    if (all || used[static_cast<std::size_t>(id)])
+    {
+      index[static_cast<std::size_t>(id)] = static_cast<int>(vertices.size());
+      vertices.push_back(pointOf(points, id));
+      domain.PointIds.push_back(id);
+    }
+  }
+}
+
+// For every point, the smallest id of a point with exactly the same
+// coordinates: surfaces whose faces do not share points (vtkCubeSource,
+// readers of per-face formats) still close up.
+std::vector<vtkIdType> coincidentPoints(vtkPoints* points)
+{
+  const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
+  std::vector<std::pair<Eigen::Vector3d, vtkIdType>> sorted;
+  sorted.reserve(static_cast<std::size_t>(n));
+  for (vtkIdType id = 0; id < n; ++id)
+  {
+    sorted.emplace_back(pointOf(points, id), id);
+  }
+  const auto less = [](const std::pair<Eigen::Vector3d, vtkIdType>& a,
+                      const std::pair<Eigen::Vector3d, vtkIdType>& b) {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (a.first[k] != b.first[k])
+      {
+        return a.first[k] < b.first[k];
+      }
+    }
+    return a.second < b.second;
+  };
+  std::sort(sorted.begin(), sorted.end(), less);
+  std::vector<vtkIdType> representative(static_cast<std::size_t>(n));
+  for (std::size_t i = 0; i < sorted.size(); ++i)
+  {
+    const bool same = i > 0 && sorted[i].first == sorted[i - 1].first;
+    representative[static_cast<std::size_t>(sorted[i].second)] =
+      same ? representative[static_cast<std::size_t>(sorted[i - 1].second)] : sorted[i].second;
+  }
+  return representative;
+}
+
+void checkPointId(vtkIdType id, vtkIdType numberOfPoints, vtkIdType cell)
+{
+  if (id < 0 || id >= numberOfPoints)
+  {
+    throw cvt::InvalidDomainError("domain cell " + std::to_string(cell) + " refers to point " +
+      std::to_string(id) + ", but there are only " + std::to_string(numberOfPoints) + " points");
+  }
+}
+
+VolumeDomain convertSurface(vtkPolyData* input)
+{
+  const std::string open = whyNotClosed(input);
+  if (!open.empty())
+  {
+    throw cvt::InvalidDomainError("a volume domain must be a closed surface: " + open);
+  }
+  vtkPoints* points = input->GetPoints();
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  const std::vector<vtkIdType> same = coincidentPoints(points);
+  std::vector<char> used(static_cast<std::size_t>(numberOfPoints), 0);
+  auto it = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      used[static_cast<std::size_t>(same[ids[k]])] = 1;
+    }
+  }
+  VolumeDomain result;
+  std::vector<cvt::Point3> vertices;
+  std::vector<int> index;
+  selectPoints(points, used, result, vertices, index);
+
+  // Triangles as they are; other polygons triangulated in their plane
+  // (vtkPolygon's ear cutting handles non-convex ones).
+  std::vector<cvt::Triangle> triangles;
+  triangles.reserve(static_cast<std::size_t>(input->GetNumberOfPolys()));
+  vtkNew<vtkPolygon> polygon;
+  vtkNew<vtkIdList> local;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    if (n < 3)
+    {
+      throw cvt::InvalidDomainError("surface polygon " + std::to_string(it->GetCurrentCellId()) +
+        " has " + std::to_string(n) + " points; a polygon needs at least 3");
+    }
+    const auto vertex = [&](vtkIdType id) { return index[static_cast<std::size_t>(same[id])]; };
+    if (n == 3)
+    {
+      triangles.push_back({ vertex(ids[0]), vertex(ids[1]), vertex(ids[2]) });
+      continue;
+    }
+    polygon->GetPointIds()->SetNumberOfIds(n);
+    polygon->GetPoints()->SetNumberOfPoints(n);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      polygon->GetPointIds()->SetId(k, k);
+      polygon->GetPoints()->SetPoint(k, points->GetPoint(ids[k]));
+    }
+    if (!polygon->Triangulate(local) || local->GetNumberOfIds() != 3 * (n - 2))
+    {
+      throw cvt::InvalidDomainError("surface polygon " + std::to_string(it->GetCurrentCellId()) +
+        " cannot be triangulated (is it planar and simple?)");
+    }
+    for (vtkIdType t = 0; t < local->GetNumberOfIds(); t += 3)
+    {
+      triangles.push_back({ vertex(ids[local->GetId(t)]), vertex(ids[local->GetId(t + 1)]),
+        vertex(ids[local->GetId(t + 2)]) });
+    }
+  }
+  result.Domain = std::make_unique<cvt::PolyhedronDomain>(
+    cvt::PolyhedronDomain::fromSurface(vertices, triangles));
+  return result;
+}
+
+VolumeDomain convertTetrahedra(vtkUnstructuredGrid* input)
+{
+  const vtkIdType numberOfCells = input->GetNumberOfCells();
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  if (numberOfCells == 0 || numberOfPoints == 0)
+  {
+    throw cvt::InvalidDomainError("the domain is empty: a tetrahedral mesh needs VTK_TETRA cells");
+  }
+  std::vector<char> used(static_cast<std::size_t>(numberOfPoints), 0);
+  for (vtkIdType c = 0; c < numberOfCells; ++c)
+  {
+    const int type = input->GetCellType(c);
+    if (type != VTK_TETRA)
+    {
+      std::ostringstream msg;
+      msg << "a tetrahedral mesh domain may only have tetrahedra (VTK_TETRA), but cell " << c
+          << " is a " << vtkCellTypes::GetClassNameFromTypeId(type)
+          << " (vtkDataSetTriangleFilter tetrahedralises other 3D cells)";
+      throw cvt::InvalidDomainError(msg.str());
+    }
+    vtkIdType n;
+    const vtkIdType* ids;
+    input->GetCellPoints(c, n, ids);
+    if (n != 4)
+    {
+      throw cvt::InvalidDomainError("tetrahedron " + std::to_string(c) + " has " +
+        std::to_string(n) + " points instead of 4");
+    }
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      checkPointId(ids[k], numberOfPoints, c);
+      used[static_cast<std::size_t>(ids[k])] = 1;
+    }
+  }
+  VolumeDomain result;
+  result.FromTetrahedra = true;
+  std::vector<cvt::Point3> vertices;
+  std::vector<int> index;
+  selectPoints(input->GetPoints(), used, result, vertices, index);
+  std::vector<cvt::Tetrahedron> tetrahedra(static_cast<std::size_t>(numberOfCells));
+  for (vtkIdType c = 0; c < numberOfCells; ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    input->GetCellPoints(c, n, ids);
+    for (int k = 0; k < 4; ++k)
+    {
+      tetrahedra[static_cast<std::size_t>(c)][k] = index[static_cast<std::size_t>(ids[k])];
+    }
+  }
+  result.Domain = std::make_unique<cvt::PolyhedronDomain>(
+    cvt::PolyhedronDomain::fromTetrahedra(vertices, tetrahedra));
+  return result;
+}
+
+} // namespace
+
+std::string whyNotClosed(vtkPolyData* input)
+{
+  if (!input || input->GetNumberOfPolys() == 0)
+  {
+    return "it has no polygons";
+  }
+  if (input->GetNumberOfLines() > 0)
+  {
+    return "it has line cells";
+  }
+  if (input->GetNumberOfStrips() > 0)
+  {
+    return "it has triangle strips, which are not supported (apply vtkTriangleFilter)";
+  }
+  // Undirected edges between coincidence classes of points, sorted: an
+  // edge listed once bounds one polygon.
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  const std::vector<vtkIdType> same = coincidentPoints(input->GetPoints());
+  std::vector<std::pair<vtkIdType, vtkIdType>> edges;
+  auto it = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= numberOfPoints)
+      {
+        return "polygon " + std::to_string(it->GetCurrentCellId()) + " refers to point " +
+          std::to_string(ids[k]) + ", but there are only " + std::to_string(numberOfPoints) +
+          " points";
+      }
+    }
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      const vtkIdType a = same[ids[k]], b = same[ids[(k + 1) % n]];
+      if (a != b)
+      {
+        edges.emplace_back(std::min(a, b), std::max(a, b));
+      }
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  std::size_t boundary = 0;
+  std::pair<vtkIdType, vtkIdType> first;
+  for (std::size_t i = 0; i < edges.size();)
+  {
+    std::size_t j = i + 1;
+    while (j < edges.size() && edges[j] == edges[i])
+    {
+      ++j;
+    }
+    if (j - i == 1 && boundary++ == 0)
+    {
+      first = edges[i];
+    }
+    i = j;
+  }
+  if (boundary == 0)
+  {
+    return std::string();
+  }
+  std::ostringstream msg;
+  msg << boundary << " edge(s) bound only one polygon (an open surface), the first is edge ("
+      << first.first << ", " << first.second << ")";
+  return msg.str();
+}
+
+VolumeDomain convertVolumeDomain(vtkDataObject* input)
+{
+  if (auto* grid = vtkUnstructuredGrid::SafeDownCast(input))
+  {
+    return convertTetrahedra(grid);
+  }
+  if (auto* surface = vtkPolyData::SafeDownCast(input))
+  {
+    return convertSurface(surface);
+  }
+  throw cvt::InvalidDomainError(std::string("a volume domain must be a vtkPolyData (closed "
+                                            "surface) or a vtkUnstructuredGrid (tetrahedra), got ") +
+    (input ? input->GetClassName() : "nothing"));
+}
+
+cvt::Density convertVolumeDensity(vtkDataObject* input, const VolumeDomain& domain,
+  const char* arrayName, vtkImplicitFunction* function, int subdivisions)
+{
+  const bool hasArray = arrayName && *arrayName;
+  if (hasArray && function)
+  {
+    throw cvt::InvalidDensityError(
+      "both DensityFunction and DensityArrayName are set; choose one density");
+  }
+  if (function)
+  {
+    return cvt::Density::function(
+      [function](const Eigen::Vector3d& p) {
+        double x[3] = { p.x(), p.y(), p.z() };
+        return function->EvaluateFunction(x);
+      },
+      subdivisions, /*threadSafe=*/false);
+  }
+  if (!hasArray)
+  {
+    return cvt::Density();
+  }
+  if (!domain.FromTetrahedra)
+  {
+    throw cvt::InvalidDensityError(std::string("DensityArrayName '") + arrayName +
+      "' needs a tetrahedral mesh domain: values at the vertices of a closed surface do not "
+      "define the density inside it (give a vtkUnstructuredGrid of tetrahedra carrying the "
+      "array, or a DensityFunction)");
+  }
+  auto* pointSet = vtkPointSet::SafeDownCast(input);
+  vtkDataArray* values = pointSet ? pointSet->GetPointData()->GetArray(arrayName) : nullptr;
+  if (!values)
+  {
+    throw cvt::InvalidDensityError(std::string("the domain has no numeric point array named '") +
+      arrayName + "' (DensityArrayName)");
+  }
+  if (values->GetNumberOfComponents() != 1)
+  {
+    throw cvt::InvalidDensityError(std::string("the density array '") + arrayName + "' has " +
+      std::to_string(values->GetNumberOfComponents()) + " components; it needs 1");
+  }
+  // Core vertices are the mesh points (no Steiner points for user tetrahedra).
+  const std::vector<cvt::Point3>& vertices = domain.Domain->vertices();
+  if (vertices.size() != domain.PointIds.size())
+  {
+    throw cvt::InvalidDensityError("the density array cannot be placed on the domain's vertices");
+  }
+  std::vector<double> vertexValues;
+  vertexValues.reserve(vertices.size());
+  for (vtkIdType id : domain.PointIds)
+  {
+    const double rho = values->GetTuple1(id);
+    if (!std::isfinite(rho) || rho <= 0.0)
+    {
+      std::ostringstream msg;
+      msg << "density array '" << arrayName << "' must be finite and > 0, got " << rho
+          << " at point " << id;
+      throw cvt::InvalidDensityError(msg.str());
+    }
+    vertexValues.push_back(rho);
+  }
+  cvt::Density density = cvt::Density::piecewiseLinear(std::move(vertexValues));
+  density.checkVertexCount(vertices.size());
+  return density;
+}
+
+Eigen::VectorXd convertVolumeSites(vtkPointSet* sites, const VolumeDomain& domain)
+{
+  const vtkIdType n = sites ? sites->GetNumberOfPoints() : 0;
+  if (n == 0)
+  {
+    throw cvt::InvalidSitesError("the initial sites (input 1) have no points");
+  }
+  Eigen::VectorXd x(3 * n);
+  vtkPoints* points = sites->GetPoints();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const Eigen::Vector3d p = pointOf(points, i);
+    if (!p.allFinite())
+    {
+      throw cvt::InvalidSitesError(
+        "initial site " + std::to_string(i) + " has a non-finite coordinate " + describe(p));
+    }
+    x.segment<3>(3 * i) = p;
+  }
+  cvt::checkSitesInVolume(*domain.Domain, x);
+  return x;
+}
+
+void fillPolyhedra(
+  const std::vector<cvt::RestrictedVoronoi3D::CellPiece>& pieces, vtkUnstructuredGrid* cells)
+{
+  const vtkIdType n = static_cast<vtkIdType>(pieces.size());
+  vtkIdType numberOfPoints = 0, faceStream = 0;
+  for (const auto& piece : pieces)
+  {
+    numberOfPoints += static_cast<vtkIdType>(piece.Vertices.size());
+    faceStream += 1;
+    for (const auto& face : piece.Faces)
+    {
+      faceStream += 1 + static_cast<vtkIdType>(face.size());
+    }
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(numberOfPoints);
+  vtkNew<vtkCellArray> connectivity;
+  connectivity->AllocateExact(n, numberOfPoints);
+  vtkNew<vtkUnsignedCharArray> types;
+  types->SetNumberOfTuples(n);
+  // The polyhedra's face streams: per cell (number of faces, then per face
+  // its size and point ids), located by faceLocations.
+  vtkNew<vtkIdTypeArray> faceLocations;
+  faceLocations->SetNumberOfTuples(n);
+  vtkNew<vtkIdTypeArray> faces;
+  faces->SetNumberOfTuples(faceStream);
+
+  vtkNew<vtkIdTypeArray> siteIds;
+  siteIds->SetName("SiteId");
+  siteIds->SetNumberOfTuples(n);
+  vtkNew<vtkDoubleArray> masses;
+  masses->SetName("Mass");
+  masses->SetNumberOfTuples(n);
+  vtkNew<vtkDoubleArray> centroids;
+  centroids->SetName("Centroid");
+  centroids->SetNumberOfComponents(3);
+  centroids->SetNumberOfTuples(n);
+  vtkNew<vtkDoubleArray> energies;
+  energies->SetName("Energy");
+  energies->SetNumberOfTuples(n);
+
+  vtkIdType nextPoint = 0, nextFace = 0;
+  std::vector<vtkIdType> ids;
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    const auto& piece = pieces[static_cast<std::size_t>(c)];
+    const vtkIdType first = nextPoint;
+    ids.clear();
+    for (const cvt::Point3& p : piece.Vertices)
+    {
+      points->SetPoint(nextPoint, p.data());
+      ids.push_back(nextPoint++);
+    }
+    connectivity->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    types->SetValue(c, VTK_POLYHEDRON);
+    faceLocations->SetValue(c, nextFace);
+    faces->SetValue(nextFace++, static_cast<vtkIdType>(piece.Faces.size()));
+    for (const auto& face : piece.Faces)
+    {
+      faces->SetValue(nextFace++, static_cast<vtkIdType>(face.size()));
+      for (int v : face)
+      {
+        faces->SetValue(nextFace++, first + v);
+      }
+    }
+    siteIds->SetValue(c, piece.Site);
+    masses->SetValue(c, piece.Mass);
+    centroids->SetTuple(c, piece.Centroid.data());
+    energies->SetValue(c, piece.Energy);
+  }
+  cells->SetPoints(points);
+  cells->SetCells(types, connectivity, faceLocations, faces);
+  cells->GetCellData()->AddArray(siteIds);
+  cells->GetCellData()->AddArray(masses);
+  cells->GetCellData()->AddArray(centroids);
+  cells->GetCellData()->AddArray(energies);
+  cells->GetCellData()->SetActiveScalars("Mass");
+}
+
+void fillVolumeSites(const Eigen::VectorXd& sites, const Eigen::VectorXd& masses,
+  const Eigen::VectorXd& gradient, vtkPolyData* output)
+{
+  const vtkIdType n = static_cast<vtkIdType>(sites.size() / 3);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  vtkNew<vtkCellArray> verts;
+  verts->AllocateExact(n, n);
+  vtkNew<vtkDoubleArray> mass;
+  mass->SetName("Mass");
+  mass->SetNumberOfTuples(n);
+  vtkNew<vtkDoubleArray> grad;
+  grad->SetName("Gradient");
+  grad->SetNumberOfComponents(3);
+  grad->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    points->SetPoint(i, sites.data() + 3 * i);
+    verts->InsertNextCell(1, &i);
+    mass->SetValue(i, masses[i]);
+    grad->SetTuple(i, gradient.data() + 3 * i);
+  }
+  output->SetPoints(points);
+  output->SetVerts(verts);
+  output->GetPointData()->AddArray(mass);
+  output->GetPointData()->AddArray(grad);
+  output->GetPointData()->SetActiveScalars("Mass");
+  output->GetPointData()->SetActiveVectors("Gradient");
+}
+
+} // namespace vtkCVTVolumeConversion
