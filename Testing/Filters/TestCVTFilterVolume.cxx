@@ -436,6 +436,10 @@ TEST(CVTFilterVolume, GridOfSitesIsAnExactCVT)
   vtkUnstructuredGrid* cells = cellsOf(f);
   EXPECT_NEAR(fieldNumber(cells, "Energy"), std::pow(27.0, 5.0 / 3.0) / 36.0, 1e-12);
   EXPECT_LT(fieldNumber(cells, "GradientNorm"), 1e-12);
+  // A CVT, yet not a local minimum of F: the Hessian has a negative
+  // eigenvalue (EveryMethodReachesTheSameStableCVT descends from near it to lower F).
+  EXPECT_EQ(fieldNumber(cells, "IsStable"), 0.0);
+  EXPECT_LT(fieldNumber(cells, "SmallestHessianEigenvalue"), 0.0);
   ASSERT_EQ(cells->GetNumberOfCells(), 27);
   for (vtkIdType c = 0; c < 27; ++c)
   {
@@ -521,4 +525,78 @@ TEST(CVTFilterVolume, ProgressAbortAndDeterminism)
   ASSERT_EQ(a.size(), 90u);
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);
+}
+
+TEST(CVTFilterVolume, EveryMethodReachesTheSameStableCVT)
+{
+  // 3^3 sites near the centres of the sub-cubes of [0, 3]^3, each moved by
+  // up to 0.08 (a deterministic pattern). The grid itself is a CVT with
+  // F = 27^{5/3} / 36 but a saddle of F (checked below): descent from near
+  // it reaches a lower CVT. Every method, through the same objective
+  // interface, must reach one and the same stable CVT (Lloyd only
+  // linearly, so its checks are looser), below the grid's energy. The
+  // domain once as a surface, once as tetrahedra (cells then clipped by
+  // tetrahedra and merged).
+  vtkNew<vtkPolyData> start;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  int m = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      for (int i = 0; i < 3; ++i, ++m)
+      {
+        const double d[3] = { 0.08 * std::sin(1.0 + 3.1 * m), 0.08 * std::sin(2.0 + 1.7 * m),
+          0.08 * std::cos(0.5 + 2.3 * m) };
+        points->InsertNextPoint(i + 0.5 + d[0], j + 0.5 + d[1], k + 0.5 + d[2]);
+      }
+    }
+  }
+  start->SetPoints(points);
+  const double exact = std::pow(27.0, 5.0 / 3.0) / 36.0;
+  double reference = -1.0;
+
+  vtkSmartPointer<vtkUnstructuredGrid> tetrahedra = boxTetrahedra(2);
+  vtkPoints* meshPoints = tetrahedra->GetPoints();
+  for (vtkIdType p = 0; p < meshPoints->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    meshPoints->GetPoint(p, x);
+    meshPoints->SetPoint(p, 3.0 * x[0], 3.0 * x[1], 3.0 * x[2]);
+  }
+  const std::pair<const char*, vtkSmartPointer<vtkDataObject>> domains[] = {
+    { "surface", boxSurface(0.0, 3.0) }, { "tetrahedra", tetrahedra }
+  };
+  const std::pair<int, const char*> methods[] = { { vtkCVTFilter::LLOYD, "Lloyd" },
+    { vtkCVTFilter::LBFGS, "L-BFGS" }, { vtkCVTFilter::PLBFGS, "P-L-BFGS" },
+    { vtkCVTFilter::NEWTON, "Newton" }, { vtkCVTFilter::LLOYD_NEWTON, "Lloyd-Newton" } };
+  for (const auto& domain : domains)
+  {
+    for (const auto& method : methods)
+    {
+      SCOPED_TRACE(std::string(domain.first) + ", " + method.second);
+      vtkSmartPointer<vtkCVTFilter> f = filterFor(domain.second, 0, 400);
+      f->SetInitialSitesData(start);
+      f->SetMethod(method.first);
+      f->SetGradientTolerance(1e-10);
+      f->SetLloydNewtonSwitchTolerance(1e-4);
+      run(f);
+      checkPolyhedra(f, 27, 27.0, 27.0, Validator::Ignore);
+      vtkUnstructuredGrid* cells = cellsOf(f);
+      const double energy = fieldNumber(cells, "Energy");
+      EXPECT_LT(energy, exact - 1e-3);
+      if (reference < 0.0)
+      {
+        reference = energy; // the first run, Lloyd on the surface
+      }
+      EXPECT_NEAR(energy, reference, 1e-9 * reference);
+      if (method.first != vtkCVTFilter::LLOYD)
+      {
+        EXPECT_LT(fieldNumber(cells, "GradientNorm"), 1e-10);
+      }
+      EXPECT_EQ(fieldNumber(cells, "IsStable"), 1.0);
+      EXPECT_GT(fieldNumber(cells, "SmallestHessianEigenvalue"), 0.0);
+    }
+  }
 }
