@@ -191,7 +191,7 @@ void Remesh25k(benchmark::State& state)
 {
   Remesh(state, largeSurface(), 30, 0.0);
 }
-BENCHMARK(Remesh25k)->ArgsProduct({ { 25000 }, { 2 } })->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(Remesh25k)->ArgsProduct({ { 25000 }, { 1, 2 } })->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 } // namespace
 
 BENCHMARK_MAIN();
