@@ -10,6 +10,11 @@
 // (3.236, 2.427, 1.942), the paper's. Convex, so cells are clipped by its
 // 20 face planes. Volume 5/12 (3 + sqrt 5) 2^3 * 3.6 = 62.83.
 //
+// F depends on the polyhedron's volume V (F ~ V^{5/3} / n^{2/3}), and the
+// paper's is not this one, so the rows also give the dimensionless
+// G_eff = F n^{2/3} / (3 V^{5/3}) (BCC optimum 0.0785433): the paper's F and
+// G_eff agree for V = 58.9 if its G_eff is like ours.
+//
 // Runs single-threaded by default, like the paper's timings. Seconds are
 // wall time (the optimizer's clock) and CPU time of the run (the machine
 // may be shared: CPU time is the figure to compare).
@@ -168,8 +173,10 @@ int main(int argc, char** argv)
       sites, static_cast<unsigned long long>(seed), std::max(threads, 1), lo.x(), hi.x(), lo.y(),
       hi.y(), lo.z(), hi.z(), domain.volume());
     std::printf("(paper rows: iterations, calls, seconds, F, |grad F|)\n");
-    std::printf("%-17s %6s %6s %9s %9s %13s %11s %9s   %s\n", "method", "iter", "calls", "seconds",
-      "cpu s", "F_final", "|grad F|", "cpu/iter", "paper");
+    std::printf("%-17s %6s %6s %9s %9s %13s %11s %9s %9s   %s\n", "method", "iter", "calls",
+      "seconds", "cpu s", "F_final", "|grad F|", "G_eff", "cpu/iter", "paper");
+    const double gScale =
+      std::pow(static_cast<double>(sites), 2.0 / 3.0) / (3.0 * std::pow(domain.volume(), 5.0 / 3.0));
     for (const Row& row : rows(all))
     {
       cvt::MethodParameters parameters;
@@ -182,9 +189,10 @@ int main(int argc, char** argv)
       const cvt::OptimizationResult result = optimizer->minimize(objective, x);
       const double cpu = cpuSeconds() - cpuStart;
       const cvt::IterationRecord& last = result.final();
-      std::printf("%-17s %6d %6lld %9.2f %9.2f %13.7f %11.3e %9.4f   %s\n", row.Label.c_str(),
-        last.Iteration, last.Evaluations, last.Seconds, cpu, last.Energy, last.GradientNorm,
-        last.Iteration > 0 ? cpu / last.Iteration : 0.0, row.Paper);
+      std::printf("%-17s %6d %6lld %9.2f %9.2f %13.7f %11.3e %9.6f %9.4f   %s\n",
+        row.Label.c_str(), last.Iteration, last.Evaluations, last.Seconds, cpu, last.Energy,
+        last.GradientNorm, gScale * last.Energy, last.Iteration > 0 ? cpu / last.Iteration : 0.0,
+        row.Paper);
       std::fflush(stdout);
       if (!result.converged())
       {
