@@ -174,7 +174,7 @@ std::string helpText(Command command)
     options +
     "\nExit status: 0 done (also when the iteration budget ran out: see the summary),\n"
     "1 the computation or writing failed, 2 a bad command line or an unreadable input\n"
-    "file, 3 this kind of input is not supported by this build.\n\n"
+    "file.\n\n"
     "Example:\n  cvt polygon -n 2000 -o cells.vtp octagon.vtp\n";
 }
 

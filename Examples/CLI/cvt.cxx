@@ -3,26 +3,14 @@
 // options, DomainReader.cxx the input formats, ProgressBar.cxx the progress.
 //
 // Exit status: 0 done, 1 the computation or writing failed, 2 a bad command
-// line or input file, 3 an input kind this build does not support.
+// line or input file.
 #include "CommandLine.h"
 #include "DomainReader.h"
 #include "ProgressBar.h"
 #include "VTKMessages.h"
 
-// Which inputs this build handles: vtkCVTFilter does planar domains; the 3D
-// volume path of vtkCVTFilter and vtkCCVTRemesher (surfaces) are detected by
-// Examples/CLI/CMakeLists.txt when they are part of the source tree.
-#ifndef VTKCVT_CLI_HAVE_VOLUME
-#define VTKCVT_CLI_HAVE_VOLUME 0
-#endif
-#ifndef VTKCVT_CLI_HAVE_SURFACE
-#define VTKCVT_CLI_HAVE_SURFACE 0
-#endif
-
-#include "vtkCVTFilter.h"
-#if VTKCVT_CLI_HAVE_SURFACE
 #include "vtkCCVTRemesher.h"
-#endif
+#include "vtkCVTFilter.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
@@ -50,8 +38,7 @@ enum ExitStatus
 {
   Done = 0,
   Failed = 1,
-  BadInput = 2,
-  NotSupported = 3
+  BadInput = 2
 };
 
 
@@ -217,15 +204,6 @@ void checkDensityArray(vtkPointSet* domain, const cvtcli::Options& options)
   }
 }
 
-int notSupported(const cvtcli::Options& options, const char* what)
-{
-  std::cerr << "cvt " << cvtcli::commandName(options.Kind) << ": " << what
-            << " are not supported by this build of vtkCVT yet (this build has: cvt polygon"
-            << (VTKCVT_CLI_HAVE_VOLUME ? ", cvt volume" : "")
-            << (VTKCVT_CLI_HAVE_SURFACE ? ", cvt surface" : "") << ")\n";
-  return NotSupported;
-}
-
 int polygon(const cvtcli::Options& options)
 {
   vtkSmartPointer<vtkPolyData> domain = cvtcli::readPolyData(options.Input);
@@ -239,12 +217,6 @@ int polygon(const cvtcli::Options& options)
 
 int volume(const cvtcli::Options& options)
 {
-  if (!VTKCVT_CLI_HAVE_VOLUME)
-  {
-    // Read anyway: a missing or broken file is reported as such first.
-    cvtcli::readPointSet(options.Input);
-    return notSupported(options, "3D volume domains");
-  }
   vtkSmartPointer<vtkPointSet> domain = cvtcli::readPointSet(options.Input);
   checkDensityArray(domain, options);
   vtkNew<vtkCVTFilter> filter;
@@ -256,7 +228,6 @@ int volume(const cvtcli::Options& options)
 
 int surface(const cvtcli::Options& options)
 {
-#if VTKCVT_CLI_HAVE_SURFACE
   vtkSmartPointer<vtkPolyData> domain = cvtcli::readPolyData(options.Input);
   checkDensityArray(domain, options);
   vtkNew<vtkCCVTRemesher> remesher;
@@ -282,10 +253,6 @@ int surface(const cvtcli::Options& options)
   return runAndWrite(remesher.Get(), options, "remesh",
     { { remesher->GetCellsOutput(), options.VoronoiOutput, "restricted Voronoi cells" } },
     options.RelativeTolerance);
-#else
-  cvtcli::readPolyData(options.Input);
-  return notSupported(options, "surface remeshing (vtkCCVTRemesher)");
-#endif
 }
 
 } // namespace

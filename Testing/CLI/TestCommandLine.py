@@ -6,7 +6,7 @@ its documented exit status and a message that names the problem.
     /usr/bin/python3 TestCommandLine.py CVT DATA_DIR OUTPUT_DIR
 
 Exit statuses (cvt --help): 0 done, 1 computation or writing failed, 2 bad
-command line or input file, 3 input kind not supported by this build.
+command line or input file.
 """
 import csv
 import math
@@ -20,12 +20,12 @@ from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkMassProperties
 from vtkmodules.vtkIOGeometry import vtkOBJWriter, vtkSTLWriter
 from vtkmodules.vtkIOPLY import vtkPLYWriter
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
+from vtkmodules.vtkCommonDataModel import VTK_POLYHEDRON
+from vtkmodules.vtkIOXML import (vtkXMLPolyDataReader, vtkXMLPolyDataWriter,
+                                 vtkXMLUnstructuredGridReader)
 
 CVT, DATA, OUT = sys.argv[1], sys.argv[2], sys.argv[3]
 os.makedirs(OUT, exist_ok=True)
-HAVE_VOLUME = os.environ.get("VTKCVT_CLI_HAVE_VOLUME") == "1"
-HAVE_SURFACE = os.environ.get("VTKCVT_CLI_HAVE_SURFACE") == "1"
 OCTAGON_AREA = 8.0 * math.sqrt(2.0)
 
 
@@ -212,20 +212,32 @@ class Runs(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertAlmostEqual(mass_sum(read_cells("rho_cells.vtp")), 1.5, delta=1e-9)  # int 1 + y
 
-    def test_volume_and_surface(self):
-        bunny = os.path.join(DATA, "bunny.off")
-        for command, supported in (("volume", HAVE_VOLUME), ("surface", HAVE_SURFACE)):
-            out = path("bunny_%s.%s" % (command, "vtu" if command == "volume" else "vtp"))
-            r = run(command, "-q", "-n", "50", "-i", "20", "-o", out, bunny)
-            if supported:
-                self.assertEqual(r.returncode, 0, r.stderr)
-                self.assertGreater(os.path.getsize(out), 1000)
-            else:
-                self.assertEqual(r.returncode, 3, r.stderr)
-                self.assertIn("not supported by this build", r.stderr)
+    def test_volume(self):
+        bunny = os.path.join(DATA, "bunny.off")  # closed, genus 0: a non-convex volume
+        out = path("bunny_volume.vtu")
+        r = run("volume", "-q", "-n", "50", "-i", "20", "-o", out, "--sites-output",
+                path("bunny_volume_sites.vtp"), bunny)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        reader = vtkXMLUnstructuredGridReader()
+        reader.SetFileName(out)
+        reader.Update()
+        cells = reader.GetOutput()
+        self.assertGreaterEqual(cells.GetNumberOfCells(), 50)  # one polyhedron per site piece
+        self.assertEqual(cells.GetCellType(0), VTK_POLYHEDRON)
+        # The cells partition the volume: their masses (rho = 1) sum to it.
+        properties = vtkMassProperties()
+        properties.SetInputData(read_off_triangles(bunny))
+        properties.Update()
+        volume = properties.GetVolume()
+        mass = cells.GetCellData().GetArray("Mass")
+        total = sum(mass.GetValue(i) for i in range(mass.GetNumberOfTuples()))
+        self.assertAlmostEqual(total, volume, delta=1e-6 * volume)
+        # A volume needs a closed surface: an open one is refused, status 1.
+        open_square = write(vtkXMLPolyDataWriter, unit_square_triangles(2), "open.vtp")
+        r = run("volume", "-q", "-n", "10", "-o", path("open.vtu"), open_square)
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("closed", r.stderr)
 
-
-    @unittest.skipUnless(HAVE_SURFACE, "this build has no vtkCCVTRemesher")
     def test_surface_remesh(self):
         bunny = os.path.join(DATA, "bunny.off")  # closed, genus 0
         r = run("surface", "-n", "60", "-s", "2", "-o", path("bunny_remesh.vtp"),
