@@ -16,6 +16,7 @@
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -215,9 +216,48 @@ int polygon(const cvtcli::Options& options)
     { { filter->GetSitesOutput(), options.SitesOutput, "sites" } });
 }
 
+// True when all points lie in one plane (the smallest principal extent is
+// rounding): vtkCVTFilter would compute a planar CVT, not the volume asked for.
+bool isPlanar(vtkPointSet* domain)
+{
+  const vtkIdType n = domain->GetNumberOfPoints();
+  double mean[3] = { 0, 0, 0 };
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double* p = domain->GetPoint(i);
+    for (int a = 0; a < 3; ++a)
+    {
+      mean[a] += p[a] / static_cast<double>(n);
+    }
+  }
+  double row0[3] = { 0, 0, 0 }, row1[3] = { 0, 0, 0 }, row2[3] = { 0, 0, 0 };
+  double* covariance[3] = { row0, row1, row2 };
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double* p = domain->GetPoint(i);
+    for (int a = 0; a < 3; ++a)
+    {
+      for (int b = 0; b < 3; ++b)
+      {
+        covariance[a][b] += (p[a] - mean[a]) * (p[b] - mean[b]);
+      }
+    }
+  }
+  double eigenvalues[3], v0[3], v1[3], v2[3];
+  double* eigenvectors[3] = { v0, v1, v2 };
+  vtkMath::Jacobi(covariance, eigenvalues, eigenvectors); // sorted, largest first
+  return n > 0 && !(eigenvalues[2] > 1e-20 * eigenvalues[0]);
+}
+
 int volume(const cvtcli::Options& options)
 {
   vtkSmartPointer<vtkPointSet> domain = cvtcli::readPointSet(options.Input);
+  if (isPlanar(domain))
+  {
+    throw cvtcli::InputError("'" + options.Input +
+      "' lies in one plane: that is a planar domain, for 'cvt polygon'; 'cvt volume' needs a "
+      "closed surface or a tetrahedral mesh");
+  }
   checkDensityArray(domain, options);
   vtkNew<vtkCVTFilter> filter;
   filter->SetInputData(domain);

@@ -232,11 +232,23 @@ class Runs(unittest.TestCase):
         mass = cells.GetCellData().GetArray("Mass")
         total = sum(mass.GetValue(i) for i in range(mass.GetNumberOfTuples()))
         self.assertAlmostEqual(total, volume, delta=1e-6 * volume)
-        # A volume needs a closed surface: an open one is refused, status 1.
-        open_square = write(vtkXMLPolyDataWriter, unit_square_triangles(2), "open.vtp")
-        r = run("volume", "-q", "-n", "10", "-o", path("open.vtu"), open_square)
+        # A volume needs a closed surface: the bunny with a hole is refused
+        # by the filter (status 1), a planar domain by the tool (status 2).
+        closed = read_off_triangles(bunny)
+        holed = vtkPolyData()
+        holed.SetPoints(closed.GetPoints())
+        polys = vtkCellArray()
+        for c in range(1, closed.GetNumberOfCells()):
+            polys.InsertNextCell(closed.GetCell(c))
+        holed.SetPolys(polys)
+        holed_file = write(vtkXMLPolyDataWriter, holed, "bunny_hole.vtp")
+        r = run("volume", "-q", "-n", "10", "-o", path("hole.vtu"), holed_file)
         self.assertEqual(r.returncode, 1, r.stderr)
         self.assertIn("closed", r.stderr)
+        square = write(vtkXMLPolyDataWriter, unit_square_triangles(2), "square_volume.vtp")
+        r = run("volume", "-q", "-n", "10", "-o", path("square.vtu"), square)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("cvt polygon", r.stderr)
 
     def test_surface_remesh(self):
         bunny = os.path.join(DATA, "bunny.off")  # closed, genus 0
