@@ -32,6 +32,7 @@
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData" />
+          <DataType value="vtkUnstructuredGrid" />
         </DataTypeDomain>
         <InputArrayDomain name="density_arrays"
                           attribute_type="point"
@@ -39,7 +40,9 @@
                           optional="1" />
         <Documentation>
           The domain: polygons or closed polyline loops lying in one plane
-          (any plane), or a planar triangle mesh.
+          (any plane), or a planar triangle mesh (a 2D CVT, cells as
+          polygons); or a closed triangle surface or a tetrahedral mesh
+          (a 3D CVT, cells as polyhedra in an unstructured grid).
         </Documentation>
       </InputProperty>
       <InputProperty name="InitialSites"

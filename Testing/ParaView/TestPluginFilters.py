@@ -12,11 +12,12 @@ import os
 import sys
 import unittest
 
-from paraview.simple import (CreateView, Delete, LoadPlugin, OutputPort, PolyLineSource,
-                             Render, SaveScreenshot, Show, Sphere, XMLPolyDataReader)
+from paraview.simple import (CreateView, Delaunay3D, Delete, LoadPlugin, OutputPort,
+                             PolyLineSource, Render, SaveScreenshot, Show, Sphere,
+                             XMLPolyDataReader)
 from paraview import servermanager
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkCommonDataModel import VTK_POLYHEDRON, vtkCellArray, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkMassProperties
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
@@ -80,16 +81,45 @@ def write_grid_sites(path, k):
     writer.Write()
 
 
+def enclosed_volume(surface):
+    """Volume inside a closed, outward-oriented triangle surface, in double
+    precision: sum over the triangles of p0 . (p1 x p2) / 6."""
+    volume = 0.0
+    ids = surface.GetPolys().GetData()
+    at = 0
+    while at < ids.GetNumberOfTuples():
+        k = int(ids.GetValue(at))
+        p = [surface.GetPoint(int(ids.GetValue(at + 1 + j))) for j in range(k)]
+        for j in range(1, k - 1):  # fan of the polygon
+            a, b, c = p[0], p[j], p[j + 1]
+            volume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+                       + a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0
+        at += 1 + k
+    return abs(volume)
+
+
+def tetrahedra_volume(grid):
+    """Sum of the tetrahedra's volumes |det(b - a, c - a, d - a)| / 6."""
+    volume = 0.0
+    for c in range(grid.GetNumberOfCells()):
+        ids = grid.GetCell(c).GetPointIds()
+        a, b, cc, d = (grid.GetPoint(ids.GetId(j)) for j in range(4))
+        u, v, w = ([q[i] - a[i] for i in range(3)] for q in (b, cc, d))
+        volume += abs(u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0])
+                      + u[2] * (v[0] * w[1] - v[1] * w[0])) / 6.0
+    return volume
+
+
 def total(array):
     return sum(array.GetValue(i) for i in range(array.GetNumberOfTuples()))
 
 
 class PluginFilterTest(unittest.TestCase):
-    def check_outputs(self, cvt, sites):
+    def check_outputs(self, cvt, sites, cells_type="vtkPolyData"):
         cells = servermanager.Fetch(cvt, idx=0)
         points = servermanager.Fetch(cvt, idx=1)
         history = servermanager.Fetch(cvt, idx=2)
-        self.assertEqual(cells.GetClassName(), "vtkPolyData")
+        self.assertEqual(cells.GetClassName(), cells_type)
         self.assertGreaterEqual(cells.GetNumberOfCells(), sites)  # a cell may have pieces
         for name, components in (("SiteId", 1), ("Mass", 1), ("Centroid", 3), ("Energy", 1)):
             array = cells.GetCellData().GetArray(name)
@@ -149,6 +179,27 @@ class PluginFilterTest(unittest.TestCase):
             energies = [history.GetValue(r, 1).ToDouble() for r in range(history.GetNumberOfRows())]
             self.assertLess(energies[-1], energies[0])
         Delete(cvt)
+
+    def test_volumes(self):
+        # A closed triangle surface and a tetrahedral mesh of the same convex
+        # polyhedron: 3D CVTs whose polyhedral cells fill its volume.
+        n = 40
+        sphere = Sphere(ThetaResolution=16, PhiResolution=12)
+        tets = Delaunay3D(Input=sphere)  # the convex hull: other diagonals than the sphere's
+        volumes = {sphere: enclosed_volume(servermanager.Fetch(sphere)),
+                   tets: tetrahedra_volume(servermanager.Fetch(tets))}
+        for domain, expected in volumes.items():
+            cvt = CVTTessellation(Input=domain, NumberOfSites=n, RandomSeed=2,  # noqa: F821
+                                  MaximumNumberOfIterations=30)
+            cvt.UpdatePipeline()
+            cells, _, _ = self.check_outputs(cvt, n, "vtkUnstructuredGrid")
+            self.assertTrue(all(cells.GetCellType(c) == VTK_POLYHEDRON
+                                for c in range(cells.GetNumberOfCells())))
+            self.assertAlmostEqual(total(cells.GetCellData().GetArray("Mass")), expected,
+                                   delta=1e-9 * expected, msg=domain.GetXMLName())
+            Delete(cvt)
+        Delete(tets)
+        Delete(sphere)
 
     def test_density_array_and_function(self):
         path = os.path.join(OUTPUT, "square_rho.vtp")
