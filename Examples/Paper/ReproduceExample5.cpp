@@ -193,6 +193,9 @@ int main(int argc, char** argv)
         row.Label.c_str(), last.Iteration, last.Evaluations, last.Seconds, cpu, last.Energy,
         last.GradientNorm, gScale * last.Energy, last.Iteration > 0 ? cpu / last.Iteration : 0.0,
         row.Paper);
+      const cvt::RestrictedVoronoi3D::Statistics delaunay = objective.diagram().statistics();
+      std::printf("%-17s Delaunay updates: %lld built, %lld kept, %lld repaired\n", "",
+        delaunay.Builds, delaunay.Kept, delaunay.Repairs);
       std::fflush(stdout);
       if (!result.converged())
       {
