@@ -1,4 +1,5 @@
 #include "vtkCCVTRemesher.h"
+#include "vtkCVTInputArrays.h"
 
 #include "vtkCVTConversion.h"
 
@@ -149,25 +150,11 @@ cvt::Density readDensity(vtkPolyData* input, const cvt::SurfaceDomain& domain, c
   {
     return cvt::Density();
   }
-  vtkDataArray* array = input->GetPointData()->GetArray(name);
-  if (!array)
-  {
-    throw cvt::InvalidDensityError(std::string("the input has no point array named '") + name + "'");
-  }
-  if (array->GetNumberOfComponents() != 1)
-  {
-    throw cvt::InvalidDensityError(std::string("the density array '") + name + "' has " +
-      std::to_string(array->GetNumberOfComponents()) + " components, 1 is needed");
-  }
+  vtkDataArray* array = vtkCVTInputArrays::densityArray(input, name);
   std::vector<double> values(static_cast<std::size_t>(array->GetNumberOfTuples()));
   for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
   {
-    values[i] = array->GetTuple1(i);
-    if (!std::isfinite(values[i]) || values[i] <= 0.0)
-    {
-      throw cvt::InvalidDensityError(std::string("the density array '") + name +
-        "' must be finite and > 0, got " + std::to_string(values[i]) + " at point " + std::to_string(i));
-    }
+    values[static_cast<std::size_t>(i)] = vtkCVTInputArrays::densityValue(array, name, i);
   }
   return cvt::Density::piecewiseLinear(domain.valuesFromInput(values));
 }

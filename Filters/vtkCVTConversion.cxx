@@ -1,4 +1,5 @@
 #include "vtkCVTConversion.h"
+#include "vtkCVTInputArrays.h"
 
 #include "Common/Errors.h"
 #include "Sampling/RandomSites.h"
@@ -34,6 +35,8 @@
 
 namespace vtkCVTConversion
 {
+using vtkCVTInputArrays::describe;
+using vtkCVTInputArrays::pointOf;
 
 namespace
 {
@@ -42,20 +45,6 @@ namespace
 // fraction of the bounding-box diagonal are rounding (float coordinates
 // carry about 6e-8 relative error), anything more is a non-planar domain.
 constexpr double PlanarityTolerance = 1e-6;
-
-Eigen::Vector3d pointOf(vtkPoints* points, vtkIdType id)
-{
-  double p[3];
-  points->GetPoint(id, p);
-  return Eigen::Vector3d(p[0], p[1], p[2]);
-}
-
-std::string describe(const Eigen::Vector3d& p)
-{
-  std::ostringstream s;
-  s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
-  return s.str();
-}
 
 // The ids of the points the domain's cells use, ascending.
 std::vector<vtkIdType> usedPoints(vtkPolyData* input)
@@ -480,17 +469,7 @@ cvt::Density convertDensity(vtkPolyData* input, const PlanarDomain& domain,
     return cvt::Density();
   }
 
-  vtkDataArray* values = input->GetPointData()->GetArray(arrayName);
-  if (!values)
-  {
-    throw cvt::InvalidDensityError(std::string("the domain has no numeric point array named '") +
-      arrayName + "' (DensityArrayName)");
-  }
-  if (values->GetNumberOfComponents() != 1)
-  {
-    throw cvt::InvalidDensityError(std::string("the density array '") + arrayName + "' has " +
-      std::to_string(values->GetNumberOfComponents()) + " components; it needs 1");
-  }
+  vtkDataArray* values = vtkCVTInputArrays::densityArray(input, arrayName);
   // Every triangulation vertex is an input point (no Steiner points); the
   // Core says which loop vertex or mesh point it came from.
   const std::vector<cvt::Point2>& vertices = domain.Domain->triangulationVertices();
@@ -528,15 +507,7 @@ cvt::Density convertDensity(vtkPolyData* input, const PlanarDomain& domain,
       throw cvt::InvalidDensityError("the density array cannot be placed: triangulation vertex " +
         std::to_string(k) + " has no input point");
     }
-    const double rho = values->GetTuple1(id);
-    if (!std::isfinite(rho) || rho <= 0.0)
-    {
-      std::ostringstream msg;
-      msg << "density array '" << arrayName << "' must be finite and > 0, got " << rho
-          << " at point " << id;
-      throw cvt::InvalidDensityError(msg.str());
-    }
-    vertexValues.push_back(rho);
+    vertexValues.push_back(vtkCVTInputArrays::densityValue(values, arrayName, id));
   }
   cvt::Density density = cvt::Density::piecewiseLinear(std::move(vertexValues));
   density.checkVertexCount(vertices.size());

@@ -1,4 +1,5 @@
 #include "vtkCVTVolumeConversion.h"
+#include "vtkCVTInputArrays.h"
 
 #include "Common/Errors.h"
 #include "Sampling/RandomSitesInVolume.h"
@@ -29,23 +30,11 @@
 
 namespace vtkCVTVolumeConversion
 {
+using vtkCVTInputArrays::describe;
+using vtkCVTInputArrays::pointOf;
 
 namespace
 {
-
-Eigen::Vector3d pointOf(vtkPoints* points, vtkIdType id)
-{
-  double p[3];
-  points->GetPoint(id, p);
-  return Eigen::Vector3d(p[0], p[1], p[2]);
-}
-
-std::string describe(const Eigen::Vector3d& p)
-{
-  std::ostringstream s;
-  s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
-  return s.str();
-}
 
 // The input points the cells use, as Core vertices: the identity when every
 // point is used, else the used ones in ascending order. `index` maps an
@@ -352,18 +341,7 @@ cvt::Density convertVolumeDensity(vtkDataObject* input, const VolumeDomain& doma
       "define the density inside it (give a vtkUnstructuredGrid of tetrahedra carrying the "
       "array, or a DensityFunction)");
   }
-  auto* pointSet = vtkPointSet::SafeDownCast(input);
-  vtkDataArray* values = pointSet ? pointSet->GetPointData()->GetArray(arrayName) : nullptr;
-  if (!values)
-  {
-    throw cvt::InvalidDensityError(std::string("the domain has no numeric point array named '") +
-      arrayName + "' (DensityArrayName)");
-  }
-  if (values->GetNumberOfComponents() != 1)
-  {
-    throw cvt::InvalidDensityError(std::string("the density array '") + arrayName + "' has " +
-      std::to_string(values->GetNumberOfComponents()) + " components; it needs 1");
-  }
+  vtkDataArray* values = vtkCVTInputArrays::densityArray(vtkPointSet::SafeDownCast(input), arrayName);
   // Core vertices are the mesh points (no Steiner points for user tetrahedra).
   const std::vector<cvt::Point3>& vertices = domain.Domain->vertices();
   if (vertices.size() != domain.PointIds.size())
@@ -374,15 +352,7 @@ cvt::Density convertVolumeDensity(vtkDataObject* input, const VolumeDomain& doma
   vertexValues.reserve(vertices.size());
   for (vtkIdType id : domain.PointIds)
   {
-    const double rho = values->GetTuple1(id);
-    if (!std::isfinite(rho) || rho <= 0.0)
-    {
-      std::ostringstream msg;
-      msg << "density array '" << arrayName << "' must be finite and > 0, got " << rho
-          << " at point " << id;
-      throw cvt::InvalidDensityError(msg.str());
-    }
-    vertexValues.push_back(rho);
+    vertexValues.push_back(vtkCVTInputArrays::densityValue(values, arrayName, id));
   }
   cvt::Density density = cvt::Density::piecewiseLinear(std::move(vertexValues));
   density.checkVertexCount(vertices.size());

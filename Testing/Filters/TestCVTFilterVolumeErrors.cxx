@@ -257,7 +257,7 @@ TEST(CVTFilterVolumeErrors, BadDensityArrayOnTetrahedra)
   vtkSmartPointer<vtkUnstructuredGrid> grid = boxTetrahedra(1);
   vtkSmartPointer<vtkCVTFilter> f = filterFor(grid);
   f->SetDensityArrayName("rho");
-  expectFailure(f, { "no numeric point array named 'rho'" });
+  expectFailure(f, { "no point array named 'rho'" });
   vtkNew<vtkDoubleArray> rho;
   rho->SetName("rho");
   for (int k = 0; k < 8; ++k)
