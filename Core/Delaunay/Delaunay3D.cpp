@@ -61,10 +61,12 @@ struct Delaunay3D::Impl
   std::vector<std::array<int, 4>> HullTests;    // (a, b, c, d): d not outside plane abc
   Eigen::VectorXd Sites;
   bool Valid = false;
+  bool FlatIsCurrent = false; // the flat arrays describe T (no change since flatten())
 
   void build(const Eigen::VectorXd& sites)
   {
     Valid = false;
+    FlatIsCurrent = false;
     const Eigen::Index n = sites.size() / 3;
     std::vector<std::pair<CPoint, int>> points;
     points.reserve(n);
@@ -152,6 +154,7 @@ struct Delaunay3D::Impl
       Cells.push_back(k.Cell);
     }
     FiniteCells = static_cast<int>(Cells.size());
+    FlatIsCurrent = true;
     for (CellHandle c : T.all_cell_handles())
     {
       if (T.is_infinite(c))
@@ -301,6 +304,75 @@ struct Delaunay3D::Impl
     failing.erase(std::unique(failing.begin(), failing.end()), failing.end());
     return failing;
   }
+
+  // The same exact tests, on the CGAL triangulation itself, for the cells
+  // incident to the `region` sites only (their orientation, and each of
+  // their facets against the neighbour's opposite vertex, hull facets
+  // included: side_of_sphere of an infinite cell tests the hull plane).
+  // After re-inserting vertices, every cell CGAL made is incident to a moved
+  // vertex or to one of its former neighbours (the retriangulated hole), so
+  // the region of those covers every test that can have changed.
+  std::vector<int> failingNear(const std::vector<int>& region, const Eigen::VectorXd& sites,
+    const Eigen::VectorXd& previous) const
+  {
+    std::vector<CellHandle> cells;
+    for (int s : region)
+    {
+      T.incident_cells(Vertices[s], std::back_inserter(cells));
+    }
+    std::sort(cells.begin(), cells.end());
+    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+    std::vector<int> failing;
+    const auto blame = [&](const VertexHandle* v, int count)
+    {
+      int worst = -1;
+      double largest = -1.0;
+      for (int k = 0; k < count; ++k)
+      {
+        if (T.is_infinite(v[k]))
+        {
+          continue;
+        }
+        const int s = v[k]->info();
+        const double d = (sites.segment<3>(3 * s) - previous.segment<3>(3 * s)).squaredNorm();
+        if (d > largest)
+        {
+          largest = d;
+          worst = s;
+        }
+      }
+      failing.push_back(worst);
+    };
+    for (CellHandle c : cells)
+    {
+      const VertexHandle v[4] = { c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3) };
+      const bool finite = !T.is_infinite(c);
+      if (finite &&
+        CGAL::orientation(v[0]->point(), v[1]->point(), v[2]->point(), v[3]->point()) !=
+          CGAL::POSITIVE)
+      {
+        blame(v, 4);
+        continue;
+      }
+      for (int i = 0; i < 4; ++i)
+      {
+        const CellHandle n = c->neighbor(i);
+        const VertexHandle opposite = n->vertex(n->index(c));
+        if ((!finite && T.is_infinite(n)) || T.is_infinite(opposite))
+        {
+          continue; // two infinite cells; or the finite side tests this facet
+        }
+        if (T.side_of_sphere(c, opposite->point()) == CGAL::ON_BOUNDED_SIDE)
+        {
+          const VertexHandle five[5] = { v[0], v[1], v[2], v[3], opposite };
+          blame(five, 5);
+        }
+      }
+    }
+    std::sort(failing.begin(), failing.end());
+    failing.erase(std::unique(failing.begin(), failing.end()), failing.end());
+    return failing;
+  }
 };
 
 Delaunay3D::Delaunay3D() : Internals(std::make_unique<Impl>()) {}
@@ -372,15 +444,22 @@ Delaunay3D::Update Delaunay3D::update(const Eigen::VectorXd& sites)
 
   // Repair: from a triangulation that is Delaunay for `valid` positions,
   // re-insert the failing vertices at their new places (CGAL move keeps the
-  // vertex and its site index), then try the others at theirs.
+  // vertex and its site index), then try the others at theirs. Each round
+  // re-checks only around the moved vertices (failingNear); their moves can
+  // break tests nearby, but the count shrinks geometrically (for 10^5
+  // slightly moved sites: 264, 140, 79, 43, 21, 1, 0). When nothing is left
+  // the whole triangulation is checked once more, as after a kept update.
   const std::size_t limit = std::max<std::size_t>(8, static_cast<std::size_t>(n / 20));
   Eigen::VectorXd valid = previous;
   std::vector<char> moved(n, 0);
+  std::vector<int> region, adjacent;
+  std::vector<VertexHandle> around;
   try
   {
-    for (int round = 0; round < 4 && !failing.empty() && failing.size() <= limit; ++round)
+    for (int round = 0; round < 16 && !failing.empty() && failing.size() <= limit; ++round)
     {
       d.setPoints(valid);
+      region.clear();
       for (int s : failing)
       {
         if (moved[s])
@@ -388,6 +467,16 @@ Delaunay3D::Update Delaunay3D::update(const Eigen::VectorXd& sites)
           continue;
         }
         const VertexHandle v = d.Vertices[s];
+        around.clear();
+        d.T.adjacent_vertices(v, std::back_inserter(around));
+        for (VertexHandle a : around)
+        {
+          if (!d.T.is_infinite(a))
+          {
+            region.push_back(a->info());
+          }
+        }
+        d.FlatIsCurrent = false;
         const VertexHandle r = d.T.move(v, site(sites, s));
         if (r != v)
         {
@@ -395,12 +484,23 @@ Delaunay3D::Update Delaunay3D::update(const Eigen::VectorXd& sites)
           coincident(r->info(), s);
         }
         moved[s] = 1;
+        region.push_back(s);
         valid.segment<3>(3 * s) = sites.segment<3>(3 * s);
         ++Stats.Moves;
       }
-      d.flatten();
+      if (d.T.dimension() < 3)
+      {
+        break; // the moves made the sites coplanar: rebuild (failing is not empty)
+      }
       d.setPoints(sites);
-      failing = d.failingSites(sites, valid);
+      std::sort(region.begin(), region.end());
+      region.erase(std::unique(region.begin(), region.end()), region.end());
+      failing = d.failingNear(region, sites, valid);
+      if (failing.empty())
+      {
+        d.flatten();
+        failing = d.failingSites(sites, valid);
+      }
       if (std::all_of(failing.begin(), failing.end(), [&](int s) { return moved[s] != 0; }))
       {
         break; // nothing left to re-insert: give up on repairing
@@ -458,7 +558,10 @@ void Delaunay3D::exportTopology()
     return;
   }
 
-  d.flatten();
+  if (!d.FlatIsCurrent)
+  {
+    d.flatten(); // a repair ends with a check of the flat arrays: then they are current
+  }
   const int cellCount = d.FiniteCells;
 
   // Cells around each site (finite and infinite), for walking the rings.
