@@ -49,10 +49,12 @@
  *    polyhedron; in a non-convex domain (or with a density array) the
  *    pieces that the domain's tetrahedra cut are merged back wherever their
  *    union is convex, so a non-convex cell comes as a few convex
- *    polyhedra sharing seam faces. (Known caveat: in axis-aligned box
- *    domains VTK 9.1's vtkCellValidator calls a few cells non-convex, e.g.
- *    2 of 60 in a unit cube, whose faces are planar and convex to 1e-16 by
- *    a direct check; the cause is not found yet.) Cell data for both: SiteId (vtkIdType),
+ *    polyhedra sharing seam faces. (Caveat: VTK 9.1's vtkCellValidator,
+ *    through vtkPolyhedron::IsConvex, a seam count relative to the z axis,
+ *    misjudges some convex cells with horizontal or vertical faces, e.g. 2
+ *    of 60 cells in an axis-aligned cube; the same cells turned rigidly
+ *    pass, and a direct check finds them convex to 1e-12.) Cell data for
+ *    both: SiteId (vtkIdType),
  *    Mass (\int rho over the piece), Centroid (3 components), Energy
  *    (\int rho |x - x_i|^2 over the piece). Field data: Energy,
  *    GradientNorm, Iterations, Evaluations (numbers), StopReason,

@@ -3,7 +3,11 @@ surface (vtkPlatonicSolidSource) gives a vtkUnstructuredGrid of
 VTK_POLYHEDRON cells that vtkCellValidator accepts, whose volumes add up to
 the solid's (vtkMassProperties, independent of vtkCVT) and survive a .vtu
 round trip; P-L-BFGS lowers the energy; an open surface is an error with
-empty outputs."""
+empty outputs. In an axis-aligned cube the cells are convex by a direct
+check, and vtkCellValidator accepts all of them once the grid is turned
+rigidly: VTK 9.1's vtkPolyhedron::IsConvex (Devillers et al.'s seam count
+relative to the z axis) misjudges some convex cells whose faces are
+horizontal or vertical."""
 import unittest
 
 import vtkcvt
@@ -11,8 +15,10 @@ from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand, vtkIdList
 from vtkmodules.vtkCommonDataModel import VTK_POLYHEDRON, vtkPolyData, vtkUnstructuredGrid
 from vtkmodules.vtkCommonTransforms import vtkTransform
 from vtkmodules.vtkFiltersCore import vtkMassProperties
-from vtkmodules.vtkFiltersGeneral import vtkCellValidator, vtkTransformPolyDataFilter
-from vtkmodules.vtkFiltersSources import vtkPlatonicSolidSource
+from vtkmodules.vtkFiltersCore import vtkTriangleFilter
+from vtkmodules.vtkFiltersGeneral import (vtkCellValidator, vtkTransformFilter,
+                                          vtkTransformPolyDataFilter)
+from vtkmodules.vtkFiltersSources import vtkCubeSource, vtkPlatonicSolidSource
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter
 
 
@@ -61,7 +67,73 @@ def polyhedron_volume(grid, cell):
     return volume / 6.0
 
 
+def faces_of(grid, cell):
+    ids = vtkIdList()
+    grid.GetFaceStream(cell, ids)
+    stream = [ids.GetId(k) for k in range(ids.GetNumberOfIds())]
+    faces, k = [], 1
+    for _ in range(stream[0]):
+        count = stream[k]
+        faces.append([grid.GetPoint(p) for p in stream[k + 1:k + 1 + count]])
+        k += 1 + count
+    return faces
+
+
+def convexity_defect(grid, cell):
+    """Largest distance of a vertex of the cell outside the plane of one of
+    its faces (Newell normals, outward faces), and of a face vertex off
+    its face's plane: both rounding for a convex polyhedron."""
+    faces = faces_of(grid, cell)
+    points = [p for face in faces for p in face]
+    worst = 0.0
+    for face in faces:
+        n = [0.0, 0.0, 0.0]
+        for a, b in zip(face, face[1:] + face[:1]):
+            n[0] += (a[1] - b[1]) * (a[2] + b[2])
+            n[1] += (a[2] - b[2]) * (a[0] + b[0])
+            n[2] += (a[0] - b[0]) * (a[1] + b[1])
+        length = sum(x * x for x in n) ** 0.5
+        n = [x / length for x in n]
+        offset = sum(n[i] * sum(p[i] for p in face) / len(face) for i in range(3))
+        worst = max(worst, max(sum(n[i] * p[i] for i in range(3)) - offset for p in points))
+        worst = max(worst, max(abs(sum(n[i] * p[i] for i in range(3)) - offset) for p in face))
+    return worst
+
+
+def validity_states(grid):
+    validator = vtkCellValidator()
+    validator.SetInputData(grid)
+    validator.Update()
+    states = validator.GetOutput().GetCellData().GetArray("ValidityState")
+    return [int(states.GetValue(c)) for c in range(grid.GetNumberOfCells())]
+
+
 class CVTFilterVolumeTest(unittest.TestCase):
+    def test_axis_aligned_cube(self):
+        source = vtkCubeSource()  # [-0.5, 0.5]^3; kept referenced while the pipeline runs
+        cube = vtkTriangleFilter()
+        cube.SetInputConnection(source.GetOutputPort())
+        cvt = vtkcvt.vtkCVTFilter()
+        cvt.SetInputConnection(cube.GetOutputPort())
+        cvt.SetNumberOfSites(60)
+        cvt.SetRandomSeed(1)
+        cvt.SetMaximumNumberOfIterations(100)
+        cvt.Update()
+        cells = cvt.GetOutputDataObject(0)
+        n = cells.GetNumberOfCells()
+        self.assertEqual(n, 60)
+        for c in range(n):
+            self.assertLess(convexity_defect(cells, c), 1e-12, "cell %d" % c)
+        self.assertAlmostEqual(sum(polyhedron_volume(cells, c) for c in range(n)), 1.0, delta=1e-12)
+        turn = vtkTransform()
+        turn.RotateWXYZ(17.0, 0.4, 0.7, 0.2)
+        turned = vtkTransformFilter()
+        turned.SetInputData(cells)
+        turned.SetTransform(turn)
+        turned.Update()
+        self.assertEqual(validity_states(turned.GetOutput()), [0] * n)
+
+
     def test_icosahedron(self):
         domain = icosahedron()
         mass_properties = vtkMassProperties()
@@ -94,11 +166,7 @@ class CVTFilterVolumeTest(unittest.TestCase):
             self.assertAlmostEqual(volumes[c], cd.GetArray("Mass").GetValue(c), delta=1e-10 * volume)
         self.assertAlmostEqual(sum(volumes), volume, delta=1e-9 * volume)
 
-        validator = vtkCellValidator()
-        validator.SetInputData(cells)
-        validator.Update()
-        states = validator.GetOutput().GetCellData().GetArray("ValidityState")
-        self.assertEqual([int(states.GetValue(c)) for c in range(n)], [0] * n)
+        self.assertEqual(validity_states(cells), [0] * n)
 
         history = cvt.GetHistoryOutput()
         first = history.GetValueByName(0, "Energy").ToDouble()
