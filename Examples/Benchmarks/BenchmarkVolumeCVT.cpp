@@ -89,9 +89,14 @@ int main(int argc, char** argv)
     {
       repeat = std::atoi(argv[++a]);
     }
-    else
+    else if (std::atol(argv[a]) > 0)
     {
       sizes.push_back(std::atol(argv[a]));
+    }
+    else
+    {
+      std::fprintf(stderr, "usage: %s [SITES ...] [--threads T] [--repeat R]\n", argv[0]);
+      return 2;
     }
   }
   if (sizes.empty())
