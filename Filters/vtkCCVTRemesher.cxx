@@ -350,15 +350,11 @@ int vtkCCVTRemesher::RequestData(
     if (initialSites)
     {
       parameters.Initial = cvt::SurfaceRemeshParameters::InitialSites::Given;
-      const vtkIdType n = initialSites->GetNumberOfPoints();
-      if (n == 0)
-      {
-        throw cvt::InvalidSitesError("the initial sites (input 1) have no points");
-      }
+      const vtkIdType n = vtkCVTInputArrays::initialSiteCount(initialSites);
       parameters.GivenSites.resize(3 * n);
       for (vtkIdType i = 0; i < n; ++i)
       {
-        initialSites->GetPoint(i, parameters.GivenSites.data() + 3 * i);
+        parameters.GivenSites.segment<3>(3 * i) = vtkCVTInputArrays::initialSite(initialSites, i);
       }
     }
     else if (this->UseInputVerticesAsSites)

@@ -516,21 +516,11 @@ cvt::Density convertDensity(vtkPolyData* input, const PlanarDomain& domain,
 
 Eigen::VectorXd convertSites(vtkPointSet* sites, const PlanarDomain& domain)
 {
-  const vtkIdType n = sites ? sites->GetNumberOfPoints() : 0;
-  if (n == 0)
-  {
-    throw cvt::InvalidSitesError("the initial sites (input 1) have no points");
-  }
+  const vtkIdType n = vtkCVTInputArrays::initialSiteCount(sites);
   Eigen::VectorXd x(2 * n);
-  vtkPoints* points = sites->GetPoints();
   for (vtkIdType i = 0; i < n; ++i)
   {
-    const Eigen::Vector3d p = pointOf(points, i);
-    if (!p.allFinite())
-    {
-      throw cvt::InvalidSitesError(
-        "initial site " + std::to_string(i) + " has a non-finite coordinate " + describe(p));
-    }
+    const Eigen::Vector3d p = vtkCVTInputArrays::initialSite(sites, i);
     const double d = domain.Frame.distance(p);
     if (d > domain.Frame.Tolerance)
     {

@@ -1,5 +1,6 @@
 // Reading the filters' point inputs (private to the module, not wrapped):
-// coordinates as Eigen vectors, and the density point array with the checks
+// coordinates as Eigen vectors, initial sites (present, finite), and the
+// density point array with the checks
 // every filter applies (present, numeric, one component, finite and > 0),
 // so that vtkCVTFilter's planar and volume paths and vtkCCVTRemesher report
 // a bad array in the same words.
@@ -11,6 +12,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkPointData.h"
+#include "vtkPointSet.h"
 #include "vtkPoints.h"
 
 #include <Eigen/Core>
@@ -35,6 +37,30 @@ inline std::string describe(const Eigen::Vector3d& p)
   std::ostringstream s;
   s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
   return s.str();
+}
+
+/// The number of initial sites (input 1); throws cvt::InvalidSitesError
+/// when there are none.
+inline vtkIdType initialSiteCount(vtkPointSet* sites)
+{
+  const vtkIdType n = sites ? sites->GetNumberOfPoints() : 0;
+  if (n == 0)
+  {
+    throw cvt::InvalidSitesError("the initial sites (input 1) have no points");
+  }
+  return n;
+}
+
+/// Initial site i; throws cvt::InvalidSitesError for a non-finite coordinate.
+inline Eigen::Vector3d initialSite(vtkPointSet* sites, vtkIdType i)
+{
+  const Eigen::Vector3d p = pointOf(sites->GetPoints(), i);
+  if (!p.allFinite())
+  {
+    throw cvt::InvalidSitesError(
+      "initial site " + std::to_string(i) + " has a non-finite coordinate " + describe(p));
+  }
+  return p;
 }
 
 /// The density point array `name` of the input; throws

@@ -361,21 +361,11 @@ cvt::Density convertVolumeDensity(vtkDataObject* input, const VolumeDomain& doma
 
 Eigen::VectorXd convertVolumeSites(vtkPointSet* sites, const VolumeDomain& domain)
 {
-  const vtkIdType n = sites ? sites->GetNumberOfPoints() : 0;
-  if (n == 0)
-  {
-    throw cvt::InvalidSitesError("the initial sites (input 1) have no points");
-  }
+  const vtkIdType n = vtkCVTInputArrays::initialSiteCount(sites);
   Eigen::VectorXd x(3 * n);
-  vtkPoints* points = sites->GetPoints();
   for (vtkIdType i = 0; i < n; ++i)
   {
-    const Eigen::Vector3d p = pointOf(points, i);
-    if (!p.allFinite())
-    {
-      throw cvt::InvalidSitesError(
-        "initial site " + std::to_string(i) + " has a non-finite coordinate " + describe(p));
-    }
+    const Eigen::Vector3d p = vtkCVTInputArrays::initialSite(sites, i);
     x.segment<3>(3 * i) = p;
   }
   cvt::checkSitesInVolume(*domain.Domain, x);

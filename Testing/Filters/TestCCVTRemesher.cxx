@@ -565,8 +565,22 @@ TEST(CCVTRemesher, BadInputs)
   f->SetDensityArrayName("vector");
   expectFailure(f, { "components" });
 
-  // Fixed, it works again.
+  // Given sites: none, or one with a NaN coordinate.
   f->SetDensityArrayName(nullptr);
+  vtkNew<vtkPolyData> noSites;
+  noSites->SetPoints(vtkNew<vtkPoints>());
+  f->SetInitialSitesData(noSites);
+  expectFailure(f, { "have no points" });
+  vtkNew<vtkPolyData> nanSites;
+  vtkNew<vtkPoints> nanPoints;
+  nanPoints->InsertNextPoint(0.0, 0.0, 0.0);
+  nanPoints->InsertNextPoint(std::nan(""), 0.0, 0.0);
+  nanSites->SetPoints(nanPoints);
+  f->SetInitialSitesData(nanSites);
+  expectFailure(f, { "initial site 1 has a non-finite coordinate" });
+  f->SetInitialSitesConnection(nullptr);
+
+  // Fixed, it works again.
   f->SetMaximumNumberOfIterations(5);
   f->Update();
   EXPECT_EQ(f->GetOutput()->GetNumberOfPoints(), 100);
