@@ -76,19 +76,9 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
     throw NumericalError("L-BFGS: the objective is not finite at the start point");
   }
   double gNorm = g.norm();
-  if (!record(result, 0, f, gNorm, evaluations))
+  if (stopsAtStart(result, f, gNorm, evaluations))
   {
-    return finish(result, StopReason::Aborted, "aborted by the iteration callback at iteration 0");
-  }
-  if (gNorm <= GradientTolerance)
-  {
-    return finish(result, StopReason::GradientTolerance,
-      "gradient norm " + formatNumber(gNorm) + " <= " + formatNumber(GradientTolerance) +
-        " at the start point");
-  }
-  if (MaximumIterations == 0)
-  {
-    return finish(result, StopReason::MaximumIterations, "maximum number of iterations (0) reached");
+    return result;
   }
 
   // phi(t) = F(retract(x + t d)), phi'(t) = grad F(x_t) . d. A trial the

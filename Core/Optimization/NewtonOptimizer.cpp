@@ -53,19 +53,9 @@ OptimizationResult NewtonOptimizer::minimize(Objective& objective, Eigen::Vector
   }
   masses = objective.masses();
   double gNorm = g.norm();
-  if (!record(result, 0, f, gNorm, evaluations))
+  if (stopsAtStart(result, f, gNorm, evaluations))
   {
-    return finish(result, StopReason::Aborted, "aborted by the iteration callback at iteration 0");
-  }
-  if (gNorm <= GradientTolerance)
-  {
-    return finish(result, StopReason::GradientTolerance,
-      "gradient norm " + formatNumber(gNorm) + " <= " + formatNumber(GradientTolerance) +
-        " at the start point");
-  }
-  if (MaximumIterations == 0)
-  {
-    return finish(result, StopReason::MaximumIterations, "maximum number of iterations (0) reached");
+    return result;
   }
 
   // phi(t) = F(retract(x + t d)) with its Hessian, phi'(t) = grad F . d.

@@ -1,6 +1,7 @@
 #include "Optimization/Optimizer.h"
 
 #include "Common/Errors.h"
+#include "Common/FormatNumber.h"
 
 #include <algorithm>
 #include <cmath>
@@ -86,6 +87,29 @@ bool Optimizer::record(OptimizationResult& result, int iteration, double energy,
     std::chrono::duration<double>(std::chrono::steady_clock::now() - Start).count();
   result.History.push_back(row);
   return !Callback || Callback(row);
+}
+
+bool Optimizer::stopsAtStart(
+  OptimizationResult& result, double energy, double gradientNorm, long long evaluations)
+{
+  if (!record(result, 0, energy, gradientNorm, evaluations))
+  {
+    finish(result, StopReason::Aborted, "aborted by the iteration callback at iteration 0");
+    return true;
+  }
+  if (gradientNorm <= GradientTolerance)
+  {
+    finish(result, StopReason::GradientTolerance,
+      "gradient norm " + formatNumber(gradientNorm) + " <= " + formatNumber(GradientTolerance) +
+        " at the start point");
+    return true;
+  }
+  if (MaximumIterations == 0)
+  {
+    finish(result, StopReason::MaximumIterations, "maximum number of iterations (0) reached");
+    return true;
+  }
+  return false;
 }
 
 OptimizationResult& Optimizer::finish(

@@ -51,6 +51,12 @@ protected:
   bool record(OptimizationResult& result, int iteration, double energy, double gradientNorm,
     long long evaluations);
 
+  /// Records row 0 (the start point) and decides whether the run ends
+  /// there: aborted by the callback, the gradient already within
+  /// tolerance, or no iterations allowed. True: result is finished.
+  bool stopsAtStart(OptimizationResult& result, double energy, double gradientNorm,
+    long long evaluations);
+
   /// Sets the stop reason and message and returns the result.
   static OptimizationResult& finish(
     OptimizationResult& result, StopReason reason, std::string message);
