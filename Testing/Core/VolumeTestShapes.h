@@ -4,22 +4,19 @@
 #define CVT_TESTING_VOLUMETESTSHAPES_H
 
 #include "Domain/PolyhedronDomain.h"
+#include "SurfaceTestShapes.h"
 
 #include <algorithm>
 #include <array>
-#include <fstream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace cvt::testing
 {
 
-struct Surface
-{
-  std::vector<Point3> Points;
-  std::vector<Triangle> Triangles;
-};
+/// A closed triangle surface (the reader and the bunny come from
+/// SurfaceTestShapes.h).
+using Surface = TriangleSurface;
 
 /// The closed surface of the box [lo, hi], outward triangles.
 inline Surface boxSurface(const Point3& lo, const Point3& hi)
@@ -114,46 +111,6 @@ inline TetrahedralMesh boxTetrahedra(const Point3& lo, const Point3& hi, int n =
     }
   }
   return m;
-}
-
-/// Reads a triangle OFF file.
-inline Surface readOff(const std::string& path)
-{
-  std::ifstream in(path);
-  std::string header;
-  in >> header;
-  if (!in || header != "OFF")
-  {
-    throw std::runtime_error("cannot read OFF file " + path);
-  }
-  std::size_t nv = 0, nf = 0, ne = 0;
-  in >> nv >> nf >> ne;
-  Surface s;
-  s.Points.resize(nv);
-  for (auto& p : s.Points)
-  {
-    in >> p.x() >> p.y() >> p.z();
-  }
-  s.Triangles.resize(nf);
-  for (auto& t : s.Triangles)
-  {
-    int count = 0;
-    in >> count >> t[0] >> t[1] >> t[2];
-    if (count != 3)
-    {
-      throw std::runtime_error("OFF file " + path + " has a non-triangle face");
-    }
-  }
-  if (!in)
-  {
-    throw std::runtime_error("truncated OFF file " + path);
-  }
-  return s;
-}
-
-inline Surface bunny()
-{
-  return readOff(std::string(VTKCVT_TEST_DATA_DIR) + "/bunny.off");
 }
 
 } // namespace cvt::testing
