@@ -47,6 +47,7 @@ struct ModifiedCholesky::Impl
   std::vector<double> Values;           // blocks of P B P^T (BlockLDLT's layout)
   Eigen::VectorXd Scaling;              // S = diag(w_i)^(-1/2)
   double LastShift = 0.0;
+  Eigen::VectorXd SolveBuffer;          // solve()'s permuted right-hand side
   // IncompleteCholesky
   Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>> Incomplete;
 
@@ -450,14 +451,16 @@ void ModifiedCholesky::solve(const Eigen::VectorXd& r, Eigen::VectorXd& out) con
     throw InvalidArgumentError("modified Cholesky: right-hand side of size " +
       std::to_string(r.size()) + ", expected " + std::to_string(Rows));
   }
-  const Impl& d = *Internals;
+  Impl& d = *Internals;
   if (Kind == Variant::IncompleteCholesky)
   {
     out = d.Incomplete.solve(r);
     return;
   }
   // Ĥ^-1 = S P^T (P B P^T + tau I)^-1 P S.
-  Eigen::VectorXd work(Rows);
+  // One solve per P-L-BFGS iteration: the permuted vector is a kept buffer.
+  Eigen::VectorXd& work = d.SolveBuffer;
+  work.resize(Rows);
   for (Eigen::Index i = 0; i < Rows; ++i)
   {
     work[d.Permutation[static_cast<std::size_t>(i)]] = d.Scaling[i] * r[i];

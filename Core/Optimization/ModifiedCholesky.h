@@ -80,7 +80,8 @@ public:
 
   bool isFactorized() const { return Factorized; }
 
-  /// d = Ĥ^-1 r. Requires a successful factorize(); r.size() == rows.
+  /// d = Ĥ^-1 r. Requires a successful factorize(); r.size() == rows. Uses
+  /// an internal buffer: not for concurrent calls on one object.
   void solve(const Eigen::VectorXd& r, Eigen::VectorXd& d) const;
 
   /// Size of the factored matrix.
