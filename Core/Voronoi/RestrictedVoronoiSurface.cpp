@@ -94,6 +94,18 @@ constexpr double ListSkin = 0.5;
 constexpr double ListMargin = 1.1;
 // ... and with at least this many sites.
 constexpr int MinimumListSize = 12;
+// A list guaranteeing more than this factor times the squared reach its
+// cell needs is renewed too: a list grown for a larger cell (the first
+// evaluation on a coarse mesh, a site that moved out of a gap) is re-sorted
+// at every evaluation.
+constexpr double OverlongFactor = 16.0;
+// A list found short grows by at most this factor in squared reach per
+// pass: the piece clipped by too few bisectors bounds the reach needed,
+// but on a mesh coarser than the cells that bound is the whole triangle.
+constexpr double ShortListGrowth = 4.0;
+// Passes after which lists that keep falling short are an error (with
+// ShortListGrowth, 2^60 times the first reach: never for finite input).
+constexpr int MaximumShortListPasses = 60;
 
 // What one block of triangles produced.
 struct Block
@@ -279,6 +291,7 @@ struct RestrictedVoronoiSurface::Impl
   void prepareDensity();
   void prepareTopology();
   void validateSites(const Eigen::VectorXd& sites);
+  double listReach2(Eigen::Index i) const;
   void rebuildLists(const std::vector<int>& sites);
   void locateVertices();
   void computeBlocks(const Request& request);
@@ -422,16 +435,18 @@ void RestrictedVoronoiSurface::Impl::validateSites(const Eigen::VectorXd& sites)
 // reaching beyond what their cells needed at the last evaluation (Needed2,
 // raised by the caller for lists found short) by ListMargin and a skin of
 // ListSkin cell sizes.
+double RestrictedVoronoiSurface::Impl::listReach2(Eigen::Index i) const
+{
+  const double cellArea = Areas.size() == N && Areas[i] > 0.0 ? Areas[i] : Domain.area() / static_cast<double>(N);
+  const double r = ListMargin * std::sqrt(Needed2[i]) + ListSkin * std::sqrt(cellArea);
+  return r * r;
+}
+
 void RestrictedVoronoiSurface::Impl::rebuildLists(const std::vector<int>& sites)
 {
   const Eigen::Index n = N;
-  const double typicalArea = Domain.area() / static_cast<double>(n);
   std::vector<double> radius2(static_cast<std::size_t>(n), 0.0);
-  const auto reach = [&](Eigen::Index i) {
-    const double cellArea = Areas.size() == n && Areas[i] > 0.0 ? Areas[i] : typicalArea;
-    const double r = ListMargin * std::sqrt(Needed2[i]) + ListSkin * std::sqrt(cellArea);
-    radius2[i] = r * r;
-  };
+  const auto reach = [&](Eigen::Index i) { radius2[i] = listReach2(i); };
   if (!Lists.built(n))
   {
     for (Eigen::Index i = 0; i < n; ++i)
@@ -880,12 +895,16 @@ void RestrictedVoronoiSurface::compute(const Eigen::VectorXd& sites, const Reque
     {
       // The sites moved: keep the lists, but renew those predicted to fall
       // short (their cell needed, at the last evaluation, about as much as
-      // they now guarantee).
+      // they now guarantee) and those far longer than their cell needs.
       d.Lists.update(d.X);
       std::vector<int> renew;
       for (Eigen::Index i = 0; i < d.N; ++i)
       {
-        if (ListMargin * ListMargin * d.Needed2[i] > d.Lists.guaranteed2(i))
+        const double guaranteed2 = d.Lists.guaranteed2(i);
+        const bool overlong = std::isfinite(guaranteed2) &&
+          d.Lists.end(i) - d.Lists.begin(i) > 2 * MinimumListSize &&
+          guaranteed2 > OverlongFactor * d.listReach2(i);
+        if (ListMargin * ListMargin * d.Needed2[i] > guaranteed2 || overlong)
         {
           renew.push_back(static_cast<int>(i));
         }
@@ -897,9 +916,10 @@ void RestrictedVoronoiSurface::compute(const Eigen::VectorXd& sites, const Reque
     }
     d.locateVertices();
     // A list shorter than a cell needs shows when the cell is clipped: then
-    // rebuild the lists with that reach and compute again. The clipped
-    // piece with too few bisectors is larger than the true one, so its
-    // radius is enough: one more pass always suffices.
+    // rebuild the lists with more reach and compute again. The piece
+    // clipped by too few bisectors is larger than the true one, so its
+    // radius is enough; growing by ShortListGrowth at most keeps a piece
+    // the size of a coarse triangle from listing most of the sites.
     for (int pass = 0;; ++pass)
     {
       d.computeBlocks(request);
@@ -908,7 +928,8 @@ void RestrictedVoronoiSurface::compute(const Eigen::VectorXd& sites, const Reque
       {
         for (const auto& [site, needed2] : block.ShortLists)
         {
-          d.Needed2[site] = std::max(d.Needed2[site], needed2);
+          const double grown = std::min(needed2, ShortListGrowth * std::max(d.Lists.guaranteed2(site), 0.0));
+          d.Needed2[site] = std::max(d.Needed2[site], grown);
           shortLists.push_back(site);
         }
       }
@@ -916,7 +937,7 @@ void RestrictedVoronoiSurface::compute(const Eigen::VectorXd& sites, const Reque
       {
         break;
       }
-      if (pass == 2)
+      if (pass == MaximumShortListPasses)
       {
         throw NumericalError("restricted Voronoi diagram: neighbour lists keep falling short");
       }

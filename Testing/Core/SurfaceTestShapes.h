@@ -1,5 +1,5 @@
 // Test surfaces: subdivided icospheres (closed, with holes), an open
-// cylinder, a planar plate with holes, a cube, and the Stanford bunny from
+// cylinder, a planar plate with holes, and the Stanford bunny from
 // Testing/Data (npm bunny@1.0.1, public domain).
 #ifndef CVT_TESTING_SURFACETESTSHAPES_H
 #define CVT_TESTING_SURFACETESTSHAPES_H

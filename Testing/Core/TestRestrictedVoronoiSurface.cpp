@@ -8,6 +8,7 @@
 #include "Voronoi/RestrictedVoronoiSurface.h"
 
 #include "SurfaceTestShapes.h"
+#include "VolumeTestShapes.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -180,6 +181,37 @@ TEST(RestrictedVoronoiSurface, MatchesBruteForceClipping)
       }
     }
   }
+}
+
+TEST(RestrictedVoronoiSurface, CoarseTrianglesKeepTheListsLocal)
+{
+  // Far more sites than triangles (CAD-like meshes): each of the cube's
+  // 12 triangles holds hundreds of cells. A list found short must grow to
+  // what the cell needs, not to the size of the triangle, which lists a
+  // good part of all sites for every site (quadratic memory and time).
+  const SurfaceDomain domain = domainOf(boxSurface(Point3(0, 0, 0), Point3(1, 1, 1)));
+  const long long n = 3000;
+  Eigen::VectorXd x = randomSurfaceSites(domain, Density(), n, 0).Positions;
+  RestrictedVoronoiSurface rvd(domain, Density());
+  for (int step = 0; step < 3; ++step)
+  {
+    rvd.compute(x);
+    EXPECT_NEAR(rvd.masses().sum(), domain.area(), 1e-12 * domain.area());
+    EXPECT_EQ(rvd.statistics().IncompleteTriangles, 0);
+    // A random site's cell needs the sites within about 3 cell sizes:
+    // some 30 of them; a list the size of a face would hold 250.
+    EXPECT_LT(rvd.statistics().ListEntries, 40 * n) << "step " << step;
+    for (Eigen::Index k = 0; k < x.size(); ++k)
+    {
+      x[k] += 1e-4 * std::sin(0.37 * static_cast<double>(k) + step);
+    }
+    x = projectedSurfaceSites(domain, x).Positions;
+  }
+  // The same cells as clipping by every site.
+  rvd.compute(x);
+  const Reference ref = bruteForce(domain, x);
+  EXPECT_LT((rvd.masses() - ref.Masses).lpNorm<Eigen::Infinity>(), 1e-12 * domain.area());
+  EXPECT_LT((rvd.energies() - ref.Energies).lpNorm<Eigen::Infinity>(), 1e-12 * domain.area());
 }
 
 TEST(RestrictedVoronoiSurface, SitesAtMeshVerticesAreCoSpherical)
