@@ -16,16 +16,17 @@ struct MethodName
   const char* Name;
   int Number; // vtkCVTFilter::MethodType
   const char* Help;
+  bool Surface; // vtkCCVTRemesher takes it too
 };
 
 const std::vector<MethodName>& methods()
 {
   static const std::vector<MethodName> list = {
-    { "lbfgs", 1, "L-BFGS quasi-Newton (default; fast, Liu et al. 2009)" },
-    { "lloyd", 0, "Lloyd's method (sites move to their cell centroids; slow near the end)" },
-    { "plbfgs", 2, "preconditioned L-BFGS" },
-    { "newton", 3, "Newton's method with a modified-Cholesky Hessian" },
-    { "lloyd-newton", 4, "Lloyd iterations, then Newton" },
+    { "lbfgs", 1, "L-BFGS quasi-Newton (default; fast, Liu et al. 2009)", true },
+    { "lloyd", 0, "Lloyd's method (sites move to their cell centroids; slow near the end)", true },
+    { "plbfgs", 2, "preconditioned L-BFGS", false },
+    { "newton", 3, "Newton's method with a modified-Cholesky Hessian", false },
+    { "lloyd-newton", 4, "Lloyd iterations, then Newton", false },
   };
   return list;
 }
@@ -96,41 +97,87 @@ int methodNumber(const std::string& name)
 
 std::string helpText(Command command)
 {
+  // Each command lists the options it takes; the general help lists all.
+  const bool surface = command == Command::Surface || command == Command::Help;
+  const bool cells = command != Command::Surface; // polygon, volume (or all)
   std::string methodLines;
   for (const MethodName& m : methods())
   {
+    if (command == Command::Surface && !m.Surface)
+    {
+      continue;
+    }
     std::string name = m.Name;
     name.resize(14, ' ');
     methodLines += std::string("                             ") + name + m.Help + "\n";
   }
-  const std::string options =
-    "Options:\n"
-    "  -n, --sites N            number of sites, placed at random in the domain (default 1000)\n"
-    "  -m, --method NAME        the optimization method:\n" +
-    methodLines +
-    "                           (surface: lloyd or lbfgs)\n"
-    "      --memory M           L-BFGS memory: correction pairs kept (default 7)\n"
-    "      --hessian-period T   plbfgs: the exact Hessian every T iterations (default 20)\n"
-    "      --switch-tolerance E lloyd-newton: Lloyd until no site is E from its centroid\n"
-    "                           (default 1e-6)\n"
-    "      --no-stability       skip the stability test of the result (smallest Hessian\n"
-    "                           eigenvalue; polygon and volume)\n"
-    "  -t, --tolerance T        stop when |grad F| <= T (default 1e-7; surface 0)\n"
-    "  -i, --max-iterations K   stop after K iterations at most (default 1000; surface 100)\n"
-    "  -s, --seed S             seed of the random initial sites (default 0; same seed, same result)\n"
-    "      --density-array NAME a point array of the input giving the density rho (default rho = 1)\n"
-    "  -o, --output FILE        where to write the result: the cells (default cells.vtp, for\n"
-    "                           volume cells.vtu), for surface the remesh (default remesh.vtp)\n"
-    "      --sites-output FILE  also write the final sites (.vtp; polygon and volume)\n"
-    "      --history FILE       also write the convergence history (.csv: iteration, F, |grad F|,\n"
-    "                           evaluations, seconds)\n"
-    "  -q, --quiet              no progress bar\n"
-    "  -h, --help               this help\n"
-    "Surface only:\n"
-    "      --relative-tolerance R  also stop when |grad F| <= R |grad F| at the start (default 1e-3)\n"
-    "      --corner-angle DEG   vertices with an angle defect of at least DEG degrees keep a fixed\n"
-    "                           site: spikes and corners survive (default 45; 0: none)\n"
-    "      --voronoi-output FILE  also write the restricted Voronoi cells (.vtp)\n";
+  std::string options = "Options:\n"
+                        "  -n, --sites N            number of sites, placed at random in the domain (default 1000)\n"
+                        "  -m, --method NAME        the optimization method:\n" +
+    methodLines;
+  if (command == Command::Help)
+  {
+    options += "                           (surface: lloyd or lbfgs)\n";
+  }
+  options += "      --memory M           L-BFGS memory: correction pairs kept (default 7)\n";
+  if (cells)
+  {
+    options += "      --hessian-period T   plbfgs: the exact Hessian every T iterations (default 20)\n"
+               "      --switch-tolerance E lloyd-newton: Lloyd until no site is E from its centroid\n"
+               "                           (default 1e-6)\n"
+               "      --no-stability       skip the stability test of the result (smallest Hessian\n"
+               "                           eigenvalue)\n";
+  }
+  switch (command)
+  {
+    case Command::Surface:
+      options += "  -t, --tolerance T        stop when |grad F| <= T (default 0)\n"
+                 "  -i, --max-iterations K   stop after K iterations at most (default 100)\n";
+      break;
+    case Command::Help:
+      options += "  -t, --tolerance T        stop when |grad F| <= T (default 1e-7; surface 0)\n"
+                 "  -i, --max-iterations K   stop after K iterations at most (default 1000; surface 100)\n";
+      break;
+    default:
+      options += "  -t, --tolerance T        stop when |grad F| <= T (default 1e-7)\n"
+                 "  -i, --max-iterations K   stop after K iterations at most (default 1000)\n";
+      break;
+  }
+  options += "  -s, --seed S             seed of the random initial sites (default 0; same seed, same result)\n"
+             "      --density-array NAME a point array of the input giving the density rho (default rho = 1)\n";
+  switch (command)
+  {
+    case Command::Polygon:
+      options += "  -o, --output FILE        where to write the cells (.vtp, default cells.vtp)\n";
+      break;
+    case Command::Volume:
+      options += "  -o, --output FILE        where to write the cells (.vtu, default cells.vtu)\n";
+      break;
+    case Command::Surface:
+      options += "  -o, --output FILE        where to write the remesh (.vtp, default remesh.vtp)\n";
+      break;
+    case Command::Help:
+      options += "  -o, --output FILE        where to write the result: the cells (default cells.vtp, for\n"
+                 "                           volume cells.vtu), for surface the remesh (default remesh.vtp)\n";
+      break;
+  }
+  if (cells)
+  {
+    options += std::string("      --sites-output FILE  also write the final sites (.vtp") +
+      (command == Command::Help ? "; polygon and volume)\n" : ")\n");
+  }
+  options += "      --history FILE       also write the convergence history (.csv: iteration, F, |grad F|,\n"
+             "                           evaluations, seconds)\n"
+             "  -q, --quiet              no progress bar\n"
+             "  -h, --help               this help\n";
+  if (surface)
+  {
+    options += std::string(command == Command::Help ? "Surface only:\n" : "") +
+      "      --relative-tolerance R  also stop when |grad F| <= R |grad F| at the start (default 1e-3)\n"
+      "      --corner-angle DEG   vertices with an angle defect of at least DEG degrees keep a fixed\n"
+      "                           site: spikes and corners survive (default 45; 0: none)\n"
+      "      --voronoi-output FILE  also write the restricted Voronoi cells (.vtp)\n";
+  }
 
   switch (command)
   {

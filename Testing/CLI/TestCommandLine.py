@@ -139,6 +139,14 @@ class Help(unittest.TestCase):
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertIn("Usage: cvt " + command, r.stdout)
             self.assertIn("Example:", r.stdout)
+            # Each command lists the options it takes, and only those.
+            second_order = ("plbfgs", "newton", "--hessian-period", "--no-stability",
+                            "--sites-output")
+            surface_only = ("--corner-angle", "--voronoi-output", "--relative-tolerance")
+            for option in second_order:
+                (self.assertNotIn if command == "surface" else self.assertIn)(option, r.stdout)
+            for option in surface_only:
+                (self.assertIn if command == "surface" else self.assertNotIn)(option, r.stdout)
 
 
 class Runs(unittest.TestCase):
