@@ -11,6 +11,7 @@ set(private_sources
   vtkCVTVolumeConversion.cxx)
 set(private_headers
   vtkCVTConversion.h
+  vtkCVTFaceTriangulation.h
   vtkCVTInputArrays.h
   vtkCVTProblem.h
   vtkCVTVolumeConversion.h)

@@ -1,4 +1,5 @@
 #include "vtkCCVTRemesher.h"
+#include "vtkCVTFaceTriangulation.h"
 #include "vtkCVTInputArrays.h"
 
 #include "vtkCVTConversion.h"
@@ -12,7 +13,6 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
-#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -22,7 +22,6 @@
 #include "vtkPoints.h"
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
-#include "vtkPolygon.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 
@@ -78,8 +77,7 @@ InputSurface readSurface(vtkPolyData* input)
   const auto addTriangle = [&](vtkIdType a, vtkIdType b, vtkIdType c) {
     s.Triangles.push_back({ static_cast<int>(a), static_cast<int>(b), static_cast<int>(c) });
   };
-  vtkNew<vtkPolygon> polygon;
-  vtkNew<vtkIdList> triangles;
+  vtkCVTFaceTriangulation faces;
   auto it = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
   for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
   {
@@ -103,23 +101,9 @@ InputSurface readSurface(vtkPolyData* input)
       addTriangle(ids[0], ids[1], ids[2]);
       continue;
     }
-    // Ear-cut triangulation of the polygon (VTK), in its own order.
-    polygon->PointIds->SetNumberOfIds(size);
-    polygon->Points->SetNumberOfPoints(size);
-    for (vtkIdType k = 0; k < size; ++k)
+    for (const std::array<int, 3>& t : faces.triangulate(input->GetPoints(), ids, size, it->GetCurrentCellId()))
     {
-      polygon->PointIds->SetId(k, ids[k]);
-      polygon->Points->SetPoint(k, s.Points[ids[k]].data());
-    }
-    if (!polygon->Triangulate(triangles) || triangles->GetNumberOfIds() == 0)
-    {
-      throw cvt::InvalidDomainError("polygon " + std::to_string(it->GetCurrentCellId()) +
-        " cannot be triangulated (degenerate or self-intersecting)");
-    }
-    for (vtkIdType k = 0; k + 2 < triangles->GetNumberOfIds(); k += 3)
-    {
-      // Triangulate() gives local indices into the polygon.
-      addTriangle(ids[triangles->GetId(k)], ids[triangles->GetId(k + 1)], ids[triangles->GetId(k + 2)]);
+      addTriangle(ids[t[0]], ids[t[1]], ids[t[2]]);
     }
   }
   auto strip = vtk::TakeSmartPointer(input->GetStrips()->NewIterator());

@@ -1,4 +1,5 @@
 #include "vtkCVTVolumeConversion.h"
+#include "vtkCVTFaceTriangulation.h"
 #include "vtkCVTInputArrays.h"
 
 #include "Common/Errors.h"
@@ -11,14 +12,12 @@
 #include "vtkCellTypes.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
-#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImplicitFunction.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkPolygon.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
@@ -126,12 +125,11 @@ VolumeDomain convertSurface(vtkPolyData* input)
   std::vector<int> index;
   selectPoints(points, used, result, vertices, index);
 
-  // Triangles as they are; other polygons triangulated in their plane
-  // (vtkPolygon's ear cutting handles non-convex ones).
+  // Triangles as they are; other polygons triangulated
+  // (vtkCVTFaceTriangulation: non-convex, non-planar, sliver corners).
   std::vector<cvt::Triangle> triangles;
   triangles.reserve(static_cast<std::size_t>(input->GetNumberOfPolys()));
-  vtkNew<vtkPolygon> polygon;
-  vtkNew<vtkIdList> local;
+  vtkCVTFaceTriangulation faces;
   for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
   {
     vtkIdType n;
@@ -148,22 +146,9 @@ VolumeDomain convertSurface(vtkPolyData* input)
       triangles.push_back({ vertex(ids[0]), vertex(ids[1]), vertex(ids[2]) });
       continue;
     }
-    polygon->GetPointIds()->SetNumberOfIds(n);
-    polygon->GetPoints()->SetNumberOfPoints(n);
-    for (vtkIdType k = 0; k < n; ++k)
+    for (const std::array<int, 3>& t : faces.triangulate(points, ids, n, it->GetCurrentCellId()))
     {
-      polygon->GetPointIds()->SetId(k, k);
-      polygon->GetPoints()->SetPoint(k, points->GetPoint(ids[k]));
-    }
-    if (!polygon->Triangulate(local) || local->GetNumberOfIds() != 3 * (n - 2))
-    {
-      throw cvt::InvalidDomainError("surface polygon " + std::to_string(it->GetCurrentCellId()) +
-        " cannot be triangulated (is it planar and simple?)");
-    }
-    for (vtkIdType t = 0; t < local->GetNumberOfIds(); t += 3)
-    {
-      triangles.push_back({ vertex(ids[local->GetId(t)]), vertex(ids[local->GetId(t + 1)]),
-        vertex(ids[local->GetId(t + 2)]) });
+      triangles.push_back({ vertex(ids[t[0]]), vertex(ids[t[1]]), vertex(ids[t[2]]) });
     }
   }
   result.Domain = std::make_unique<cvt::PolyhedronDomain>(

@@ -49,6 +49,63 @@ inline vtkSmartPointer<vtkPolyData> boxSurface(double lo = 0.0, double hi = 1.0)
   return pd;
 }
 
+/// A closed prism of height h over a planar pentagon with a sliver corner
+/// (face 1 of libcgal-demo's double-torus-example.off: one corner almost
+/// on the line through its neighbours, where VTK's ear cutting gives up):
+/// the caps are the pentagons, the sides quads, all outward. `area` and
+/// `volume` are set to its exact area and volume.
+inline vtkSmartPointer<vtkPolyData> sliverPrism(double& area, double& volume, double h = 0.5)
+{
+  const double corners[5][3] = { { -2.08027, 1.27659, 2.23891 }, { -1.89394, 0.627623, 2.6022 },
+    { -1.32934, 0.452132, 2.1346 }, { -1.35435, 0.467997, 2.14823 }, { -1.90141, 1.221, 2.09078 } };
+  // Newell's vector area: its direction is the normal, its length the area.
+  double normal[3] = { 0.0, 0.0, 0.0 };
+  for (int k = 0; k < 5; ++k)
+  {
+    const double* p = corners[k];
+    const double* q = corners[(k + 1) % 5];
+    normal[0] += 0.5 * (p[1] * q[2] - p[2] * q[1]);
+    normal[1] += 0.5 * (p[2] * q[0] - p[0] * q[2]);
+    normal[2] += 0.5 * (p[0] * q[1] - p[1] * q[0]);
+  }
+  const double capArea = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+  // The pentagon is counter-clockwise about `normal`: it is the top cap
+  // (outward) of a prism extruded along -normal.
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  double perimeter = 0.0;
+  for (int level = 0; level < 2; ++level)
+  {
+    for (int k = 0; k < 5; ++k)
+    {
+      const double* p = corners[k];
+      const double t = -h * level / capArea;
+      points->InsertNextPoint(p[0] + t * normal[0], p[1] + t * normal[1], p[2] + t * normal[2]);
+      if (level == 0)
+      {
+        const double* q = corners[(k + 1) % 5];
+        perimeter += std::sqrt((q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) +
+          (q[2] - p[2]) * (q[2] - p[2]));
+      }
+    }
+  }
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType top[5] = { 0, 1, 2, 3, 4 }, bottom[5] = { 9, 8, 7, 6, 5 };
+  polys->InsertNextCell(5, top);
+  polys->InsertNextCell(5, bottom);
+  for (vtkIdType k = 0; k < 5; ++k)
+  {
+    const vtkIdType side[4] = { k, k + 5, (k + 1) % 5 + 5, (k + 1) % 5 };
+    polys->InsertNextCell(4, side);
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(points);
+  pd->SetPolys(polys);
+  area = 2.0 * capArea + perimeter * h;
+  volume = capArea * h;
+  return pd;
+}
+
 /// The box [0, 1]^3 cut into n^3 sub-cubes of 6 Kuhn tetrahedra each; with
 /// `invertEveryOther` every second tetrahedron lists its vertices in
 /// negative order (the filter must re-orient them).

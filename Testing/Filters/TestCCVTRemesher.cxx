@@ -5,6 +5,7 @@
 #include "vtkCCVTRemesher.h"
 
 #include "CVTFilterTestUtilities.h"
+#include "CVTFilterVolumeUtilities.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
@@ -36,33 +37,6 @@ using namespace cvttest;
 
 namespace
 {
-vtkSmartPointer<vtkPolyData> readOff(const std::string& path)
-{
-  std::ifstream in(path);
-  std::string header;
-  std::size_t nv = 0, nf = 0, ne = 0;
-  in >> header >> nv >> nf >> ne;
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (std::size_t i = 0; i < nv; ++i)
-  {
-    double p[3];
-    in >> p[0] >> p[1] >> p[2];
-    points->InsertNextPoint(p);
-  }
-  vtkNew<vtkCellArray> polys;
-  for (std::size_t f = 0; f < nf; ++f)
-  {
-    vtkIdType count, ids[3];
-    in >> count >> ids[0] >> ids[1] >> ids[2];
-    polys->InsertNextCell(3, ids);
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(points);
-  pd->SetPolys(polys);
-  return pd;
-}
-
 vtkSmartPointer<vtkPolyData> bunny()
 {
   return readOff(std::string(VTKCVT_TEST_DATA_DIR) + "/bunny.off");
@@ -317,6 +291,20 @@ TEST(CCVTRemesher, PolygonsAndStripsAreTriangulated)
     EXPECT_EQ(nonManifold, 0);
     EXPECT_NEAR(arraySum(f->GetOutput()->GetPointData()->GetArray("Mass")), 6.0, 1e-9);
   }
+}
+
+TEST(CCVTRemesher, SliverPolygonsAreTriangulated)
+{
+  // Caps that VTK's ear cutting rejects: the hole filling takes over.
+  double area = 0.0, volume = 0.0;
+  vtkSmartPointer<vtkPolyData> input = sliverPrism(area, volume);
+  vtkNew<vtkCCVTRemesher> f;
+  f->SetInputData(input);
+  f->SetNumberOfSites(300);
+  f->SetMaximumNumberOfIterations(30);
+  f->Update();
+  ASSERT_EQ(f->GetOutput()->GetNumberOfPoints(), 300);
+  EXPECT_NEAR(arraySum(f->GetOutput()->GetPointData()->GetArray("Mass")), area, 1e-9 * area);
 }
 
 TEST(CCVTRemesher, OpenSurfaceKeepsItsHoles)

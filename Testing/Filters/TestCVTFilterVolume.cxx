@@ -348,6 +348,22 @@ TEST(CVTFilterVolume, BunnyMassesAddUpToItsVolume)
   EXPECT_LT(single, 150);
 }
 
+TEST(CVTFilterVolume, SliverPolygonsAreTriangulated)
+{
+  // A non-convex prism whose caps VTK's ear cutting rejects.
+  double area = 0.0, volume = 0.0;
+  vtkSmartPointer<vtkPolyData> input = sliverPrism(area, volume);
+  vtkNew<vtkCVTFilter> f;
+  f->SetInputData(input);
+  f->SetNumberOfSites(100);
+  f->SetMaximumNumberOfIterations(20);
+  f->Update();
+  vtkUnstructuredGrid* cells = vtkUnstructuredGrid::SafeDownCast(f->GetOutput());
+  ASSERT_NE(cells, nullptr);
+  ASSERT_GT(cells->GetNumberOfCells(), 0);
+  EXPECT_NEAR(sum(cells->GetCellData()->GetArray("Mass")), volume, 1e-9 * volume);
+}
+
 TEST(CVTFilterVolume, TetrahedralMeshWithInvertedTetrahedra)
 {
   // 48 Kuhn tetrahedra of the unit cube, every other one listed inverted,
