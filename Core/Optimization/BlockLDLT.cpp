@@ -157,28 +157,40 @@ int BlockLDLT::factorizeBlocks(const double* values, double shift, double pivotT
   using Matrix = Eigen::Matrix<double, D, D>;
   constexpr int Area = D * D;
   const int n = Blocks;
-  double* y = Accumulator.data();
+  // Raw pointers: the stores into y and L could alias the vectors' own
+  // fields as far as the compiler knows, which would reload them per block.
+  double* const y = Accumulator.data();
+  double* const lValues = Value.data();
+  const double* const inverseD = InverseD.data();
+  int* const lRows = Row.data();
+  int* const flag = Flag.data();
+  int* const pattern = Pattern.data();
+  int* const count = Count.data();
+  const int* const parent = Parent.data();
+  const int* const lStart = Start.data();
+  const int* const aStart = ColumnStart.data();
+  const int* const aRows = ColumnRows.data();
   std::fill(Flag.begin(), Flag.end(), -1);
   // Davis's ldl_numeric, blockwise: y holds A(:, k) and is reduced by the
   // columns of L on row k's pattern (in topological order) to z_i = D_i L(k, i)^T.
   for (int k = 0; k < n; ++k)
   {
     int top = n;
-    Flag[k] = k;
-    Count[k] = 0;
-    for (int p = ColumnStart[k]; p < ColumnStart[k + 1]; ++p)
+    flag[k] = k;
+    count[k] = 0;
+    for (int p = aStart[k]; p < aStart[k + 1]; ++p)
     {
-      int i = ColumnRows[p];
+      int i = aRows[p];
       Block<D>(y + static_cast<std::ptrdiff_t>(i) * Area) += ConstBlock<D>(values + static_cast<std::ptrdiff_t>(p) * Area);
       int length = 0;
-      for (; Flag[i] != k; i = Parent[i])
+      for (; flag[i] != k; i = parent[i])
       {
-        Pattern[length++] = i;
-        Flag[i] = k;
+        pattern[length++] = i;
+        flag[i] = k;
       }
       while (length > 0)
       {
-        Pattern[--top] = Pattern[--length];
+        pattern[--top] = pattern[--length];
       }
     }
     Block<D> yk(y + static_cast<std::ptrdiff_t>(k) * Area);
@@ -187,21 +199,21 @@ int BlockLDLT::factorizeBlocks(const double* values, double shift, double pivotT
     yk.setZero();
     for (; top < n; ++top)
     {
-      const int i = Pattern[top];
+      const int i = pattern[top];
       Block<D> yiSlot(y + static_cast<std::ptrdiff_t>(i) * Area);
       const Matrix zi = yiSlot;
       yiSlot.setZero();
-      const int end = Start[i] + Count[i];
-      for (int p = Start[i]; p < end; ++p)
+      const int end = lStart[i] + count[i];
+      for (int p = lStart[i]; p < end; ++p)
       {
-        Block<D>(y + static_cast<std::ptrdiff_t>(Row[p]) * Area).noalias() -=
-          ConstBlock<D>(Value.data() + static_cast<std::ptrdiff_t>(p) * Area) * zi;
+        Block<D>(y + static_cast<std::ptrdiff_t>(lRows[p]) * Area).noalias() -=
+          ConstBlock<D>(lValues + static_cast<std::ptrdiff_t>(p) * Area) * zi;
       }
-      const Matrix lki = zi.transpose() * ConstBlock<D>(InverseD.data() + static_cast<std::ptrdiff_t>(i) * Area);
+      const Matrix lki = zi.transpose() * ConstBlock<D>(inverseD + static_cast<std::ptrdiff_t>(i) * Area);
       dk.noalias() -= lki * zi;
-      Row[end] = k;
-      Block<D>(Value.data() + static_cast<std::ptrdiff_t>(end) * Area) = lki;
-      ++Count[i];
+      lRows[end] = k;
+      Block<D>(lValues + static_cast<std::ptrdiff_t>(end) * Area) = lki;
+      ++count[i];
     }
     // y is all zero again here (every block of row k's pattern was taken
     // out), so the next attempt can start from this point of failure.
@@ -236,29 +248,37 @@ void BlockLDLT::solveBlocks(double* x) const
   using Vector = Eigen::Matrix<double, D, 1>;
   constexpr int Area = D * D;
   const int n = Blocks;
+  // Raw pointers (x could alias the vectors' fields as far as the compiler
+  // knows) and the backward sweep's block accumulated in registers.
+  const double* const lValues = Value.data();
+  const double* const inverseD = InverseD.data();
+  const int* const lRows = Row.data();
+  const int* const lStart = Start.data();
+  // Forward: z = L^-1 x, by columns.
   for (int j = 0; j < n; ++j)
   {
     const Vector xj = Segment<D>(x + static_cast<std::ptrdiff_t>(j) * D);
-    for (int p = Start[j]; p < Start[j + 1]; ++p)
+    const int end = lStart[j + 1];
+    for (int p = lStart[j]; p < end; ++p)
     {
-      Segment<D>(x + static_cast<std::ptrdiff_t>(Row[p]) * D).noalias() -=
-        ConstBlock<D>(Value.data() + static_cast<std::ptrdiff_t>(p) * Area) * xj;
+      Segment<D>(x + static_cast<std::ptrdiff_t>(lRows[p]) * D).noalias() -=
+        ConstBlock<D>(lValues + static_cast<std::ptrdiff_t>(p) * Area) * xj;
     }
   }
-  for (int j = 0; j < n; ++j)
-  {
-    Segment<D> xj(x + static_cast<std::ptrdiff_t>(j) * D);
-    const Vector v = xj;
-    xj.noalias() = ConstBlock<D>(InverseD.data() + static_cast<std::ptrdiff_t>(j) * Area) * v;
-  }
+  // Backward with the diagonal: x_j = D_j^-1 z_j - sum_p L_pj^T x_row(p),
+  // the rows below j being final already (z_j is untouched until here).
   for (int j = n - 1; j >= 0; --j)
   {
     Segment<D> xj(x + static_cast<std::ptrdiff_t>(j) * D);
-    for (int p = Start[j]; p < Start[j + 1]; ++p)
+    const Vector zj = xj;
+    Vector v = ConstBlock<D>(inverseD + static_cast<std::ptrdiff_t>(j) * Area) * zj;
+    const int end = lStart[j + 1];
+    for (int p = lStart[j]; p < end; ++p)
     {
-      xj.noalias() -= ConstBlock<D>(Value.data() + static_cast<std::ptrdiff_t>(p) * Area).transpose() *
-        Segment<D>(x + static_cast<std::ptrdiff_t>(Row[p]) * D);
+      v.noalias() -= ConstBlock<D>(lValues + static_cast<std::ptrdiff_t>(p) * Area).transpose() *
+        Segment<D>(x + static_cast<std::ptrdiff_t>(lRows[p]) * D);
     }
+    xj = v;
   }
 }
 

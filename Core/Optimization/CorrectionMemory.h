@@ -26,10 +26,19 @@ public:
   CorrectionMemory(int capacity, Eigen::Index n);
 
   int capacity() const { return Capacity; }
+  /// Size n of each vector.
+  Eigen::Index dimension() const { return N; }
   int size() const { return Count; }
   bool empty() const { return Count == 0; }
   /// Forgets all pairs (keeps the storage).
   void clear() { Count = 0; }
+  /// As newly constructed (no pairs, the ring starts at slot 0), keeping
+  /// the storage: an optimizer reuses one memory for its runs.
+  void reset()
+  {
+    Count = 0;
+    Newest = Capacity - 1;
+  }
 
   /// Storage for the next pair, to be filled by the caller; it overwrites
   /// the oldest pair once the memory is full, and joins the memory only

@@ -67,7 +67,15 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
   Eigen::VectorXd d(n);
   Eigen::VectorXd xTrial(n);
   Eigen::VectorXd gTrial(n);
-  CorrectionMemory pairs(Memory, n);
+  if (Pairs && Pairs->capacity() == Memory && Pairs->dimension() == n)
+  {
+    Pairs->reset();
+  }
+  else
+  {
+    Pairs.emplace(Memory, n);
+  }
+  CorrectionMemory& pairs = *Pairs;
 
   long long evaluations = 1;
   double f = objective.evaluate(x, g);

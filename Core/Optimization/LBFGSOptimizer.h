@@ -27,11 +27,13 @@
 #ifndef CVT_OPTIMIZATION_LBFGSOPTIMIZER_H
 #define CVT_OPTIMIZATION_LBFGSOPTIMIZER_H
 
+#include "Optimization/CorrectionMemory.h"
 #include "Optimization/InitialInverseHessian.h"
 #include "Optimization/MoreThuenteLineSearch.h"
 #include "Optimization/Optimizer.h"
 
 #include <memory>
+#include <optional>
 
 namespace cvt
 {
@@ -60,6 +62,10 @@ private:
   int Memory;
   std::shared_ptr<InitialInverseHessian> H0;
   MoreThuenteLineSearch::Parameters LineSearchParameters;
+  // The correction pairs, kept from one run to the next when M and n are
+  // the same: 2 M vectors of n doubles (1.3 MB for M = 20, 2000 planar
+  // sites), whose page faults on a virtual machine cost ~3 ms per run.
+  std::optional<CorrectionMemory> Pairs;
 };
 
 } // namespace cvt

@@ -66,7 +66,14 @@ struct ModifiedCholesky::Impl
   std::vector<int> BlockPosition;               // block -> position of the last AMD
   std::vector<int> OrderedStart, OrderedRows;   // block graph of the last AMD
   long long OrderedFill = 0;                    // blocks of L right after it
-  void analyse(const SparseMatrix& h, int blockSize, bool reuseOrdering);
+  // Workspace of analyse(), kept between calls: the block graph of h, the
+  // upper block pattern of P B P^T, the entries of h bucketed by the block
+  // column they go to.
+  std::vector<int> GraphStart, GraphRows, UpperStart, UpperRows, Marker, BucketStart, BucketColumns;
+  std::vector<Eigen::Index> BucketEntries;
+  void analyse(const SparseMatrix& h, int blockSize);
+  void order(int blocks);                   // AMD of the block graph -> BlockPosition
+  void analyseOrdered(int blocks, int bs);  // upper pattern + BlockLDLT::analyze
 
   // Entries in exactly one of the block graph and the graph of the last
   // ordering (rows sorted within columns in both).
@@ -105,81 +112,45 @@ struct ModifiedCholesky::Impl
   }
 };
 
-void ModifiedCholesky::Impl::analyse(const SparseMatrix& h, int blockSize, bool reuseOrdering)
+void ModifiedCholesky::Impl::order(int blocks)
 {
-  const Eigen::Index n = h.rows();
-  PatternOuter.assign(h.outerIndexPtr(), h.outerIndexPtr() + h.outerSize() + 1);
-  if (PatternInner.capacity() < static_cast<std::size_t>(h.nonZeros()))
+  OrderedStart = GraphStart;
+  OrderedRows = GraphRows;
+  SparseMatrix graph(blocks, blocks);
+  graph.resizeNonZeros(static_cast<Eigen::Index>(GraphRows.size()));
+  std::copy(GraphStart.begin(), GraphStart.end(), graph.outerIndexPtr());
+  std::copy(GraphRows.begin(), GraphRows.end(), graph.innerIndexPtr());
+  std::fill(graph.valuePtr(), graph.valuePtr() + graph.nonZeros(), 1.0);
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> order;
+  // Eigen's orderings return the elimination order: indices()[new] = old.
+  // The block graph is symmetric already (h is), so the AMD kernel is
+  // called directly: AMDOrdering would first form G + G^T.
+  Eigen::internal::minimum_degree_ordering(graph, order);
+  BlockPosition.resize(static_cast<std::size_t>(blocks));
+  for (int p = 0; p < blocks; ++p)
   {
-    PatternInner.reserve(static_cast<std::size_t>(h.nonZeros() + h.nonZeros() / 4));
+    BlockPosition[static_cast<std::size_t>(order.indices()[p])] = p;
   }
-  PatternInner.assign(h.innerIndexPtr(), h.innerIndexPtr() + h.nonZeros());
-  const int bs = blockSize >= 1 && blockSize <= 3 && n % blockSize == 0 ? blockSize : 1;
+}
 
-  // AMD on the block graph (pattern of h, blocks of bs unknowns), expanded to the unknowns with each
-  // block kept contiguous.
-  const int blocks = static_cast<int>(n / bs);
-  std::vector<int> marker(static_cast<std::size_t>(blocks), -1);
-  std::vector<int> graphStart(static_cast<std::size_t>(blocks) + 1, 0), graphRows;
-  graphRows.reserve(static_cast<std::size_t>(h.nonZeros() / (bs * bs) + blocks));
-  for (int bc = 0; bc < blocks; ++bc)
-  {
-    for (Eigen::Index c = bc * bs; c < (bc + 1) * bs; ++c)
-    {
-      for (Eigen::Index k = h.outerIndexPtr()[c]; k < h.outerIndexPtr()[c + 1]; ++k)
-      {
-        const int br = static_cast<int>(h.innerIndexPtr()[k] / bs);
-        if (marker[static_cast<std::size_t>(br)] != bc)
-        {
-          marker[static_cast<std::size_t>(br)] = bc;
-          graphRows.push_back(br);
-        }
-      }
-    }
-    graphStart[static_cast<std::size_t>(bc) + 1] = static_cast<int>(graphRows.size());
-  }
-  reuseOrdering = reuseOrdering && BlockPosition.size() == static_cast<std::size_t>(blocks) &&
-    changedEntries(graphStart, graphRows) <=
-      ReorderChangedFraction * static_cast<double>(graphRows.size());
-  if (!reuseOrdering)
-  {
-    OrderedStart = graphStart;
-    OrderedRows = graphRows;
-    SparseMatrix graph(blocks, blocks);
-    graph.resizeNonZeros(static_cast<Eigen::Index>(graphRows.size()));
-    std::copy(graphStart.begin(), graphStart.end(), graph.outerIndexPtr());
-    std::copy(graphRows.begin(), graphRows.end(), graph.innerIndexPtr());
-    std::fill(graph.valuePtr(), graph.valuePtr() + graph.nonZeros(), 1.0);
-    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> order;
-    // Eigen's orderings return the elimination order: indices()[new] = old.
-    // The block graph is symmetric already (h is), so the AMD kernel is
-    // called directly: AMDOrdering would first form G + G^T.
-    Eigen::internal::minimum_degree_ordering(graph, order);
-    BlockPosition.resize(static_cast<std::size_t>(blocks));
-    for (int p = 0; p < blocks; ++p)
-    {
-      BlockPosition[static_cast<std::size_t>(order.indices()[p])] = p;
-    }
-  }
-  const std::vector<int>& position = BlockPosition;
-  Permutation.resize(static_cast<std::size_t>(n));
-  for (Eigen::Index i = 0; i < n; ++i)
-  {
-    Permutation[static_cast<std::size_t>(i)] =
-      position[static_cast<std::size_t>(i / bs)] * bs + static_cast<int>(i % bs);
-  }
-
+void ModifiedCholesky::Impl::analyseOrdered(int blocks, int bs)
+{
   // Upper block triangle of P B P^T by block columns, from both triangles
-  // of the block graph, with every diagonal block.
-  std::vector<int> start(static_cast<std::size_t>(blocks) + 1, 0);
+  // of the block graph, with every diagonal block: sorted, duplicates (an
+  // edge seen from both ends) removed.
+  const std::vector<int>& position = BlockPosition;
+  std::vector<int>& start = UpperStart;
+  std::vector<int>& rows = UpperRows;
+  start.assign(static_cast<std::size_t>(blocks) + 2, 0);
   const auto forEachUpper = [&](auto&& visit) {
     for (int bc = 0; bc < blocks; ++bc)
     {
       const int pc = position[static_cast<std::size_t>(bc)];
       visit(pc, pc);
-      for (int q = graphStart[static_cast<std::size_t>(bc)]; q < graphStart[static_cast<std::size_t>(bc) + 1]; ++q)
+      for (int q = GraphStart[static_cast<std::size_t>(bc)];
+           q < GraphStart[static_cast<std::size_t>(bc) + 1]; ++q)
       {
-        const int pr = position[static_cast<std::size_t>(graphRows[static_cast<std::size_t>(q)])];
+        const int pr = position[static_cast<std::size_t>(GraphRows[static_cast<std::size_t>(q)])];
         if (pr != pc)
         {
           visit(std::min(pr, pc), std::max(pr, pc));
@@ -187,16 +158,17 @@ void ModifiedCholesky::Impl::analyse(const SparseMatrix& h, int blockSize, bool 
       }
     }
   };
-  std::vector<int> counts(static_cast<std::size_t>(blocks), 0);
-  forEachUpper([&](int, int col) { ++counts[static_cast<std::size_t>(col)]; });
+  // Counts in start[c + 2], then prefix sums: start[c + 1] is where column
+  // c is filled from, and ends as its end.
+  forEachUpper([&](int, int col) { ++start[static_cast<std::size_t>(col) + 2]; });
   for (int c = 0; c < blocks; ++c)
   {
-    start[static_cast<std::size_t>(c) + 1] = start[static_cast<std::size_t>(c)] + counts[static_cast<std::size_t>(c)];
+    start[static_cast<std::size_t>(c) + 2] += start[static_cast<std::size_t>(c) + 1];
   }
-  std::vector<int> rows(static_cast<std::size_t>(start.back()));
-  std::vector<int> fill(start.begin(), start.end() - 1);
-  forEachUpper([&](int row, int col) { rows[static_cast<std::size_t>(fill[static_cast<std::size_t>(col)]++)] = row; });
-  // Sorted, duplicates (an edge seen from both ends) removed.
+  rows.resize(static_cast<std::size_t>(start[static_cast<std::size_t>(blocks) + 1]));
+  forEachUpper([&](int row, int col) {
+    rows[static_cast<std::size_t>(start[static_cast<std::size_t>(col) + 1]++)] = row;
+  });
   int kept = 0;
   for (int c = 0; c < blocks; ++c)
   {
@@ -208,34 +180,94 @@ void ModifiedCholesky::Impl::analyse(const SparseMatrix& h, int blockSize, bool 
     kept = static_cast<int>(std::copy(first, unique, rows.begin() + kept) - rows.begin());
   }
   start[static_cast<std::size_t>(blocks)] = kept;
+  start.resize(static_cast<std::size_t>(blocks) + 1);
   rows.resize(static_cast<std::size_t>(kept));
   LDLT.analyze(bs, start, rows);
+}
+
+void ModifiedCholesky::Impl::analyse(const SparseMatrix& h, int blockSize)
+{
+  const Eigen::Index n = h.rows();
+  PatternOuter.assign(h.outerIndexPtr(), h.outerIndexPtr() + h.outerSize() + 1);
+  if (PatternInner.capacity() < static_cast<std::size_t>(h.nonZeros()))
+  {
+    PatternInner.reserve(static_cast<std::size_t>(h.nonZeros() + h.nonZeros() / 4));
+  }
+  PatternInner.assign(h.innerIndexPtr(), h.innerIndexPtr() + h.nonZeros());
+  const int bs = blockSize >= 1 && blockSize <= 3 && n % blockSize == 0 ? blockSize : 1;
+  const int area = bs * bs;
+
+  // The block graph: pattern of h, blocks of bs unknowns.
+  const int blocks = static_cast<int>(n / bs);
+  std::vector<int>& marker = Marker;
+  marker.assign(static_cast<std::size_t>(blocks), -1);
+  GraphStart.assign(static_cast<std::size_t>(blocks) + 1, 0);
+  GraphRows.clear();
+  GraphRows.reserve(static_cast<std::size_t>(h.nonZeros() / area + blocks));
+  for (int bc = 0; bc < blocks; ++bc)
+  {
+    for (Eigen::Index c = bc * bs; c < (bc + 1) * bs; ++c)
+    {
+      for (Eigen::Index k = h.outerIndexPtr()[c]; k < h.outerIndexPtr()[c + 1]; ++k)
+      {
+        const int br = static_cast<int>(h.innerIndexPtr()[k] / bs);
+        if (marker[static_cast<std::size_t>(br)] != bc)
+        {
+          marker[static_cast<std::size_t>(br)] = bc;
+          GraphRows.push_back(br);
+        }
+      }
+    }
+    GraphStart[static_cast<std::size_t>(bc) + 1] = static_cast<int>(GraphRows.size());
+  }
+
+  // AMD on the block graph, expanded to the unknowns with each block kept
+  // contiguous; the last order is kept while the graph changed little
+  // (ReorderChangedFraction) and the fill stays within RefillFactor of the
+  // fill right after that ordering. The fill is known from the symbolic
+  // analysis alone, before any value is mapped.
+  const bool reuseOrdering = BlockPosition.size() == static_cast<std::size_t>(blocks) &&
+    changedEntries(GraphStart, GraphRows) <=
+      ReorderChangedFraction * static_cast<double>(GraphRows.size());
+  if (!reuseOrdering)
+  {
+    order(blocks);
+  }
+  analyseOrdered(blocks, bs);
   if (!reuseOrdering)
   {
     OrderedFill = LDLT.factorBlocks();
   }
-  const std::size_t valueCount = rows.size() * static_cast<std::size_t>(bs * bs);
+  else if (static_cast<double>(LDLT.factorBlocks()) > RefillFactor * static_cast<double>(OrderedFill))
+  {
+    order(blocks);
+    analyseOrdered(blocks, bs);
+    OrderedFill = LDLT.factorBlocks();
+  }
+  const std::vector<int>& position = BlockPosition;
+  Permutation.resize(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    Permutation[static_cast<std::size_t>(i)] =
+      position[static_cast<std::size_t>(i / bs)] * bs + static_cast<int>(i % bs);
+  }
+  const std::vector<int>& start = UpperStart;
+  const std::vector<int>& rows = UpperRows;
+  const std::size_t valueCount = rows.size() * static_cast<std::size_t>(area);
   if (Values.capacity() < valueCount)
   {
     Values.reserve(valueCount + valueCount / 4);
   }
   Values.assign(valueCount, 0.0);
 
-  // Where each entry of h goes: block (pr / bs, pc / bs) at offsets
-  // (pr % bs, pc % bs), column-major, when that block is stored.
-  const auto slotOf = [&](int pr, int pc) -> Eigen::Index {
-    const int br = pr / bs, bc = pc / bs;
-    if (br > bc)
-    {
-      return -1;
-    }
-    const auto first = rows.begin() + start[static_cast<std::size_t>(bc)];
-    const auto last = rows.begin() + start[static_cast<std::size_t>(bc) + 1];
-    const Eigen::Index block = std::lower_bound(first, last, br) - rows.begin();
-    return block * bs * bs + (pc % bs) * bs + (pr % bs);
-  };
-  // Headroom: the pattern grows and shrinks by a few flips between calls.
+  // Where each entry (r, c), r >= c, of h goes: B(P[r], P[c]) and its
+  // mirror B(P[c], P[r]), each when that position lies in the stored upper
+  // block triangle (a block at (pr / bs, pc / bs), offsets (pr % bs, pc % bs),
+  // column-major). Both lie in block column max(P[r], P[c]) / bs: the
+  // entries are bucketed by that column, whose rows are then scattered into
+  // `marker` (block row -> stored block), so that every look-up is O(1).
   const std::size_t entries = static_cast<std::size_t>(h.nonZeros());
+  // Headroom: the pattern grows and shrinks by a few flips between calls.
   for (std::vector<Eigen::Index>* slots : { &Slot, &MirrorSlot })
   {
     if (slots->capacity() < entries)
@@ -244,26 +276,73 @@ void ModifiedCholesky::Impl::analyse(const SparseMatrix& h, int blockSize, bool 
     }
     slots->assign(entries, -1);
   }
+  std::vector<int>& bucketStart = BucketStart;
+  bucketStart.assign(static_cast<std::size_t>(blocks) + 2, 0);
+  const auto targetColumn = [&](Eigen::Index r, Eigen::Index c) {
+    return std::max(Permutation[static_cast<std::size_t>(r)], Permutation[static_cast<std::size_t>(c)]) / bs;
+  };
   for (Eigen::Index c = 0; c < n; ++c)
   {
     for (Eigen::Index k = h.outerIndexPtr()[c]; k < h.outerIndexPtr()[c + 1]; ++k)
     {
       const Eigen::Index r = h.innerIndexPtr()[k];
-      if (r < c)
+      if (r >= c)
       {
-        continue; // the lower triangle is read, mirrored
+        ++bucketStart[static_cast<std::size_t>(targetColumn(r, c)) + 2];
       }
-      const int pr = Permutation[static_cast<std::size_t>(r)];
-      const int pc = Permutation[static_cast<std::size_t>(c)];
-      Slot[static_cast<std::size_t>(k)] = slotOf(pr, pc);
-      MirrorSlot[static_cast<std::size_t>(k)] = slotOf(pc, pr);
     }
   }
+  for (int b = 0; b < blocks; ++b)
+  {
+    bucketStart[static_cast<std::size_t>(b) + 2] += bucketStart[static_cast<std::size_t>(b) + 1];
+  }
+  std::vector<Eigen::Index>& bucketEntries = BucketEntries;
+  std::vector<int>& bucketColumns = BucketColumns;
+  bucketEntries.resize(static_cast<std::size_t>(bucketStart[static_cast<std::size_t>(blocks) + 1]));
+  bucketColumns.resize(bucketEntries.size());
+  for (Eigen::Index c = 0; c < n; ++c)
+  {
+    for (Eigen::Index k = h.outerIndexPtr()[c]; k < h.outerIndexPtr()[c + 1]; ++k)
+    {
+      const Eigen::Index r = h.innerIndexPtr()[k];
+      if (r >= c)
+      {
+        const std::size_t at = static_cast<std::size_t>(bucketStart[static_cast<std::size_t>(targetColumn(r, c)) + 1]++);
+        bucketEntries[at] = k;
+        bucketColumns[at] = static_cast<int>(c);
+      }
+    }
+  }
+  for (int bc = 0; bc < blocks; ++bc)
+  {
+    for (int q = start[static_cast<std::size_t>(bc)]; q < start[static_cast<std::size_t>(bc) + 1]; ++q)
+    {
+      marker[static_cast<std::size_t>(rows[static_cast<std::size_t>(q)])] = q;
+    }
+    for (int e = bucketStart[static_cast<std::size_t>(bc)]; e < bucketStart[static_cast<std::size_t>(bc) + 1]; ++e)
+    {
+      const Eigen::Index k = bucketEntries[static_cast<std::size_t>(e)];
+      const int pr = Permutation[static_cast<std::size_t>(h.innerIndexPtr()[k])];
+      const int pc = Permutation[static_cast<std::size_t>(bucketColumns[static_cast<std::size_t>(e)])];
+      if (pr / bs <= pc / bs) // B(pr, pc) is in block column pc / bs == bc
+      {
+        Slot[static_cast<std::size_t>(k)] =
+          static_cast<Eigen::Index>(marker[static_cast<std::size_t>(pr / bs)]) * area + (pc % bs) * bs + (pr % bs);
+      }
+      if (pc / bs <= pr / bs) // B(pc, pr) is in block column pr / bs == bc
+      {
+        MirrorSlot[static_cast<std::size_t>(k)] =
+          static_cast<Eigen::Index>(marker[static_cast<std::size_t>(pc / bs)]) * area + (pr % bs) * bs + (pc % bs);
+      }
+    }
+  }
+  // The diagonal block is the last of its column (rows sorted, all <= the column).
   DiagonalSlot.resize(static_cast<std::size_t>(n));
   for (Eigen::Index i = 0; i < n; ++i)
   {
     const int p = Permutation[static_cast<std::size_t>(i)];
-    DiagonalSlot[static_cast<std::size_t>(i)] = slotOf(p, p);
+    DiagonalSlot[static_cast<std::size_t>(i)] =
+      static_cast<Eigen::Index>(start[static_cast<std::size_t>(p / bs) + 1] - 1) * area + (p % bs) * bs + (p % bs);
   }
   Analysed = true;
 }
@@ -273,21 +352,49 @@ ModifiedCholesky::ModifiedCholesky(Variant variant)
 {
 }
 
+namespace
+{
+void validate(const ModifiedCholesky::Parameters& parameters)
+{
+  if (!(parameters.InitialShift > 0.0) || !std::isfinite(parameters.InitialShift))
+  {
+    throw InvalidArgumentError("modified Cholesky: the initial shift must be finite and > 0, got " +
+      std::to_string(parameters.InitialShift));
+  }
+  if (!(parameters.PivotTolerance >= 0.0) || !(parameters.PivotTolerance < 1.0))
+  {
+    throw InvalidArgumentError("modified Cholesky: the pivot tolerance must be in [0, 1), got " +
+      std::to_string(parameters.PivotTolerance));
+  }
+}
+} // namespace
+
 ModifiedCholesky::ModifiedCholesky(Variant variant, const Parameters& parameters)
   : Kind(variant)
   , Params(parameters)
   , Internals(std::make_unique<Impl>())
 {
-  if (!(Params.InitialShift > 0.0) || !std::isfinite(Params.InitialShift))
-  {
-    throw InvalidArgumentError("modified Cholesky: the initial shift must be finite and > 0, got " +
-      std::to_string(Params.InitialShift));
-  }
-  if (!(Params.PivotTolerance >= 0.0) || !(Params.PivotTolerance < 1.0))
-  {
-    throw InvalidArgumentError("modified Cholesky: the pivot tolerance must be in [0, 1), got " +
-      std::to_string(Params.PivotTolerance));
-  }
+  validate(Params);
+}
+
+void ModifiedCholesky::restart(const Parameters& parameters)
+{
+  validate(parameters);
+  Params = parameters;
+  Impl& d = *Internals;
+  // What makes the next factorize() behave as on a new object: no analysis,
+  // no ordering, no last shift. The buffers stay allocated.
+  d.Analysed = false;
+  d.PatternOuter.clear();
+  d.PatternInner.clear();
+  d.BlockPosition.clear();
+  d.OrderedStart.clear();
+  d.OrderedRows.clear();
+  d.OrderedFill = 0;
+  d.LastShift = 0.0;
+  Stats = Statistics();
+  Rows = 0;
+  Factorized = false;
 }
 
 ModifiedCholesky::~ModifiedCholesky() = default;
@@ -341,11 +448,7 @@ void ModifiedCholesky::factorize(const SparseMatrix& h)
   Stats.ReusedAnalysis = d.samePattern(h);
   if (!Stats.ReusedAnalysis)
   {
-    d.analyse(h, Params.BlockSize, true);
-    if (static_cast<double>(d.LDLT.factorBlocks()) > RefillFactor * static_cast<double>(d.OrderedFill))
-    {
-      d.analyse(h, Params.BlockSize, false);
-    }
+    d.analyse(h, Params.BlockSize);
   }
   Eigen::VectorXd weight = Eigen::VectorXd::Zero(n);
   for (Eigen::Index c = 0; c < n; ++c)

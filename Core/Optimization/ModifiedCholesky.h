@@ -72,6 +72,13 @@ public:
 
   Variant variant() const { return Kind; }
 
+  /// Starts afresh with `parameters`: the next factorize() computes a new
+  /// ordering and starts its shifts from zero, exactly as on a newly
+  /// constructed object, but the workspace stays allocated (on a virtual
+  /// machine the page faults of fresh megabyte buffers cost as much as a
+  /// factorisation). Throws InvalidArgumentError like the constructor.
+  void restart(const Parameters& parameters);
+
   /// Factors a positive-definite modification of the symmetric matrix h
   /// (both triangles given; only the lower one is read). Throws
   /// InvalidArgumentError for a non-square or empty matrix, NumericalError

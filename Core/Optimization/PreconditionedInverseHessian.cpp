@@ -42,10 +42,11 @@ int PreconditionedInverseHessian::prepare(Objective& objective, int k, const Eig
   }
   if (k == 0 || Cholesky.rows() != x.size())
   {
-    // A new run: the ordering works on the graph of the sites.
+    // A new run: the ordering works on the graph of the sites. Restarted,
+    // not rebuilt: the factor's buffers of the last run are reused.
     ModifiedCholesky::Parameters parameters;
     parameters.BlockSize = objective.dimension();
-    Cholesky = ModifiedCholesky(Cholesky.variant(), parameters);
+    Cholesky.restart(parameters);
   }
   objective.evaluate(x, Gradient, &Hessian);
   Cholesky.factorize(Hessian);

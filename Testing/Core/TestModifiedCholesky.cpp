@@ -13,6 +13,8 @@
 
 #include <Eigen/Dense>
 
+#include <cstring>
+
 namespace
 {
 using namespace cvt;
@@ -183,4 +185,68 @@ TEST(ModifiedCholesky, RejectsBadInput)
   ModifiedCholesky::Parameters p;
   p.InitialShift = 0.0;
   EXPECT_THROW(ModifiedCholesky(Variant::ShiftedLDLT, p), InvalidArgumentError);
+}
+
+TEST(ModifiedCholesky, ChangedPatternsAreFactoredExactlyWithTheKeptOrdering)
+{
+  // The sites move a little between factorisations: the Delaunay graph
+  // changes by a few flips, the ordering of the first call is kept or
+  // recomputed, and every factor is still exactly that of H + tau diag(w).
+  const PolygonDomain domain = exampleThreeOctagon();
+  const int n = 80;
+  PlanarCVTObjective objective(domain, Density(), n);
+  Eigen::VectorXd x = uniformSites(domain, n, 11), g;
+  const Eigen::VectorXd direction = uniformSites(domain, n, 12) - x;
+  ModifiedCholesky::Parameters parameters;
+  parameters.BlockSize = 2;
+  ModifiedCholesky c(Variant::ShiftedLDLT, parameters);
+  Eigen::SparseMatrix<double> h;
+  int changedPatterns = 0;
+  for (int step = 0; step < 6; ++step)
+  {
+    objective.evaluate(x + 0.02 * step * direction, g, &h);
+    c.factorize(h);
+    if (step > 0 && !c.statistics().ReusedAnalysis)
+    {
+      ++changedPatterns;
+    }
+    const Eigen::MatrixXd dense = Eigen::MatrixXd(h);
+    const Eigen::VectorXd columnNorms = dense.colwise().norm().transpose();
+    const Eigen::MatrixXd modified =
+      dense + c.statistics().Shift * Eigen::MatrixXd(columnNorms.asDiagonal());
+    EXPECT_LT((modified * inverseOf(c) - Eigen::MatrixXd::Identity(2 * n, 2 * n)).norm(),
+      1e-8 * std::sqrt(2.0 * n))
+      << "step " << step;
+  }
+  EXPECT_GE(changedPatterns, 3); // the path crosses Delaunay flips
+}
+
+TEST(ModifiedCholesky, RestartFactorsLikeANewObject)
+{
+  // restart() keeps the buffers only: the factor (ordering, shifts, solve)
+  // is bit for bit that of a newly constructed object.
+  const Eigen::SparseMatrix<double> first = randomCVTHessian(70, 5);
+  const Eigen::SparseMatrix<double> second = randomCVTHessian(90, 6);
+  ModifiedCholesky::Parameters parameters;
+  parameters.BlockSize = 2;
+  ModifiedCholesky reused(Variant::ShiftedLDLT, parameters);
+  reused.factorize(first);
+  ASSERT_GT(reused.statistics().Shift, 0.0); // leaves a last shift behind
+  reused.restart(parameters);
+  EXPECT_FALSE(reused.isFactorized());
+  reused.factorize(second);
+  ModifiedCholesky fresh(Variant::ShiftedLDLT, parameters);
+  fresh.factorize(second);
+  EXPECT_EQ(reused.statistics().Shift, fresh.statistics().Shift);
+  EXPECT_EQ(reused.statistics().Attempts, fresh.statistics().Attempts);
+  EXPECT_FALSE(reused.statistics().ReusedAnalysis);
+  const Eigen::VectorXd r = Eigen::VectorXd::LinSpaced(second.rows(), -1.0, 1.0);
+  Eigen::VectorXd a, b;
+  reused.solve(r, a);
+  fresh.solve(r, b);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(0, std::memcmp(a.data(), b.data(), sizeof(double) * std::size_t(a.size())));
+  ModifiedCholesky::Parameters bad;
+  bad.PivotTolerance = 1.0;
+  EXPECT_THROW(reused.restart(bad), InvalidArgumentError);
 }

@@ -120,3 +120,41 @@ TEST(PreconditionedLBFGS, ReachesTheToleranceOnAModerateProblem)
     }
   }
 }
+
+TEST(PreconditionedLBFGS, AnOptimizerRunTwiceRepeatsItsRun)
+{
+  // The optimizer keeps its correction pairs and the factor's buffers from
+  // one run to the next (also across a problem of another size): each run
+  // is bit for bit that of a new optimizer.
+  const PolygonDomain domain = exampleThreeOctagon();
+  const auto solve = [&](Optimizer& optimizer, int sites, Eigen::VectorXd& x) {
+    PlanarCVTObjective objective(domain, Density(), sites);
+    x = uniformSites(domain, sites, 23);
+    return optimizer.minimize(objective, x);
+  };
+  for (Method method : { Method::PLBFGS, Method::LBFGS })
+  {
+    MethodParameters p;
+    p.LBFGSMemory = 20;
+    p.HessianUpdatePeriod = 5;
+    p.GradientTolerance = 1e-9;
+    const auto reused = makeOptimizer(method, p);
+    Eigen::VectorXd first, other, second, reference;
+    const OptimizationResult a = solve(*reused, 120, first);
+    solve(*reused, 90, other);
+    const OptimizationResult b = solve(*reused, 120, second);
+    const OptimizationResult c = solve(*makeOptimizer(method, p), 120, reference);
+    ASSERT_TRUE(a.converged()) << reused->name() << ": " << a.Message;
+    for (const auto* run : { &b, &c })
+    {
+      ASSERT_EQ(run->History.size(), a.History.size()) << reused->name();
+      for (std::size_t i = 0; i < a.History.size(); ++i)
+      {
+        EXPECT_EQ(run->History[i].Energy, a.History[i].Energy) << reused->name() << ", iteration " << i;
+        EXPECT_EQ(run->History[i].Evaluations, a.History[i].Evaluations) << reused->name();
+      }
+    }
+    EXPECT_TRUE(second == first) << reused->name();
+    EXPECT_TRUE(reference == first) << reused->name();
+  }
+}
