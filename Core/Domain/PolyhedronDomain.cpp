@@ -1005,8 +1005,14 @@ double PolyhedronDomain::admissibleStep(const Point3& x, const Point3& d, double
         {
           return;
         }
+        // A triangle met behind x (the domain is not convex) cannot stop
+        // it; one through x itself (x on the boundary, hit ~ 0) can, and
+        // the containment check below catches what rounding lets through.
         const double hit = e2.dot(qv) / det;
-        t = std::min(t, std::max(0.0, hit));
+        if (hit >= 0.0)
+        {
+          t = std::min(t, hit);
+        }
       });
   }
   t = std::clamp(t, 0.0, tMax);

@@ -3,6 +3,8 @@
 // volume, also for the Stanford bunny), containment, step control; and the
 // random sites in a volume.
 #include "Common/Errors.h"
+#include "Common/Random.h"
+#include "Density/Density.h"
 #include "Domain/PolyhedronDomain.h"
 #include "Integration/TetrahedronIntegrals.h"
 #include "Sampling/RandomSitesInVolume.h"
@@ -20,10 +22,12 @@
   if (!cvt::PolyhedronDomain::canTetrahedralize())                                               \
   GTEST_SKIP() << "built without TetGen (libtet1.5-dev): non-convex surfaces are rejected"
 
+using cvt::Density;
 using cvt::InvalidDomainError;
 using cvt::InvalidSitesError;
 using cvt::Point3;
 using cvt::PolyhedronDomain;
+using cvt::RandomGenerator;
 using namespace cvt::testing;
 
 namespace
@@ -326,6 +330,52 @@ TEST(PolyhedronDomain, AdmissibleStep)
   EXPECT_NEAR(ell.admissibleStep(start, Point3(0, 1, 0), 5.0), 1.5, 1e-9);
   EXPECT_EQ(ell.closestPoint(Point3(0.5, 0.5, 0.5)), Point3(0.5, 0.5, 0.5));
   EXPECT_NEAR((ell.closestPoint(Point3(1.5, 1.25, 0.5)) - Point3(1.5, 1.0, 0.5)).norm(), 0.0, 1e-14);
+}
+
+TEST(PolyhedronDomain, AdmissibleStepMatchesMarchingOnNonConvexDomains)
+{
+  // The first exit along x + t d against an independent search: march
+  // with contains() in small steps, then bisect. Boundary triangles behind
+  // the site (met at t < 0) must not block it.
+  CVT_REQUIRE_TETGEN();
+  for (const Surface& s : { lShapedPrism(), bunny() })
+  {
+    const auto domain = PolyhedronDomain::fromSurface(s.Points, s.Triangles);
+    const double size = (domain.upperCorner() - domain.lowerCorner()).norm();
+    const Eigen::VectorXd x = randomSitesInVolume(domain, Density(), 300, 11);
+    RandomGenerator random(4);
+    int blocked = 0;
+    for (Eigen::Index i = 0; i < x.size() / 3; ++i)
+    {
+      const Point3 p = x.segment<3>(3 * i);
+      Point3 d(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+      d *= 0.1 * size / d.norm();
+      const double t = domain.admissibleStep(p, d, 1.0);
+      double inside = 0.0, outside = 1.0;
+      const int steps = 2000;
+      for (int k = 1; k <= steps; ++k)
+      {
+        if (!domain.contains(p + (static_cast<double>(k) / steps) * d))
+        {
+          outside = static_cast<double>(k) / steps;
+          break;
+        }
+        inside = static_cast<double>(k) / steps;
+      }
+      if (outside < 1.0 || inside < 1.0)
+      {
+        for (int k = 0; k < 60; ++k)
+        {
+          const double mid = 0.5 * (inside + outside);
+          (domain.contains(p + mid * d) ? inside : outside) = mid;
+        }
+      }
+      EXPECT_TRUE(domain.contains(p + t * d)) << "site " << i;
+      EXPECT_NEAR(t, inside, 1e-9) << "site " << i;
+      blocked += t == 0.0;
+    }
+    EXPECT_EQ(blocked, 0);
+  }
 }
 
 TEST(RandomSitesInVolume, UniformAndDeterministic)
