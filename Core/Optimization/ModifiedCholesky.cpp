@@ -41,8 +41,10 @@ struct ModifiedCholesky::Impl
   std::vector<int> PatternOuter, PatternInner; // pattern of h last analysed
   bool Analysed = false;
   std::vector<int> Permutation;         // scalar unknown i -> position P[i]
-  std::vector<Eigen::Index> Slot;       // entry k of h -> value of B at (P[r], P[c]), or -1
-  std::vector<Eigen::Index> MirrorSlot; // ... at (P[c], P[r]), or -1
+  // int like h's own indices (a value slot is below nnz(h) + n): half the
+  // memory of Eigen::Index, whose first touch costs page faults.
+  std::vector<int> Slot;                // entry k of h -> value of B at (P[r], P[c]), or -1
+  std::vector<int> MirrorSlot;          // ... at (P[c], P[r]), or -1
   std::vector<Eigen::Index> DiagonalSlot; // unknown i -> value of B(P[i], P[i])
   std::vector<double> Values;           // blocks of P B P^T (BlockLDLT's layout)
   Eigen::VectorXd Scaling;              // S = diag(w_i)^(-1/2)
@@ -69,8 +71,8 @@ struct ModifiedCholesky::Impl
   // Workspace of analyse(), kept between calls: the block graph of h, the
   // upper block pattern of P B P^T, the entries of h bucketed by the block
   // column they go to.
-  std::vector<int> GraphStart, GraphRows, UpperStart, UpperRows, Marker, BucketStart, BucketColumns;
-  std::vector<Eigen::Index> BucketEntries;
+  std::vector<int> GraphStart, GraphRows, UpperStart, UpperRows, Marker, BucketStart;
+  std::vector<int> BucketEntries, BucketColumns; // entry k of h, permuted column P[c]
   void analyse(const SparseMatrix& h, int blockSize);
   void order(int blocks);                   // AMD of the block graph -> BlockPosition
   void analyseOrdered(int blocks, int bs);  // upper pattern + BlockLDLT::analyze
@@ -268,7 +270,7 @@ void ModifiedCholesky::Impl::analyse(const SparseMatrix& h, int blockSize)
   // `marker` (block row -> stored block), so that every look-up is O(1).
   const std::size_t entries = static_cast<std::size_t>(h.nonZeros());
   // Headroom: the pattern grows and shrinks by a few flips between calls.
-  for (std::vector<Eigen::Index>* slots : { &Slot, &MirrorSlot })
+  for (std::vector<int>* slots : { &Slot, &MirrorSlot })
   {
     if (slots->capacity() < entries)
     {
@@ -296,7 +298,7 @@ void ModifiedCholesky::Impl::analyse(const SparseMatrix& h, int blockSize)
   {
     bucketStart[static_cast<std::size_t>(b) + 2] += bucketStart[static_cast<std::size_t>(b) + 1];
   }
-  std::vector<Eigen::Index>& bucketEntries = BucketEntries;
+  std::vector<int>& bucketEntries = BucketEntries;
   std::vector<int>& bucketColumns = BucketColumns;
   bucketEntries.resize(static_cast<std::size_t>(bucketStart[static_cast<std::size_t>(blocks) + 1]));
   bucketColumns.resize(bucketEntries.size());
@@ -308,8 +310,8 @@ void ModifiedCholesky::Impl::analyse(const SparseMatrix& h, int blockSize)
       if (r >= c)
       {
         const std::size_t at = static_cast<std::size_t>(bucketStart[static_cast<std::size_t>(targetColumn(r, c)) + 1]++);
-        bucketEntries[at] = k;
-        bucketColumns[at] = static_cast<int>(c);
+        bucketEntries[at] = static_cast<int>(k);
+        bucketColumns[at] = Permutation[static_cast<std::size_t>(c)];
       }
     }
   }
@@ -321,18 +323,18 @@ void ModifiedCholesky::Impl::analyse(const SparseMatrix& h, int blockSize)
     }
     for (int e = bucketStart[static_cast<std::size_t>(bc)]; e < bucketStart[static_cast<std::size_t>(bc) + 1]; ++e)
     {
-      const Eigen::Index k = bucketEntries[static_cast<std::size_t>(e)];
+      const int k = bucketEntries[static_cast<std::size_t>(e)];
       const int pr = Permutation[static_cast<std::size_t>(h.innerIndexPtr()[k])];
-      const int pc = Permutation[static_cast<std::size_t>(bucketColumns[static_cast<std::size_t>(e)])];
+      const int pc = bucketColumns[static_cast<std::size_t>(e)];
       if (pr / bs <= pc / bs) // B(pr, pc) is in block column pc / bs == bc
       {
         Slot[static_cast<std::size_t>(k)] =
-          static_cast<Eigen::Index>(marker[static_cast<std::size_t>(pr / bs)]) * area + (pc % bs) * bs + (pr % bs);
+          marker[static_cast<std::size_t>(pr / bs)] * area + (pc % bs) * bs + (pr % bs);
       }
       if (pc / bs <= pr / bs) // B(pc, pr) is in block column pr / bs == bc
       {
         MirrorSlot[static_cast<std::size_t>(k)] =
-          static_cast<Eigen::Index>(marker[static_cast<std::size_t>(pc / bs)]) * area + (pr % bs) * bs + (pc % bs);
+          marker[static_cast<std::size_t>(pc / bs)] * area + (pr % bs) * bs + (pc % bs);
       }
     }
   }
@@ -479,7 +481,7 @@ void ModifiedCholesky::factorize(const SparseMatrix& h)
         continue;
       }
       const double v = d.Scaling[r] * h.valuePtr()[k] * d.Scaling[c];
-      for (const Eigen::Index slot :
+      for (const int slot :
         { d.Slot[static_cast<std::size_t>(k)], d.MirrorSlot[static_cast<std::size_t>(k)] })
       {
         if (slot >= 0)
