@@ -31,6 +31,18 @@ public:
   /// d = H0 r.
   virtual void apply(const Eigen::VectorXd& r, Eigen::VectorXd& d) const = 0;
 
+  /// Whether prepare() at iteration k (problem size n) will need the exact
+  /// Hessian at x_k. The optimizer then evaluates x_k with the Hessian
+  /// (every trial point of the line search that may become x_k) and hands
+  /// it over by offerHessian(), so that prepare() does not evaluate x_k a
+  /// second time. Default: never.
+  virtual bool needsHessian(int /*k*/, Eigen::Index /*n*/) const { return false; }
+
+  /// The Hessian at the x of the next prepare() call, from the objective's
+  /// evaluation there; the callee may take h's storage (swap). Default:
+  /// ignored.
+  virtual void offerHessian(Eigen::SparseMatrix<double>& /*h*/) {}
+
   /// Whether apply() carries the scale of the inverse Hessian, so that the
   /// unit step is the natural first trial of the line search. A Hessian
   /// solve does; the scaled identity does not before its first pair (the

@@ -77,8 +77,17 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
   }
   CorrectionMemory& pairs = *Pairs;
 
+  // An H0 that refreshes from the exact Hessian at x_k (P-L-BFGS) gets it
+  // from the evaluation that produced x_k — the start point's, or every
+  // trial of the line search before a refresh — instead of evaluating x_k
+  // once more (InitialInverseHessian::needsHessian / offerHessian).
+  const bool objectiveHasHessian = objective.hasHessian();
+  Eigen::SparseMatrix<double> hessianAtX, trialHessian;
+  bool hessianAtXValid = objectiveHasHessian && H0->needsHessian(0, n);
+  bool trialWithHessian = false;
+
   long long evaluations = 1;
-  double f = objective.evaluate(x, g);
+  double f = objective.evaluate(x, g, hessianAtXValid ? &hessianAtX : nullptr);
   if (!std::isfinite(f) || !g.allFinite())
   {
     throw NumericalError("L-BFGS: the objective is not finite at the start point");
@@ -101,7 +110,7 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
     objectiveAtX = false;
     try
     {
-      fTrial = objective.evaluate(xTrial, gTrial);
+      fTrial = objective.evaluate(xTrial, gTrial, trialWithHessian ? &trialHessian : nullptr);
       value = fTrial;
       slope = gTrial.dot(d);
     }
@@ -145,8 +154,14 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
   for (int k = 0;; ++k)
   {
     trialError.clear();
+    if (hessianAtXValid)
+    {
+      H0->offerHessian(hessianAtX);
+      hessianAtXValid = false;
+    }
     evaluations += H0->prepare(objective, k, x, g, pairs.empty() ? nullptr : &pairs.s(0),
       pairs.empty() ? nullptr : &pairs.y(0));
+    trialWithHessian = objectiveHasHessian && H0->needsHessian(k + 1, n);
 
     // Search direction; if it does not descend (rounding, or an H0 that is
     // not positive definite), forget the pairs, then fall back to -g.
@@ -300,6 +315,11 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
     f = fTrial;
     gNorm = g.norm();
     objectiveAtX = true;
+    if (trialWithHessian)
+    {
+      hessianAtX.swap(trialHessian);
+      hessianAtXValid = true;
+    }
 
     const int iteration = k + 1;
     if (!record(result, iteration, f, gNorm, evaluations))

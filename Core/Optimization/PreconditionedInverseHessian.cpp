@@ -19,6 +19,18 @@ PreconditionedInverseHessian::PreconditionedInverseHessian(
   }
 }
 
+bool PreconditionedInverseHessian::needsHessian(int k, Eigen::Index n) const
+{
+  // The refresh condition of prepare(), k = 0 included.
+  return k == 0 || Period == 0 || k % Period == 0 || !Cholesky.isFactorized() || Cholesky.rows() != n;
+}
+
+void PreconditionedInverseHessian::offerHessian(Eigen::SparseMatrix<double>& h)
+{
+  Hessian.swap(h);
+  HessianOffered = true;
+}
+
 int PreconditionedInverseHessian::prepare(Objective& objective, int k, const Eigen::VectorXd& x,
   const Eigen::VectorXd& /*g*/, const Eigen::VectorXd* /*s*/, const Eigen::VectorXd* /*y*/)
 {
@@ -31,6 +43,8 @@ int PreconditionedInverseHessian::prepare(Objective& objective, int k, const Eig
   // so apply() never runs without a factor).
   const bool refresh = Period == 0 || k % Period == 0 || !Cholesky.isFactorized() ||
     Cholesky.rows() != x.size();
+  const bool offered = HessianOffered && Hessian.rows() == x.size() && Hessian.cols() == x.size();
+  HessianOffered = false; // an offer is for this call only
   if (!refresh)
   {
     return 0;
@@ -48,14 +62,17 @@ int PreconditionedInverseHessian::prepare(Objective& objective, int k, const Eig
     parameters.BlockSize = objective.dimension();
     Cholesky.restart(parameters);
   }
-  objective.evaluate(x, Gradient, &Hessian);
+  if (!offered)
+  {
+    objective.evaluate(x, Gradient, &Hessian);
+  }
   Cholesky.factorize(Hessian);
   ++Refreshes;
   if (Cholesky.statistics().Shift != 0.0)
   {
     ++ShiftedRefreshes;
   }
-  return 1;
+  return offered ? 0 : 1;
 }
 
 void PreconditionedInverseHessian::apply(const Eigen::VectorXd& r, Eigen::VectorXd& d) const

@@ -15,7 +15,9 @@
 //
 // prepare() assembles the Hessian at the current iterate by one extra
 // objective evaluation (returned as 1 so that the optimizer counts it); it
-// is at x, so the objective's state stays there.
+// is at x, so the objective's state stays there. An optimizer that asks
+// needsHessian() evaluates x_k with the Hessian itself and hands it over
+// (offerHessian()); the refresh then costs no evaluation of its own.
 #ifndef CVT_OPTIMIZATION_PRECONDITIONEDINVERSEHESSIAN_H
 #define CVT_OPTIMIZATION_PRECONDITIONEDINVERSEHESSIAN_H
 
@@ -40,6 +42,13 @@ public:
   int prepare(Objective& objective, int k, const Eigen::VectorXd& x, const Eigen::VectorXd& g,
     const Eigen::VectorXd* s, const Eigen::VectorXd* y) override;
 
+  /// True at the iterations that refresh (k mod T = 0, or no factor of
+  /// size n yet).
+  bool needsHessian(int k, Eigen::Index n) const override;
+  /// Kept for the next prepare(), which then factors it instead of
+  /// evaluating the objective again (and counts no extra evaluation).
+  void offerHessian(Eigen::SparseMatrix<double>& h) override;
+
   /// d = Ĥ^-1 r with the Ĥ of the last refresh.
   void apply(const Eigen::VectorXd& r, Eigen::VectorXd& d) const override;
 
@@ -62,6 +71,7 @@ private:
   Eigen::SparseMatrix<double> Hessian;
   int Refreshes = 0;
   int ShiftedRefreshes = 0;
+  bool HessianOffered = false; // Hessian holds the one at the next prepare()'s x
 };
 
 } // namespace cvt

@@ -158,3 +158,83 @@ TEST(PreconditionedLBFGS, AnOptimizerRunTwiceRepeatsItsRun)
     EXPECT_TRUE(reference == first) << reused->name();
   }
 }
+
+namespace
+{
+/// The preconditioner without the hand-over: every refresh evaluates the
+/// objective itself, as before offerHessian() existed.
+class EvaluatingPreconditioner : public InitialInverseHessian
+{
+public:
+  explicit EvaluatingPreconditioner(int period)
+    : Inner(period)
+  {
+  }
+  int prepare(Objective& objective, int k, const Eigen::VectorXd& x, const Eigen::VectorXd& g,
+    const Eigen::VectorXd* s, const Eigen::VectorXd* y) override
+  {
+    return Inner.prepare(objective, k, x, g, s, y);
+  }
+  void apply(const Eigen::VectorXd& r, Eigen::VectorXd& d) const override { Inner.apply(r, d); }
+  std::string describe() const override { return Inner.describe(); }
+  PreconditionedInverseHessian Inner;
+};
+} // namespace
+
+TEST(PreconditionedInverseHessian, HessianOfTheLineSearchsEvaluationEqualsAFreshOne)
+{
+  // The Hessian handed over comes from the objective's evaluation at the
+  // accepted trial point, after the evaluations before it (the triangulation
+  // repaired from them), not from a fresh objective at that point.
+  const PolygonDomain domain = exampleThreeOctagon();
+  const int n = 150;
+  const Eigen::VectorXd x0 = uniformSites(domain, n, 31);
+  PlanarCVTObjective kept(domain, Density(), n);
+  Eigen::VectorXd g, gFresh, x = x0;
+  Eigen::SparseMatrix<double> h, hFresh;
+  kept.evaluate(x, g);
+  for (int step = 1; step <= 4; ++step)
+  {
+    kept.lloydMap(x, x); // the sites move, the Delaunay graph changes
+    kept.evaluate(x, g, &h);
+    PlanarCVTObjective fresh(domain, Density(), n);
+    fresh.evaluate(x, gFresh, &hFresh);
+    ASSERT_EQ(h.rows(), hFresh.rows());
+    EXPECT_LE((Eigen::MatrixXd(h) - Eigen::MatrixXd(hFresh)).norm(), 1e-12 * Eigen::MatrixXd(hFresh).norm())
+      << "step " << step;
+    EXPECT_LE((g - gFresh).norm(), 1e-12 * gFresh.norm()) << "step " << step;
+  }
+}
+
+TEST(PreconditionedLBFGS, RefreshesFromTheLineSearchsEvaluationWithTheSameIterates)
+{
+  // P-L-BFGS takes the Hessian at x_k from the evaluation that produced x_k
+  // (offerHessian) instead of evaluating x_k again: the same iterates, one
+  // evaluation fewer per refresh.
+  const PolygonDomain domain = exampleThreeOctagon();
+  const int sites = 200;
+  const auto run = [&](std::shared_ptr<InitialInverseHessian> h0, Eigen::VectorXd& x) {
+    LBFGSOptimizer optimizer(20);
+    optimizer.setInitialInverseHessian(std::move(h0));
+    optimizer.setGradientTolerance(1e-9);
+    PlanarCVTObjective objective(domain, Density(), sites);
+    x = uniformSites(domain, sites, 41);
+    return optimizer.minimize(objective, x);
+  };
+  const auto handedOver = std::make_shared<PreconditionedInverseHessian>(5);
+  const auto evaluating = std::make_shared<EvaluatingPreconditioner>(5);
+  Eigen::VectorXd a, b;
+  const OptimizationResult ra = run(handedOver, a);
+  const OptimizationResult rb = run(evaluating, b);
+  ASSERT_TRUE(ra.converged()) << ra.Message;
+  ASSERT_EQ(ra.History.size(), rb.History.size());
+  for (std::size_t i = 0; i < ra.History.size(); ++i)
+  {
+    EXPECT_EQ(ra.History[i].Energy, rb.History[i].Energy) << "iteration " << i;
+    EXPECT_EQ(ra.History[i].GradientNorm, rb.History[i].GradientNorm) << "iteration " << i;
+  }
+  EXPECT_TRUE(a == b);
+  ASSERT_GT(handedOver->refreshes(), 2);
+  EXPECT_EQ(handedOver->refreshes(), evaluating->Inner.refreshes());
+  EXPECT_EQ(rb.final().Evaluations - ra.final().Evaluations, handedOver->refreshes());
+}
