@@ -80,9 +80,12 @@ private:
   void decompose(std::vector<CellPiece3D>& parts, int depth)
   {
     ConvexPolytope shape;
-    if (parts.size() == 1)
+    if (parts.size() == 1 || Work > WorkBudget)
     {
-      Out.push_back(std::move(parts.front()));
+      for (CellPiece3D& p : parts)
+      {
+        Out.push_back(std::move(p));
+      }
       return;
     }
     if (convexUnion(parts, shape, Distance) || convexUnion(parts, shape, Shallow))
@@ -193,6 +196,21 @@ private:
     {
       tets.push_back(p.Tetrahedra.front());
     }
+    // The faces that glue no two parts: their planes are tested against
+    // each other (repeats) and against every part.
+    long long open = 0;
+    for (const CellPiece3D& p : parts)
+    {
+      for (int f = 0; f < p.Shape.numberOfFaces(); ++f)
+      {
+        const int label = p.Shape.faceLabel(f);
+        open += label < -1 && (isCut(label) || pieceAcross(label, tets) < 0);
+      }
+    }
+    if (!charge(open * open / 2 + open * static_cast<long long>(parts.size())))
+    {
+      return false;
+    }
     std::vector<UnitPlane> planes;
     double volume = 0.0, area = 0.0;
     for (const CellPiece3D& p : parts)
@@ -260,8 +278,21 @@ private:
 
   // The planes of the domain-boundary faces of `parts` that cut another
   // part (a reflex edge between them), largest face first.
-  std::vector<UnitPlane> cuts(const std::vector<CellPiece3D>& parts) const
+  std::vector<UnitPlane> cuts(const std::vector<CellPiece3D>& parts)
   {
+    long long boundary = 0;
+    for (const CellPiece3D& p : parts)
+    {
+      for (int f = 0; f < p.Shape.numberOfFaces(); ++f)
+      {
+        const int label = p.Shape.faceLabel(f);
+        boundary += isTetrahedronFace(label) && Faces.Neighbors[labelTetrahedron(label)][labelFace(label)] < 0;
+      }
+    }
+    if (!charge(boundary * static_cast<long long>(parts.size())))
+    {
+      return {};
+    }
     std::vector<std::pair<double, UnitPlane>> found;
     for (const CellPiece3D& p : parts)
     {
@@ -364,7 +395,25 @@ private:
     return { p.head<3>() / length, p[3] / length };
   }
 
+  // Charges `units` part-plane tests; false once the cell's budget is spent.
+  bool charge(long long units)
+  {
+    Work += units;
+    return Work <= WorkBudget;
+  }
+
+public:
+  long long work() const { return Work; }
+
+private:
   static constexpr int MaximumDepth = 64;
+  // Merging only makes the output smaller (fewer, larger convex
+  // polyhedra). Against a finely triangulated curved boundary a cell meets
+  // hundreds of slightly reflex edges and the tests and cuts grow with the
+  // square of its pieces: past this many part-plane tests per cell, the
+  // remaining parts are output as they are (convex and exact all the same).
+  static constexpr long long WorkBudget = 20000000;
+  long long Work = 0;
   const ConvexPolytope& Cell;
   const TetrahedronFaces& Faces;
   const PieceIntegrator& Integrate;
@@ -385,9 +434,16 @@ void mergeCellPieces(const ConvexPolytope& cell, const TetrahedronFaces& faces, 
   {
     return;
   }
-  std::vector<CellPiece3D> out;
+  std::vector<CellPiece3D> out, given = pieces;
   Decomposition decomposition(cell, faces, scale, integrate, out);
   decomposition.run(pieces, 0);
+  if (out.size() > given.size())
+  {
+    // Cuts (seams on reflex planes) left more parts than there were
+    // pieces: the pieces are the better output.
+    pieces = std::move(given);
+    return;
+  }
   // Site order is kept by the caller; order the parts by their first
   // tetrahedron so that the output does not depend on the recursion.
   std::stable_sort(out.begin(), out.end(), [](const CellPiece3D& a, const CellPiece3D& b) {

@@ -20,6 +20,11 @@
 //    integrated anew, and each side is treated the same way. Each cut
 //    plane cuts once, so this ends with a few convex parts per reflex edge
 //    inside the cell (seams on the cut planes, not on the tetrahedra).
+// The work (part-plane tests) is bounded per cell: against a finely
+// triangulated curved boundary a cell meets hundreds of slightly reflex
+// edges and both tests and cuts grow with the square of its pieces; past
+// the budget the remaining parts stay as they are, and a cell whose cuts
+// would leave more parts than it had pieces keeps its pieces.
 // Moments of uncut pieces are summed, so the total mass is kept exactly;
 // cut pieces are integrated again (exact for constant and linear rho, to
 // the quadrature's accuracy for a density function).

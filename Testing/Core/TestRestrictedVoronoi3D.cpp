@@ -341,6 +341,43 @@ TEST(RestrictedVoronoi3D, CellPiecesArePolyhedraThatPartitionTheDomain)
   }
 }
 
+TEST(RestrictedVoronoi3D, CellPiecesAgainstACurvedBoundaryAreNoMoreThanTheirTetrahedra)
+{
+  // Eight cells of the bunny each meet hundreds of boundary triangles and
+  // many slightly reflex edges: merging (bounded work) must not leave more
+  // pieces than the tetrahedra they come from, and the pieces stay convex
+  // and exact.
+  CVT_REQUIRE_TETGEN();
+  const Surface s = bunny();
+  const auto domain = PolyhedronDomain::fromSurface(s.Points, s.Triangles);
+  RestrictedVoronoi3D rvd(domain, Density());
+  const int n = 8;
+  rvd.compute(cvt::randomSitesInVolume(domain, Density(), n, 2));
+  const auto pieces = rvd.cellPieces();
+  const double diameter = (domain.upperCorner() - domain.lowerCorner()).norm();
+  std::vector<std::vector<int>> tetrahedra(n);
+  std::vector<std::size_t> count(n, 0);
+  double volume = 0.0;
+  Eigen::VectorXd perSite = Eigen::VectorXd::Zero(n);
+  for (const auto& p : pieces)
+  {
+    ++count[p.Site];
+    tetrahedra[p.Site].insert(tetrahedra[p.Site].end(), p.Tetrahedra.begin(), p.Tetrahedra.end());
+    EXPECT_LT(convexityDefect(p), 1e-12 * diameter);
+    EXPECT_NEAR(polyhedronVolume(p), p.Mass, 1e-12 * domain.volume());
+    volume += p.Mass;
+    perSite[p.Site] += p.Mass;
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    std::sort(tetrahedra[i].begin(), tetrahedra[i].end());
+    tetrahedra[i].erase(std::unique(tetrahedra[i].begin(), tetrahedra[i].end()), tetrahedra[i].end());
+    EXPECT_LE(count[i], tetrahedra[i].size()) << "site " << i;
+  }
+  EXPECT_NEAR(volume, domain.volume(), 1e-10 * domain.volume());
+  EXPECT_LT((perSite - rvd.masses()).lpNorm<Eigen::Infinity>(), 1e-10 * domain.volume());
+}
+
 TEST(RestrictedVoronoi3D, CellPiecesAreMergedAcrossTetrahedraWhereConvex)
 {
   // A convex box meshed in 162 tetrahedra with piecewise-linear rho: cells
