@@ -82,7 +82,10 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
   // trial of the line search before a refresh — instead of evaluating x_k
   // once more (InitialInverseHessian::needsHessian / offerHessian).
   const bool objectiveHasHessian = objective.hasHessian();
-  Eigen::SparseMatrix<double> hessianAtX, trialHessian;
+  // One matrix for the start point and the trials: the line search's last
+  // evaluation is at the accepted step, and the H0 swaps its last Hessian
+  // back in, so two buffers serve the whole run.
+  Eigen::SparseMatrix<double> hessianAtX;
   bool hessianAtXValid = objectiveHasHessian && H0->needsHessian(0, n);
   bool trialWithHessian = false;
 
@@ -110,7 +113,7 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
     objectiveAtX = false;
     try
     {
-      fTrial = objective.evaluate(xTrial, gTrial, trialWithHessian ? &trialHessian : nullptr);
+      fTrial = objective.evaluate(xTrial, gTrial, trialWithHessian ? &hessianAtX : nullptr);
       value = fTrial;
       slope = gTrial.dot(d);
     }
@@ -315,11 +318,7 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
     f = fTrial;
     gNorm = g.norm();
     objectiveAtX = true;
-    if (trialWithHessian)
-    {
-      hessianAtX.swap(trialHessian);
-      hessianAtXValid = true;
-    }
+    hessianAtXValid = trialWithHessian;
 
     const int iteration = k + 1;
     if (!record(result, iteration, f, gNorm, evaluations))
