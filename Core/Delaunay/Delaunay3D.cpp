@@ -22,15 +22,26 @@ namespace cvt
 namespace
 {
 
+// A cell's number (Delaunay3D::cells()); -1 until numbered, which is how
+// the cells CGAL creates in a repair are recognised.
+struct CellNumber
+{
+  int Value = -1;
+};
+
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<int, Kernel>;
-using CellBase = CGAL::Triangulation_cell_base_with_info_3<int, Kernel,
+using CellBase = CGAL::Triangulation_cell_base_with_info_3<CellNumber, Kernel,
   CGAL::Delaunay_triangulation_cell_base_3<Kernel>>;
 using DataStructure = CGAL::Triangulation_data_structure_3<VertexBase, CellBase>;
 using Triangulation = CGAL::Delaunay_triangulation_3<Kernel, DataStructure>;
 using CPoint = Kernel::Point_3;
 using VertexHandle = Triangulation::Vertex_handle;
 using CellHandle = Triangulation::Cell_handle;
+using Quadruple = std::array<int, 4>;
+
+constexpr Quadruple NoCell = { -1, -1, -1, -1 };
+constexpr Quadruple LastKey = { INT_MAX, INT_MAX, INT_MAX, INT_MAX };
 
 CPoint site(const Eigen::VectorXd& sites, Eigen::Index i)
 {
@@ -49,24 +60,29 @@ CPoint site(const Eigen::VectorXd& sites, Eigen::Index i)
 struct Delaunay3D::Impl
 {
   Triangulation T;
-  std::vector<VertexHandle> Vertices;  // by site
-  std::vector<CellHandle> Cells;       // finite cells first; index = info
-  int FiniteCells = 0;
-  std::vector<std::array<int, 4>> CellSites; // finite cells, canonical
-  // Flat copy of the combinatorics (all cells; site -1 is the infinite
-  // vertex) and the facet tests of the Delaunay check, so that the check
-  // and the ring export run over arrays instead of CGAL handles.
-  std::vector<std::array<int, 4>> CellVertices, CellNeighbors;
-  std::vector<std::array<int, 2>> SphereTests;  // (finite cell, opposite site)
-  std::vector<std::array<int, 4>> HullTests;    // (a, b, c, d): d not outside plane abc
+  std::vector<VertexHandle> Vertices; // by site
   Eigen::VectorXd Sites;
   bool Valid = false;
-  bool FlatIsCurrent = false; // the flat arrays describe T (no change since flatten())
+
+  // The cells by number (finite and infinite; site -1 is the infinite
+  // vertex), so that the check and the star walks run over arrays instead
+  // of CGAL handles. Numbers of deleted cells are free for reuse.
+  std::vector<CellHandle> Handles;
+  std::vector<Quadruple> CellVertices;  // CGAL's order (positively oriented)
+  std::vector<Quadruple> CellNeighbors; // numbers; neighbour k is opposite vertex k
+  std::vector<Quadruple> Opposite;      // the neighbour's vertex across facet k
+  std::vector<Quadruple> CellSites;     // finite cells: smallest first, same orientation
+  std::vector<Quadruple> Keys;          // finite cells: sorted sites; else LastKey
+  std::vector<char> Alive;
+  std::vector<int> FreeNumbers;
+  std::vector<std::vector<int>> SiteCells; // numbers of the cells incident to each site
+  std::vector<Delaunay3D::SiteStar> Stars;
+  std::vector<unsigned> Seen; // stamp per number, for the incremental update
+  unsigned Stamp = 0;
 
   void build(const Eigen::VectorXd& sites)
   {
     Valid = false;
-    FlatIsCurrent = false;
     const Eigen::Index n = sites.size() / 3;
     std::vector<std::pair<CPoint, int>> points;
     points.reserve(n);
@@ -105,136 +121,329 @@ struct Delaunay3D::Impl
     }
   }
 
-  // Numbers the cells — finite ones canonically (sorted by their sorted
-  // sites: CGAL's container order can depend on memory addresses after
-  // vertex removals), infinite ones after them — and copies the
-  // combinatorics into flat arrays with the facet tests.
-  void flatten()
+  int siteOf(VertexHandle v) const { return T.is_infinite(v) ? -1 : v->info(); }
+
+  int newNumber(CellHandle c)
   {
-    Cells.clear();
-    // Canonical order by counting sort on the smallest site, then a short
-    // insertion sort of each bucket (about 6 cells per site) by the rest.
-    struct Key
+    int k;
+    if (!FreeNumbers.empty())
     {
-      std::array<int, 4> Sorted;
-      CellHandle Cell;
-    };
-    std::vector<Key> keys;
-    keys.reserve(T.number_of_finite_cells());
+      k = FreeNumbers.back();
+      FreeNumbers.pop_back();
+    }
+    else
+    {
+      k = static_cast<int>(Handles.size());
+      Handles.emplace_back();
+      CellVertices.emplace_back();
+      CellNeighbors.emplace_back();
+      Opposite.emplace_back();
+      CellSites.emplace_back();
+      Keys.emplace_back();
+      Alive.emplace_back();
+      Seen.emplace_back(0);
+    }
+    Handles[k] = c;
+    Alive[k] = 1;
+    c->info().Value = k;
+    return k;
+  }
+
+  void freeNumber(int k)
+  {
+    Alive[k] = 0;
+    CellSites[k] = NoCell;
+    Keys[k] = LastKey;
+    FreeNumbers.push_back(k);
+  }
+
+  // Copies cell k's combinatorics from CGAL (its neighbours are numbered).
+  void record(int k)
+  {
+    const CellHandle c = Handles[k];
+    Quadruple& v = CellVertices[k];
+    for (int i = 0; i < 4; ++i)
+    {
+      v[i] = siteOf(c->vertex(i));
+      const CellHandle n = c->neighbor(i);
+      CellNeighbors[k][i] = n->info().Value;
+      Opposite[k][i] = siteOf(n->vertex(n->index(c)));
+    }
+    if (std::find(v.begin(), v.end(), -1) != v.end())
+    {
+      CellSites[k] = NoCell;
+      Keys[k] = LastKey;
+      return;
+    }
+    // Smallest site first by an even permutation (keeps the orientation).
+    static constexpr int even[4][4] = { { 0, 1, 2, 3 }, { 1, 0, 3, 2 }, { 2, 3, 0, 1 },
+      { 3, 2, 1, 0 } };
+    const int m = static_cast<int>(std::min_element(v.begin(), v.end()) - v.begin());
+    CellSites[k] = { v[even[m][0]], v[even[m][1]], v[even[m][2]], v[even[m][3]] };
+    Keys[k] = v;
+    std::sort(Keys[k].begin(), Keys[k].end());
+  }
+
+  // Numbers every cell afresh and exports all stars.
+  void exportAll()
+  {
     const int n = static_cast<int>(Vertices.size());
-    std::vector<int> bucket(n + 1, 0);
-    for (CellHandle c : T.finite_cell_handles())
-    {
-      std::array<int, 4> v = { c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(),
-        c->vertex(3)->info() };
-      std::sort(v.begin(), v.end());
-      keys.push_back({ v, c });
-      ++bucket[v[0] + 1];
-    }
+    Handles.clear();
+    CellVertices.clear();
+    CellNeighbors.clear();
+    Opposite.clear();
+    CellSites.clear();
+    Keys.clear();
+    Alive.clear();
+    Seen.clear();
+    FreeNumbers.clear();
+    SiteCells.resize(n);
+    Stars.resize(n);
     for (int i = 0; i < n; ++i)
     {
-      bucket[i + 1] += bucket[i];
+      SiteCells[i].clear();
+      Stars[i].Neighbors.clear();
+      Stars[i].RingOffsets.assign(1, 0);
+      Stars[i].RingCells.clear();
     }
-    std::vector<Key> ordered(keys.size());
+    if (T.dimension() < 3)
     {
-      std::vector<int> fill(bucket.begin(), bucket.end() - 1);
-      for (const Key& k : keys)
+      // Degenerate sites: no cells; every site neighbours every other.
+      for (int i = 0; i < n; ++i)
       {
-        ordered[fill[k.Sorted[0]]++] = k;
+        for (int j = 0; j < n; ++j)
+        {
+          if (j != i)
+          {
+            Stars[i].Neighbors.push_back(j);
+            Stars[i].RingOffsets.push_back(0);
+          }
+        }
       }
+      return;
     }
-    for (int i = 0; i < n; ++i)
-    {
-      std::sort(ordered.begin() + bucket[i], ordered.begin() + bucket[i + 1],
-        [](const Key& x, const Key& y) { return x.Sorted < y.Sorted; });
-    }
-    for (const Key& k : ordered)
-    {
-      k.Cell->info() = static_cast<int>(Cells.size());
-      Cells.push_back(k.Cell);
-    }
-    FiniteCells = static_cast<int>(Cells.size());
-    FlatIsCurrent = true;
+    const std::size_t count = T.number_of_cells();
+    Handles.reserve(count);
     for (CellHandle c : T.all_cell_handles())
     {
-      if (T.is_infinite(c))
+      newNumber(c);
+    }
+    for (int k = 0; k < static_cast<int>(Handles.size()); ++k)
+    {
+      record(k);
+      for (int s : CellVertices[k])
       {
-        c->info() = static_cast<int>(Cells.size());
-        Cells.push_back(c);
+        if (s >= 0)
+        {
+          SiteCells[s].push_back(k);
+        }
       }
     }
-    const int count = static_cast<int>(Cells.size());
-    CellVertices.resize(count);
-    CellNeighbors.resize(count);
-    CellSites.resize(FiniteCells);
-    for (int c = 0; c < count; ++c)
+    // Each edge (u, v), u < v, walked once, in order of u then v: every
+    // site gets its lower neighbours first (ascending), then its higher.
+    std::vector<int> neighbors, starts, ring;
+    for (int u = 0; u < n; ++u)
     {
-      for (int k = 0; k < 4; ++k)
+      edgesOf(u, u, neighbors, starts);
+      for (std::size_t e = 0; e < neighbors.size(); ++e)
       {
-        const VertexHandle v = Cells[c]->vertex(k);
-        CellVertices[c][k] = T.is_infinite(v) ? -1 : v->info();
-        CellNeighbors[c][k] = Cells[c]->neighbor(k)->info();
-      }
-      if (c < FiniteCells)
-      {
-        // Smallest site first by an even permutation (keeps the orientation).
-        static constexpr int even[4][4] = { { 0, 1, 2, 3 }, { 1, 0, 3, 2 }, { 2, 3, 0, 1 },
-          { 3, 2, 1, 0 } };
-        const auto& v = CellVertices[c];
-        const int m = static_cast<int>(std::min_element(v.begin(), v.end()) - v.begin());
-        CellSites[c] = { v[even[m][0]], v[even[m][1]], v[even[m][2]], v[even[m][3]] };
-      }
-    }
-    SphereTests.clear();
-    HullTests.clear();
-    // The finite facet of an infinite cell, as DT3::side_of_sphere orders it.
-    static constexpr int hullFacet[4][3] = { { 2, 1, 3 }, { 2, 3, 0 }, { 1, 0, 3 }, { 0, 1, 2 } };
-    for (int c = 0; c < count; ++c)
-    {
-      const bool finite = c < FiniteCells;
-      for (int i = 0; i < 4; ++i)
-      {
-        const int n = CellNeighbors[c][i];
-        // Each facet once; finite-infinite pairs are covered by the
-        // orientation of the finite cell.
-        if (n < c || (n < FiniteCells) != finite)
-        {
-          continue;
-        }
-        int j = 0;
-        while (CellNeighbors[n][j] != c)
-        {
-          ++j;
-        }
-        const int opposite = CellVertices[n][j];
-        if (finite)
-        {
-          SphereTests.push_back({ c, opposite });
-        }
-        else
-        {
-          const auto& v = CellVertices[c];
-          const int k = static_cast<int>(std::find(v.begin(), v.end(), -1) - v.begin());
-          HullTests.push_back(
-            { v[hullFacet[k][0]], v[hullFacet[k][1]], v[hullFacet[k][2]], opposite });
-        }
+        walkRing(u, neighbors[e], starts[e], ring);
+        appendEdge(Stars[u], neighbors[e], ring);
+        appendEdge(Stars[neighbors[e]], u, ring);
       }
     }
   }
 
-  // The exact Delaunay check of the flat combinatorics at `sites`. For each
-  // failing cell or facet, the site that moved farthest since `previous` is
-  // returned (re-inserting it is the likeliest repair).
+  // The neighbours v > above of site u (ascending), each with a cell
+  // containing the edge (u, v).
+  void edgesOf(int u, int above, std::vector<int>& neighbors, std::vector<int>& starts) const
+  {
+    std::vector<std::pair<int, int>> local;
+    for (int c : SiteCells[u])
+    {
+      for (int v : CellVertices[c])
+      {
+        if (v > above && v != u)
+        {
+          bool known = false;
+          for (const auto& l : local)
+          {
+            known = known || l.first == v;
+          }
+          if (!known)
+          {
+            local.emplace_back(v, c);
+          }
+        }
+      }
+    }
+    std::sort(local.begin(), local.end());
+    neighbors.clear();
+    starts.clear();
+    for (const auto& [v, c] : local)
+    {
+      neighbors.push_back(v);
+      starts.push_back(c);
+    }
+  }
+
+  // The cells around edge (u, v), from `start`, in the canonical order:
+  // from the cell with the smallest sorted sites, towards the smaller of
+  // its two ring neighbours (infinite cells count as the largest), so that
+  // it depends neither on CGAL nor on the numbering. Infinite cells as -1.
+  void walkRing(int u, int v, int start, std::vector<int>& ring) const
+  {
+    const auto position = [&](int c, int s)
+    {
+      const auto& q = CellVertices[c];
+      return q[0] == s ? 0 : q[1] == s ? 1 : q[2] == s ? 2 : 3;
+    };
+    // Leave the current cell through the facet opposite w (it holds u, v
+    // and z); in the next cell the new vertex w' is opposite the facet we
+    // came through; continue with (w, z) = (z, w').
+    ring.clear();
+    int w = -2, z = -2;
+    for (int s : CellVertices[start])
+    {
+      if (s != u && s != v)
+      {
+        (w == -2 ? w : z) = s;
+      }
+    }
+    int current = start;
+    for (int guard = 0; guard < 100000; ++guard)
+    {
+      ring.push_back(current);
+      const int next = CellNeighbors[current][position(current, w)];
+      if (next == start)
+      {
+        break;
+      }
+      int fresh = -2;
+      for (int s : CellVertices[next])
+      {
+        if (s != u && s != v && s != z)
+        {
+          fresh = s;
+        }
+      }
+      w = z;
+      z = fresh;
+      current = next;
+    }
+    const int m = static_cast<int>(ring.size());
+    int first = 0;
+    for (int k = 1; k < m; ++k)
+    {
+      if (Keys[ring[k]] < Keys[ring[first]])
+      {
+        first = k;
+      }
+    }
+    const bool backwards = m > 2 && Keys[ring[(first + m - 1) % m]] < Keys[ring[(first + 1) % m]];
+    std::vector<int> ordered(m);
+    for (int k = 0; k < m; ++k)
+    {
+      const int c = ring[((backwards ? first - k : first + k) % m + m) % m];
+      ordered[k] = Keys[c] == LastKey ? -1 : c;
+    }
+    ring.swap(ordered);
+  }
+
+  static void appendEdge(Delaunay3D::SiteStar& star, int neighbor, const std::vector<int>& ring)
+  {
+    star.Neighbors.push_back(neighbor);
+    star.RingCells.insert(star.RingCells.end(), ring.begin(), ring.end());
+    star.RingOffsets.push_back(static_cast<int>(star.RingCells.size()));
+  }
+
+  // After a repair: the cells incident to the `touched` sites (every cell
+  // CGAL created or deleted has all its vertices among them, and so has
+  // every cell whose neighbours changed) are numbered or re-read, the
+  // numbers of the deleted ones freed, and the touched sites' stars walked
+  // again; the rest is unchanged. False if a neighbour of a re-read cell
+  // has no number (the touched set was too small; the caller re-exports).
+  bool exportTouched(const std::vector<int>& touched)
+  {
+    ++Stamp;
+    std::vector<CellHandle> incident;
+    std::vector<int> reread, candidates;
+    std::vector<std::vector<int>> lists(touched.size());
+    for (std::size_t t = 0; t < touched.size(); ++t)
+    {
+      const int s = touched[t];
+      incident.clear();
+      T.incident_cells(Vertices[s], std::back_inserter(incident));
+      for (CellHandle c : incident)
+      {
+        const int k = c->info().Value >= 0 ? c->info().Value : newNumber(c);
+        if (Seen[k] != Stamp)
+        {
+          Seen[k] = Stamp;
+          reread.push_back(k);
+        }
+        lists[t].push_back(k);
+      }
+      candidates.insert(candidates.end(), SiteCells[s].begin(), SiteCells[s].end());
+    }
+    for (int k : candidates)
+    {
+      if (Seen[k] != Stamp && Alive[k])
+      {
+        freeNumber(k); // was incident to a touched site, is no more: deleted
+      }
+    }
+    for (int k : reread)
+    {
+      const CellHandle c = Handles[k];
+      for (int i = 0; i < 4; ++i)
+      {
+        if (c->neighbor(i)->info().Value < 0)
+        {
+          return false;
+        }
+      }
+      record(k);
+    }
+    for (std::size_t t = 0; t < touched.size(); ++t)
+    {
+      std::sort(lists[t].begin(), lists[t].end());
+      SiteCells[touched[t]].swap(lists[t]);
+    }
+    std::vector<int> neighbors, starts, ring;
+    for (int u : touched)
+    {
+      Delaunay3D::SiteStar& star = Stars[u];
+      star.Neighbors.clear();
+      star.RingOffsets.assign(1, 0);
+      star.RingCells.clear();
+      edgesOf(u, -1, neighbors, starts);
+      for (std::size_t e = 0; e < neighbors.size(); ++e)
+      {
+        walkRing(u, neighbors[e], starts[e], ring);
+        appendEdge(star, neighbors[e], ring);
+      }
+    }
+    return true;
+  }
+
+  // The exact Delaunay check of the numbered cells at `sites`: every
+  // finite cell positively oriented, every facet between finite cells
+  // locally Delaunay (the neighbour's opposite vertex not strictly inside
+  // the circumsphere), every hull edge convex (across two hull facets, the
+  // opposite vertex not strictly outside the plane). For each failing cell
+  // or facet, the site that moved farthest since `previous` is returned
+  // (re-inserting it is the likeliest repair).
   std::vector<int> failingSites(const Eigen::VectorXd& sites, const Eigen::VectorXd& previous) const
   {
     // The tests are independent: run them in parallel chunks, each with its
     // own list; the merged list is sorted, so the result does not depend on
     // the scheduling.
-    const std::size_t cells = static_cast<std::size_t>(FiniteCells);
-    const std::size_t total = cells + SphereTests.size() + HullTests.size();
+    // The finite facet of an infinite cell, as DT3::side_of_sphere orders it.
+    static constexpr int hullFacet[4][3] = { { 2, 1, 3 }, { 2, 3, 0 }, { 1, 0, 3 }, { 0, 1, 2 } };
     tbb::enumerable_thread_specific<std::vector<int>> lists;
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, total, 8192),
-      [&](const tbb::blocked_range<std::size_t>& range)
+    tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(Handles.size()), 4096),
+      [&](const tbb::blocked_range<int>& range)
       {
         std::vector<int>& failing = lists.local();
         const auto point = [&](int s) { return site(sites, s); };
@@ -258,39 +467,59 @@ struct Delaunay3D::Impl
           }
           failing.push_back(worst);
         };
-        for (std::size_t k = range.begin(); k < range.end(); ++k)
+        for (int c = range.begin(); c < range.end(); ++c)
         {
-          if (k < cells)
+          if (!Alive[c])
           {
-            const auto& v = CellVertices[k];
-            if (CGAL::orientation(point(v[0]), point(v[1]), point(v[2]), point(v[3])) !=
-              CGAL::POSITIVE)
+            continue;
+          }
+          const Quadruple& v = CellVertices[c];
+          const Quadruple& across = CellNeighbors[c];
+          if (Keys[c] != LastKey)
+          {
+            const CPoint p0 = point(v[0]), p1 = point(v[1]), p2 = point(v[2]), p3 = point(v[3]);
+            if (CGAL::orientation(p0, p1, p2, p3) != CGAL::POSITIVE)
             {
               blame(v.data(), 4);
+              continue;
             }
-          }
-          else if (k < cells + SphereTests.size())
-          {
-            const auto& t = SphereTests[k - cells];
-            const auto& v = CellVertices[t[0]];
-            // For a positively oriented cell the positive side is the inside.
-            if (CGAL::side_of_oriented_sphere(point(v[0]), point(v[1]), point(v[2]),
-                  point(v[3]), point(t[1])) == CGAL::ON_POSITIVE_SIDE)
+            for (int i = 0; i < 4; ++i)
             {
-              const int five[5] = { v[0], v[1], v[2], v[3], t[1] };
-              blame(five, 5);
+              const int o = Opposite[c][i];
+              // Each facet between finite cells once; finite-infinite pairs
+              // are covered by the orientation of the finite cell.
+              if (o < 0 || across[i] < c)
+              {
+                continue;
+              }
+              // For a positively oriented cell the positive side is the inside.
+              if (CGAL::side_of_oriented_sphere(p0, p1, p2, p3, point(o)) == CGAL::ON_POSITIVE_SIDE)
+              {
+                const int five[5] = { v[0], v[1], v[2], v[3], o };
+                blame(five, 5);
+              }
             }
+            continue;
           }
-          else
+          const int k = static_cast<int>(std::find(v.begin(), v.end(), -1) - v.begin());
+          const CPoint a = point(v[hullFacet[k][0]]), b = point(v[hullFacet[k][1]]),
+                       d = point(v[hullFacet[k][2]]);
+          for (int i = 0; i < 4; ++i)
           {
-            const auto& t = HullTests[k - cells - SphereTests.size()];
-            const CPoint a = point(t[0]), b = point(t[1]), c = point(t[2]), d = point(t[3]);
-            const CGAL::Orientation o = CGAL::orientation(a, b, c, d);
+            // Across the facets through the infinite vertex: the next hull facet.
+            if (i == k || across[i] < c)
+            {
+              continue;
+            }
+            const CPoint e = point(Opposite[c][i]);
+            const CGAL::Orientation o = CGAL::orientation(a, b, d, e);
             if (o == CGAL::POSITIVE ||
               (o == CGAL::COPLANAR &&
-                CGAL::coplanar_side_of_bounded_circle(a, b, c, d) == CGAL::ON_BOUNDED_SIDE))
+                CGAL::coplanar_side_of_bounded_circle(a, b, d, e) == CGAL::ON_BOUNDED_SIDE))
             {
-              blame(t.data(), 4);
+              const int four[4] = { v[hullFacet[k][0]], v[hullFacet[k][1]], v[hullFacet[k][2]],
+                Opposite[c][i] };
+              blame(four, 4);
             }
           }
         }
@@ -358,9 +587,9 @@ struct Delaunay3D::Impl
       {
         const CellHandle n = c->neighbor(i);
         const VertexHandle opposite = n->vertex(n->index(c));
-        if ((!finite && T.is_infinite(n)) || T.is_infinite(opposite))
+        if (T.is_infinite(opposite) || (!finite && !T.is_infinite(n)))
         {
-          continue; // two infinite cells; or the finite side tests this facet
+          continue; // a hull facet: the orientation of its finite cell covers it
         }
         if (T.side_of_sphere(c, opposite->point()) == CGAL::ON_BOUNDED_SIDE)
         {
@@ -374,6 +603,7 @@ struct Delaunay3D::Impl
     return failing;
   }
 };
+
 
 Delaunay3D::Delaunay3D() : Internals(std::make_unique<Impl>()) {}
 Delaunay3D::~Delaunay3D() = default;
@@ -399,6 +629,67 @@ const std::vector<std::array<int, 4>>& Delaunay3D::cells() const
   return Internals->CellSites;
 }
 
+const Delaunay3D::SiteStar& Delaunay3D::star(Eigen::Index site) const
+{
+  return Internals->Stars[site];
+}
+
+void Delaunay3D::flattenStars() const
+{
+  if (FlatIsCurrent)
+  {
+    return;
+  }
+  const auto& stars = Internals->Stars;
+  const std::size_t n = Internals->Valid ? Internals->Vertices.size() : 0;
+  EdgeOffsets.assign(1, 0);
+  EdgeNeighbors.clear();
+  RingOffsets.assign(1, 0);
+  RingCells.clear();
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const SiteStar& s = stars[i];
+    EdgeNeighbors.insert(EdgeNeighbors.end(), s.Neighbors.begin(), s.Neighbors.end());
+    EdgeOffsets.push_back(static_cast<int>(EdgeNeighbors.size()));
+    for (std::size_t k = 0; k < s.Neighbors.size(); ++k)
+    {
+      RingOffsets.push_back(static_cast<int>(RingCells.size()) + s.RingOffsets[k + 1]);
+    }
+    RingCells.insert(RingCells.end(), s.RingCells.begin(), s.RingCells.end());
+  }
+  FlatIsCurrent = true;
+}
+
+int Delaunay3D::edgeBegin(Eigen::Index site) const
+{
+  flattenStars();
+  return EdgeOffsets[site];
+}
+
+int Delaunay3D::edgeNeighbor(int e) const
+{
+  flattenStars();
+  return EdgeNeighbors[e];
+}
+
+int Delaunay3D::ringBegin(int e) const
+{
+  flattenStars();
+  return RingOffsets[e];
+}
+
+int Delaunay3D::ringEnd(int e) const
+{
+  flattenStars();
+  return RingOffsets[e + 1];
+}
+
+const std::vector<int>& Delaunay3D::ringCells() const
+{
+  flattenStars();
+  return RingCells;
+}
+
 bool Delaunay3D::isValid() const
 {
   return Internals->Valid && Internals->T.is_valid(false);
@@ -420,11 +711,12 @@ Delaunay3D::Update Delaunay3D::update(const Eigen::VectorXd& sites)
     }
   }
   Impl& d = *Internals;
+  FlatIsCurrent = false;
   const auto rebuild = [&]()
   {
     d.build(sites);
     ++Stats.Builds;
-    exportTopology();
+    d.exportAll();
     return Update::Built;
   };
   if (!d.Valid || static_cast<Eigen::Index>(d.Vertices.size()) != n || d.T.dimension() < 3)
@@ -448,12 +740,22 @@ Delaunay3D::Update Delaunay3D::update(const Eigen::VectorXd& sites)
   // re-checks only around the moved vertices (failingNear); their moves can
   // break tests nearby, but the count shrinks geometrically (for 10^5
   // slightly moved sites: 264, 140, 79, 43, 21, 1, 0). When nothing is left
-  // the whole triangulation is checked once more, as after a kept update.
+  // the cells around every site touched by the repair are checked once
+  // more: the other tests passed the first check and their cells and
+  // points have not changed since.
   const std::size_t limit = std::max<std::size_t>(8, static_cast<std::size_t>(n / 20));
   Eigen::VectorXd valid = previous;
-  std::vector<char> moved(n, 0);
-  std::vector<int> region, adjacent;
+  std::vector<char> moved(n, 0), touchedFlag(n, 0);
+  std::vector<int> region, touched;
   std::vector<VertexHandle> around;
+  const auto touch = [&](int s)
+  {
+    if (!touchedFlag[s])
+    {
+      touchedFlag[s] = 1;
+      touched.push_back(s);
+    }
+  };
   try
   {
     for (int round = 0; round < 16 && !failing.empty() && failing.size() <= limit; ++round)
@@ -474,17 +776,33 @@ Delaunay3D::Update Delaunay3D::update(const Eigen::VectorXd& sites)
           if (!d.T.is_infinite(a))
           {
             region.push_back(a->info());
+            touch(a->info());
           }
         }
-        d.FlatIsCurrent = false;
         const VertexHandle r = d.T.move(v, site(sites, s));
         if (r != v)
         {
           d.Valid = false;
           coincident(r->info(), s);
         }
+        if (d.T.dimension() < 3)
+        {
+          break;
+        }
+        // Its new neighbours: the cells deleted by the insertion had their
+        // vertices among them.
+        around.clear();
+        d.T.adjacent_vertices(v, std::back_inserter(around));
+        for (VertexHandle a : around)
+        {
+          if (!d.T.is_infinite(a))
+          {
+            touch(a->info());
+          }
+        }
         moved[s] = 1;
         region.push_back(s);
+        touch(s);
         valid.segment<3>(3 * s) = sites.segment<3>(3 * s);
         ++Stats.Moves;
       }
@@ -498,8 +816,8 @@ Delaunay3D::Update Delaunay3D::update(const Eigen::VectorXd& sites)
       failing = d.failingNear(region, sites, valid);
       if (failing.empty())
       {
-        d.flatten();
-        failing = d.failingSites(sites, valid);
+        std::sort(touched.begin(), touched.end());
+        failing = d.failingNear(touched, sites, valid);
       }
       if (std::all_of(failing.begin(), failing.end(), [&](int s) { return moved[s] != 0; }))
       {
@@ -518,199 +836,12 @@ Delaunay3D::Update Delaunay3D::update(const Eigen::VectorXd& sites)
   }
   d.Sites = sites;
   ++Stats.Repairs;
-  exportTopology();
+  std::sort(touched.begin(), touched.end());
+  if (!d.exportTouched(touched))
+  {
+    d.exportAll();
+  }
   return Update::Repaired;
-}
-
-void Delaunay3D::exportTopology()
-{
-  Impl& d = *Internals;
-  const int n = static_cast<int>(d.Vertices.size());
-  EdgeOffsets.assign(n + 1, 0);
-  EdgeNeighbors.clear();
-  EdgeRings.clear();
-  RingOffsets.assign(1, 0);
-  RingCells.clear();
-
-  if (d.T.dimension() < 3)
-  {
-    // Degenerate sites: no cells; every site neighbours every other.
-    d.Cells.clear();
-    d.CellSites.clear();
-    d.CellVertices.clear();
-    d.CellNeighbors.clear();
-    d.SphereTests.clear();
-    d.HullTests.clear();
-    d.FiniteCells = 0;
-    RingOffsets.push_back(0); // one empty ring shared by all edges
-    for (int i = 0; i < n; ++i)
-    {
-      EdgeOffsets[i + 1] = EdgeOffsets[i] + (n - 1);
-      for (int j = 0; j < n; ++j)
-      {
-        if (j != i)
-        {
-          EdgeNeighbors.push_back(j);
-          EdgeRings.push_back(0);
-        }
-      }
-    }
-    return;
-  }
-
-  if (!d.FlatIsCurrent)
-  {
-    d.flatten(); // a repair ends with a check of the flat arrays: then they are current
-  }
-  const int cellCount = d.FiniteCells;
-
-  // Cells around each site (finite and infinite), for walking the rings.
-  std::vector<int> incidenceOffsets(n + 1, 0), incidence;
-  for (const auto& v : d.CellVertices)
-  {
-    for (int s : v)
-    {
-      if (s >= 0)
-      {
-        ++incidenceOffsets[s + 1];
-      }
-    }
-  }
-  for (int i = 0; i < n; ++i)
-  {
-    incidenceOffsets[i + 1] += incidenceOffsets[i];
-  }
-  incidence.resize(incidenceOffsets[n]);
-  {
-    std::vector<int> fill(incidenceOffsets.begin(), incidenceOffsets.end() - 1);
-    for (int c = 0; c < static_cast<int>(d.CellVertices.size()); ++c)
-    {
-      for (int s : d.CellVertices[c])
-      {
-        if (s >= 0)
-        {
-          incidence[fill[s]++] = c;
-        }
-      }
-    }
-  }
-
-  // Each edge (u, v), u < v, once, in order of u then v; its ring walked
-  // through the flat neighbours, starting at its smallest finite cell and
-  // turning towards the smaller neighbour of that cell (infinite cells, -1
-  // in the ring, count as the largest) so that it does not depend on CGAL.
-  struct EdgeRecord
-  {
-    int A, B, Ring;
-  };
-  std::vector<EdgeRecord> records;
-  std::vector<std::pair<int, int>> local; // (v, start cell) per u
-  std::vector<int> ring;
-  const auto position = [&](int c, int s)
-  {
-    const auto& v = d.CellVertices[c];
-    return v[0] == s ? 0 : v[1] == s ? 1 : v[2] == s ? 2 : 3;
-  };
-  for (int u = 0; u < n; ++u)
-  {
-    local.clear();
-    for (int k = incidenceOffsets[u]; k < incidenceOffsets[u + 1]; ++k)
-    {
-      const int c = incidence[k];
-      for (int v : d.CellVertices[c])
-      {
-        if (v > u)
-        {
-          bool known = false;
-          for (const auto& l : local)
-          {
-            known = known || l.first == v;
-          }
-          if (!known)
-          {
-            local.emplace_back(v, c);
-          }
-        }
-      }
-    }
-    std::sort(local.begin(), local.end());
-    for (const auto& [v, start] : local)
-    {
-      // Walk: leave the current cell through the facet opposite w (it holds
-      // u, v and z); in the next cell the new vertex w' is opposite the
-      // facet we came through; continue with (w, z) = (z, w').
-      ring.clear();
-      int w = -2, z = -2;
-      for (int s : d.CellVertices[start])
-      {
-        if (s != u && s != v)
-        {
-          (w == -2 ? w : z) = s;
-        }
-      }
-      int current = start;
-      for (int guard = 0; guard < 100000; ++guard)
-      {
-        ring.push_back(current < cellCount ? current : -1);
-        const int next = d.CellNeighbors[current][position(current, w)];
-        if (next == start)
-        {
-          break;
-        }
-        int fresh = -2;
-        for (int s : d.CellVertices[next])
-        {
-          if (s != u && s != v && s != z)
-          {
-            fresh = s;
-          }
-        }
-        w = z;
-        z = fresh;
-        current = next;
-      }
-      const int m = static_cast<int>(ring.size());
-      int first = -1;
-      for (int k = 0; k < m; ++k)
-      {
-        if (ring[k] >= 0 && (first < 0 || ring[k] < ring[first]))
-        {
-          first = k;
-        }
-      }
-      bool backwards = false;
-      if (first >= 0 && m > 2)
-      {
-        const auto key = [](int c) { return c < 0 ? INT_MAX : c; };
-        backwards = key(ring[(first + m - 1) % m]) < key(ring[(first + 1) % m]);
-      }
-      const int s0 = first < 0 ? 0 : first;
-      records.push_back({ u, v, static_cast<int>(RingOffsets.size()) - 1 });
-      for (int k = 0; k < m; ++k)
-      {
-        RingCells.push_back(ring[((backwards ? s0 - k : s0 + k) % m + m) % m]);
-      }
-      RingOffsets.push_back(static_cast<int>(RingCells.size()));
-      ++EdgeOffsets[u + 1];
-      ++EdgeOffsets[v + 1];
-    }
-  }
-  for (int i = 0; i < n; ++i)
-  {
-    EdgeOffsets[i + 1] += EdgeOffsets[i];
-  }
-  // Records come sorted by (u, v): filling in that order lists each site's
-  // lower neighbours (ascending), then its higher ones (ascending).
-  EdgeNeighbors.assign(EdgeOffsets[n], -1);
-  EdgeRings.assign(EdgeOffsets[n], -1);
-  std::vector<int> fill(EdgeOffsets.begin(), EdgeOffsets.end() - 1);
-  for (const EdgeRecord& r : records)
-  {
-    EdgeNeighbors[fill[r.A]] = r.B;
-    EdgeRings[fill[r.A]++] = r.Ring;
-    EdgeNeighbors[fill[r.B]] = r.A;
-    EdgeRings[fill[r.B]++] = r.Ring;
-  }
 }
 
 } // namespace cvt

@@ -12,13 +12,21 @@
 // Local Delaunay-ness of a valid triangulation implies global (the lifted
 // surface is locally, hence globally, convex). When the check fails for a
 // few vertices, they are moved back and re-inserted one by one (CGAL move),
-// and the check repeated; otherwise, or when that does not converge, the
-// triangulation is rebuilt (spatially sorted range insertion).
+// and the same exact tests repeated on the cells around the sites the moves
+// touched (the others passed and have not changed); otherwise, or when
+// that does not converge, the triangulation is rebuilt (spatially sorted
+// range insertion).
 //
-// The combinatorics are exported in flat arrays for the restricted Voronoi
-// diagram: the finite cells (their circumcentres are the Voronoi vertices)
-// and, per site, its Delaunay edges with the ring of cells around each (the
-// dual Voronoi face). CGAL stays inside Delaunay3D.cpp.
+// The combinatorics are exported for the restricted Voronoi diagram: the
+// cells (their circumcentres are the Voronoi vertices) and, per site, its
+// star: its Delaunay edges with the ring of cells around each (the dual
+// Voronoi face). Cells keep their number while they exist, so after a
+// repair only the stars of the sites whose incident cells changed (the
+// moved sites and their old and new neighbours) are walked again; rings
+// start and turn by the cells' sorted site quadruples, so the export, and
+// every result computed from it, depends only on the triangulation, not
+// on the numbering or on the path (built, kept, repaired) that led to it.
+// CGAL stays inside Delaunay3D.cpp.
 #ifndef CVT_DELAUNAY_DELAUNAY3D_H
 #define CVT_DELAUNAY_DELAUNAY3D_H
 
@@ -61,19 +69,33 @@ public:
   /// listed as the neighbour of every other (with empty rings).
   int dimension() const;
 
-  /// Finite cells as site indices, positively oriented.
+  /// Cells by number, as site indices, positively oriented with the
+  /// smallest site first; numbers of infinite or deleted cells (unused
+  /// slots) hold {-1, -1, -1, -1}.
   const std::vector<std::array<int, 4>>& cells() const;
 
+  /// The star of one site: its Delaunay neighbours j (ascending), and for
+  /// each the cells around the edge (i, j) in circular order; -1 stands for
+  /// an infinite cell (then the site is on the convex hull and its Voronoi
+  /// cell is unbounded).
+  struct SiteStar
+  {
+    std::vector<int> Neighbors;
+    std::vector<int> RingOffsets = { 0 }; ///< ring k: [RingOffsets[k], RingOffsets[k + 1])
+    std::vector<int> RingCells;
+  };
+  const SiteStar& star(Eigen::Index site) const;
+
+  /// The same stars as one flat array (copied on first use after an
+  /// update; for tests and serial readers, not for concurrent use).
   /// Delaunay edges of site i: e in [edgeBegin(i), edgeBegin(i + 1)).
-  int edgeBegin(Eigen::Index site) const { return EdgeOffsets[site]; }
+  int edgeBegin(Eigen::Index site) const;
   /// The other endpoint of edge e.
-  int edgeNeighbor(int e) const { return EdgeNeighbors[e]; }
-  /// The cells around edge e in circular order ([ringBegin, ringEnd) into
-  /// ringCells()); -1 stands for an infinite cell (then the site is on the
-  /// convex hull and its Voronoi cell is unbounded).
-  int ringBegin(int e) const { return RingOffsets[EdgeRings[e]]; }
-  int ringEnd(int e) const { return RingOffsets[EdgeRings[e] + 1]; }
-  const std::vector<int>& ringCells() const { return RingCells; }
+  int edgeNeighbor(int e) const;
+  /// The cells around edge e ([ringBegin, ringEnd) into ringCells()).
+  int ringBegin(int e) const;
+  int ringEnd(int e) const;
+  const std::vector<int>& ringCells() const;
 
   /// Whether the triangulation is a valid Delaunay triangulation of the
   /// current sites (CGAL's full check; for tests).
@@ -89,12 +111,13 @@ public:
   const Statistics& statistics() const { return Stats; }
 
 private:
-  void exportTopology();
+  void flattenStars() const;
 
   struct Impl;
   std::unique_ptr<Impl> Internals;
   Statistics Stats;
-  std::vector<int> EdgeOffsets, EdgeNeighbors, EdgeRings, RingOffsets, RingCells;
+  mutable bool FlatIsCurrent = false;
+  mutable std::vector<int> EdgeOffsets, EdgeNeighbors, RingOffsets, RingCells;
 };
 
 } // namespace cvt

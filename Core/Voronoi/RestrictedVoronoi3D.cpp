@@ -372,14 +372,15 @@ struct RestrictedVoronoi3D::Impl
         s.LocalVertex.emplace_back(c, v);
         return v;
       };
-      for (int e = dt.edgeBegin(i); e < dt.edgeBegin(i + 1); ++e)
+      const Delaunay3D::SiteStar& star = dt.star(i);
+      for (std::size_t e = 0; e < star.Neighbors.size(); ++e)
       {
         s.Face.clear();
-        for (int r = dt.ringBegin(e); r < dt.ringEnd(e); ++r)
+        for (int r = star.RingOffsets[e]; r < star.RingOffsets[e + 1]; ++r)
         {
-          s.Face.push_back(local(dt.ringCells()[r]));
+          s.Face.push_back(local(star.RingCells[r]));
         }
-        cell.addFace(s.Face.data(), static_cast<int>(s.Face.size()), dt.edgeNeighbor(e));
+        cell.addFace(s.Face.data(), static_cast<int>(s.Face.size()), star.Neighbors[e]);
       }
       return;
     }
@@ -392,9 +393,12 @@ struct RestrictedVoronoi3D::Impl
       const Eigen::Vector3d margin = Eigen::Vector3d::Constant(0.01 * Scale);
       cell.setBox(Domain.lowerCorner() - margin, Domain.upperCorner() + margin, -1);
     }
-    for (int e = dt.edgeBegin(i); e < dt.edgeBegin(i + 1) && !cell.empty(); ++e)
+    for (int j : dt.star(i).Neighbors)
     {
-      const int j = dt.edgeNeighbor(e);
+      if (cell.empty())
+      {
+        break;
+      }
       const Eigen::Vector3d xj = site(j), n = xj - xi;
       cell.clip(n, n.dot(0.5 * (xi + xj)), j);
     }
@@ -412,18 +416,19 @@ struct RestrictedVoronoi3D::Impl
     std::vector<Triplet>& triplets = hessian ? SiteTriplets[i] : ignored;
     triplets.clear();
 
+    const Delaunay3D::SiteStar& star = dt.star(i);
     bool bounded = dt.dimension() == 3;
     Eigen::Vector3d lo = xi, hi = xi;
     bool allInside = true;
-    for (int e = dt.edgeBegin(i); e < dt.edgeBegin(i + 1) && bounded; ++e)
+    for (std::size_t e = 0; e < star.Neighbors.size() && bounded; ++e)
     {
-      if (dt.ringEnd(e) - dt.ringBegin(e) < 3)
+      if (star.RingOffsets[e + 1] - star.RingOffsets[e] < 3)
       {
         bounded = false;
       }
-      for (int r = dt.ringBegin(e); r < dt.ringEnd(e); ++r)
+      for (int r = star.RingOffsets[e]; r < star.RingOffsets[e + 1]; ++r)
       {
-        const int c = dt.ringCells()[r];
+        const int c = star.RingCells[r];
         if (c < 0)
         {
           bounded = false;
@@ -463,15 +468,15 @@ struct RestrictedVoronoi3D::Impl
     if (interior && !sink)
     {
       // Cone decomposition from the site over the dual faces.
-      for (int e = dt.edgeBegin(i); e < dt.edgeBegin(i + 1); ++e)
+      for (std::size_t e = 0; e < star.Neighbors.size(); ++e)
       {
-        const int j = dt.edgeNeighbor(e);
-        const int begin = dt.ringBegin(e), end = dt.ringEnd(e);
-        const Eigen::Vector3d& a = Circumcentres[dt.ringCells()[begin]];
+        const int j = star.Neighbors[e];
+        const int begin = star.RingOffsets[e], end = star.RingOffsets[e + 1];
+        const Eigen::Vector3d& a = Circumcentres[star.RingCells[begin]];
         for (int r = begin + 1; r + 1 < end; ++r)
         {
-          const Eigen::Vector3d& b = Circumcentres[dt.ringCells()[r]];
-          const Eigen::Vector3d& c = Circumcentres[dt.ringCells()[r + 1]];
+          const Eigen::Vector3d& b = Circumcentres[star.RingCells[r]];
+          const Eigen::Vector3d& c = Circumcentres[star.RingCells[r + 1]];
           addTetrahedron(xi, a, b, c, xi, -1, m);
           if (hessian)
           {
@@ -668,6 +673,10 @@ struct RestrictedVoronoi3D::Impl
       for (std::size_t c = begin; c < end; ++c)
       {
         const auto& v = cells[c];
+        if (v[0] < 0)
+        {
+          continue; // an infinite cell or an unused number
+        }
         Circumcentres[c] = circumcentre(site(v[0]), site(v[1]), site(v[2]), site(v[3]));
         if (ConvexMode)
         {
@@ -814,11 +823,7 @@ std::vector<std::vector<int>> RestrictedVoronoi3D::neighbors() const
   std::vector<std::vector<int>> result(dt.numberOfSites());
   for (Eigen::Index i = 0; i < dt.numberOfSites(); ++i)
   {
-    for (int e = dt.edgeBegin(i); e < dt.edgeBegin(i + 1); ++e)
-    {
-      result[i].push_back(dt.edgeNeighbor(e));
-    }
-    std::sort(result[i].begin(), result[i].end());
+    result[i] = dt.star(i).Neighbors; // ascending
   }
   return result;
 }
