@@ -68,6 +68,23 @@ double VolumeCVTObjective::admissibleStep(
   return std::max(0.0, t);
 }
 
+int VolumeCVTObjective::freezeBlockedSites(
+  const Eigen::VectorXd& x, Eigen::VectorXd& d, double t) const
+{
+  int frozen = 0;
+  for (Eigen::Index i = 0; i < Sites; ++i)
+  {
+    const Point3 direction = d.segment<3>(3 * i);
+    if (direction.squaredNorm() > 0.0 &&
+      Domain.admissibleStep(x.segment<3>(3 * i), direction, t) < 0.01 * t)
+    {
+      d.segment<3>(3 * i).setZero();
+      ++frozen;
+    }
+  }
+  return frozen;
+}
+
 bool VolumeCVTObjective::isAdmissible(const Eigen::VectorXd& x, Eigen::Index site) const
 {
   return Domain.contains(Point3(x[3 * site], x[3 * site + 1], x[3 * site + 2]));

@@ -54,6 +54,28 @@ TEST(VolumeCVTOptimization, LloydDecreasesEnergy)
   EXPECT_LT(result.final().Energy, 0.8 * result.History.front().Energy);
 }
 
+TEST(VolumeCVTOptimization, SitesPressedAgainstTheBoundarySitTheStepOut)
+{
+  // Active set (as in the plane): a site on the boundary whose search
+  // direction points out would cap every site's step at 0, and L-BFGS would
+  // stop; it is frozen instead, the others keep their directions.
+  const auto domain = unitCube();
+  cvt::VolumeCVTObjective objective(domain, Density(), 3);
+  Eigen::VectorXd x(9), d(9);
+  x << 0.0, 0.5, 0.5, 0.5, 0.5, 0.5, 1.0 - 1e-12, 0.25, 0.75;
+  d << -0.1, 0.05, 0.0, 0.2, -0.1, 0.1, 0.3, 0.0, 0.0;
+  const Eigen::VectorXd given = d;
+  EXPECT_EQ(objective.admissibleStep(x, d, 1.0), 0.0);
+  EXPECT_EQ(objective.freezeBlockedSites(x, d, 1.0), 2);
+  EXPECT_TRUE(d.segment<3>(0).isZero());
+  EXPECT_EQ(d.segment<3>(3), given.segment<3>(3));
+  EXPECT_TRUE(d.segment<3>(6).isZero());
+  EXPECT_GT(objective.admissibleStep(x, d, 1.0), 0.99);
+  // Moving along the face or inward is not blocked.
+  d << 0.0, 0.1, 0.1, 0.2, -0.1, 0.1, -0.3, 0.0, 0.0;
+  EXPECT_EQ(objective.freezeBlockedSites(x, d, 1.0), 0);
+}
+
 TEST(VolumeCVTOptimization, GridStaysAnExactCVT)
 {
   const auto domain = unitCube();
