@@ -153,10 +153,16 @@ vtkSmartPointer<vtkPointSet> readPointSet(const std::string& path)
     throw InputError("cannot read '" + path + "': " + message);
   }
   vtkSmartPointer<vtkPointSet> data = vtkPointSet::SafeDownCast(reader->GetOutputDataObject(0));
-  if (!data || data->GetNumberOfPoints() == 0 || data->GetNumberOfCells() == 0)
+  if (!data || data->GetNumberOfPoints() == 0)
   {
-    throw InputError("cannot read '" + path + "': it holds no points or no cells (not a valid " +
-      extension + " file?)");
+    throw InputError("cannot read '" + path + "': it holds no points (not a valid " + extension +
+      " file?)");
+  }
+  if (data->GetNumberOfCells() == 0)
+  {
+    throw InputError("'" + path + "' holds " + std::to_string(data->GetNumberOfPoints()) +
+      " points and no cells: a point cloud, not a domain (cvt needs polygons, a surface or a "
+      "tetrahedral mesh)");
   }
   return data;
 }

@@ -315,6 +315,13 @@ class BadInput(unittest.TestCase):
         with open(out_of_range, "w") as f:
             f.write("OFF\n3 1 0\n0 0 0\n1 0 0\n1 1 0\n3 0 1 7\n")
         self.assertFails(run("polygon", out_of_range), 2, "vertex 7, out of range")
+        cloud = path("cloud.ply")  # points only, as scanners write them
+        with open(cloud, "w") as f:
+            f.write("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                    "property float y\nproperty float z\nelement face 0\n"
+                    "property list uchar int vertex_indices\nend_header\n"
+                    "0 0 0\n1 0 0\n0 1 0\n")
+        self.assertFails(run("surface", cloud), 2, "3 points and no cells", "point cloud")
         if os.path.exists(path("missing.xyz")):
             os.remove(path("missing.xyz"))
         self.assertFails(run("polygon", path("missing.xyz")), 2, "cannot open")  # before the kind
