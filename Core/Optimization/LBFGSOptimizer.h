@@ -20,6 +20,13 @@
 // was empty), and only then ends the run with NoSufficientDecrease. Pairs
 // with s^T y <= 1e-10 |s| |y| are skipped (see CorrectionMemory).
 //
+// An H0 that refreshes from the exact Hessian (needsHessian) gets it from
+// the evaluation that produced the iterate: the start point and, before a
+// refresh, every trial point are evaluated with the Hessian, and the
+// accepted one's is handed over (offerHessian), so that the refresh does
+// not evaluate the iterate again. The correction pairs are kept between
+// runs of one optimizer (same M and n): no fresh megabytes per run.
+//
 // Stops when |grad F| <= tolerance (also at the start), after
 // MaximumIterations, when the line search finds no sufficient decrease, or
 // when aborted by the callback. On return the objective's last evaluation

@@ -18,9 +18,10 @@
 //   the last successful shift seeds the next factorisation.
 //   Fill-reducing ordering: AMD on the graph of the sites (blocks of
 //   BlockSize unknowns, the Delaunay graph), 4x cheaper than on the scalar
-//   graph for the same fill. The ordering and the symbolic analysis are
-//   reused while the sparsity pattern is unchanged (the Delaunay adjacency
-//   near convergence).
+//   graph for the same fill. The symbolic analysis is reused while the
+//   sparsity pattern is unchanged (the Delaunay adjacency near
+//   convergence), the ordering while less than 5% of the site graph
+//   changed and the fill grew by less than 20%.
 // - IncompleteCholesky: Eigen's IncompleteCholesky, the limited-memory
 //   method of Lin & Moré 1999 the paper cites (same fill as H per column,
 //   its own scaling and diagonal shift doubling). Ĥ^-1 is then only an
