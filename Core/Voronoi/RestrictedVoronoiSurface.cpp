@@ -191,7 +191,10 @@ bool clipByBisector(const Polygon& in, Polygon& out, std::vector<double>& side, 
   double h, int j, double& radius2)
 {
   const std::size_t m = in.size();
-  side.resize(m);
+  if (side.size() < m)
+  {
+    side.resize(2 * m); // grows only: resizing each call cost 1.5% of a remesh
+  }
   bool anyOutside = false;
   for (std::size_t k = 0; k < m; ++k)
   {
@@ -259,10 +262,26 @@ struct FaceDensity
 
 struct RestrictedVoronoiSurface::Impl
 {
-  Impl(const SurfaceDomain& domain, const Density& density) : Domain(domain), Rho(density) {}
+  Impl(const SurfaceDomain& domain, const Density& density)
+    : Domain(domain)
+    , Rho(density)
+    , Vertices(Domain.vertices())
+    , Triangles(Domain.triangles())
+    , Normals(Domain.normals())
+    , FaceAreas(Domain.areas())
+    , EdgeLoops(Domain.edgeLoops())
+  {
+  }
 
   const SurfaceDomain Domain; // copies share the mesh
   const Density Rho;
+  // The mesh arrays, read per piece: held here, as the domain's accessors
+  // are out-of-line calls.
+  const std::vector<Point3>& Vertices;
+  const std::vector<Triangle>& Triangles;
+  const std::vector<Eigen::Vector3d>& Normals;
+  const std::vector<double>& FaceAreas;
+  const std::vector<std::array<int, 3>>& EdgeLoops;
   std::vector<FaceDensity> FaceDensities;
   std::vector<int> VertexOrder, VertexParent; // breadth-first over mesh edges
 
@@ -514,11 +533,13 @@ void RestrictedVoronoiSurface::Impl::locateVertices()
     });
   }
   SeedCertain.resize(static_cast<std::size_t>(nv));
-  for (int vertex = 0; vertex < nv; ++vertex)
-  {
-    const int site = VertexSeeds[vertex];
-    SeedCertain[vertex] = 4.0 * (v[vertex] - X[site]).squaredNorm() <= Lists.guaranteed2(site);
-  }
+  tbb::parallel_for(tbb::blocked_range<int>(0, nv, 1024), [&](const tbb::blocked_range<int>& r) {
+    for (int vertex = r.begin(); vertex != r.end(); ++vertex)
+    {
+      const int site = VertexSeeds[vertex];
+      SeedCertain[vertex] = 4.0 * (v[vertex] - X[site]).squaredNorm() <= Lists.guaranteed2(site);
+    }
+  });
 }
 
 // The piece of cell i on triangle t into scratch.Current; false when empty.
@@ -526,8 +547,8 @@ bool RestrictedVoronoiSurface::Impl::clipCell(int t, int i, Scratch& s) const
 {
   // In coordinates relative to x_i: the bisector planes and the energy need
   // only differences, and the polygon's radius around x_i is |p|.
-  const Triangle& tri = Domain.triangles()[t];
-  const std::vector<Point3>& v = Domain.vertices();
+  const Triangle& tri = Triangles[t];
+  const std::vector<Point3>& v = Vertices;
   const Eigen::Vector3d& xi = X[i];
   s.Current.prepare(3);
   s.Current.push(v[tri[0]] - xi, -1);
@@ -544,7 +565,9 @@ bool RestrictedVoronoiSurface::Impl::clipCell(int t, int i, Scratch& s) const
     {
       break;
     }
-    if (clipByBisector(s.Current, s.Next, s.Side, Lists.offset(e), 0.5 * d2, Lists.site(e), radius2))
+    const int j = Lists.site(e);
+    const Eigen::Vector3d normal = X[j] - xi; // bitwise the x_j - x_i of d2
+    if (clipByBisector(s.Current, s.Next, s.Side, normal, 0.5 * d2, j, radius2))
     {
       s.Current.swap(s.Next);
       if (s.Current.empty())
@@ -566,9 +589,9 @@ bool RestrictedVoronoiSurface::Impl::clipCell(int t, int i, Scratch& s) const
 void RestrictedVoronoiSurface::Impl::recordPiece(
   int t, int i, const Polygon& polygon, const Request& request, Block& block) const
 {
-  const Triangle& tri = Domain.triangles()[t];
-  const std::vector<Point3>& v = Domain.vertices();
-  const Eigen::Vector3d& normal = Domain.normals()[t];
+  const Triangle& tri = Triangles[t];
+  const std::vector<Point3>& v = Vertices;
+  const Eigen::Vector3d& normal = Normals[t];
   const FaceDensity& rho = FaceDensities[t];
   const Eigen::Vector3d& xi = X[i];
   PieceRecord record;
@@ -615,7 +638,7 @@ void RestrictedVoronoiSurface::Impl::recordPiece(
   // lower bound, tells the others apart).
   const double planeDistance = normal.dot(xi - v[tri[0]]);
   record.FaceDistance2 = planeDistance * planeDistance;
-  if (record.FaceDistance2 <= 1e-12 * Domain.areas()[t])
+  if (record.FaceDistance2 <= 1e-12 * FaceAreas[t])
   {
     record.FaceDistance2 = squaredDistanceToTriangle(xi, v[tri[0]], v[tri[1]], v[tri[2]]);
   }
@@ -624,7 +647,7 @@ void RestrictedVoronoiSurface::Impl::recordPiece(
   {
     if (p.Label < 0)
     {
-      const int loop = Domain.boundaryLoopOfEdge(t, -1 - p.Label);
+      const int loop = EdgeLoops[t][-1 - p.Label];
       if (loop >= 0 && (record.Loop < 0 || loop < record.Loop))
       {
         record.Loop = loop;
@@ -665,8 +688,8 @@ void RestrictedVoronoiSurface::Impl::recordPiece(
 void RestrictedVoronoiSurface::Impl::processTriangle(
   int t, const Request& request, Block& block, Scratch& s) const
 {
-  const Triangle& tri = Domain.triangles()[t];
-  const double faceArea = Domain.areas()[t];
+  const Triangle& tri = Triangles[t];
+  const double faceArea = FaceAreas[t];
   ++s.StampValue;
   s.Stack.clear();
   s.Visited.clear();
@@ -685,7 +708,7 @@ void RestrictedVoronoiSurface::Impl::processTriangle(
   if (i0 == VertexSeeds[tri[1]] && i0 == VertexSeeds[tri[2]] && SeedCertain[tri[0]] &&
     SeedCertain[tri[1]] && SeedCertain[tri[2]])
   {
-    const std::vector<Point3>& v = Domain.vertices();
+    const std::vector<Point3>& v = Vertices;
     const Eigen::Vector3d& xi = X[i0];
     s.Current.prepare(3);
     s.Current.push(v[tri[0]] - xi, -1);

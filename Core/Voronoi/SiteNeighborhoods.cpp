@@ -2,11 +2,11 @@
 
 #include "Common/Errors.h"
 
-#include <nanoflann.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -16,18 +16,134 @@ namespace cvt
 {
 namespace
 {
-// nanoflann's view of the sites.
-struct PointCloud
+// The sites binned in a uniform grid of buckets (a counting sort, O(n)):
+// the radius and nearest-k queries of the list builds. Hand-written rather
+// than a kd-tree (nanoflann, used before): a rebuild renews only a few
+// lists, and the kd-tree's build, serial and O(n log n), cost more than
+// all their queries; the binning is a tenth of it, and a query on sites
+// that sample a surface evenly reads few buckets. Bucket coordinates are
+// clamped to the grid, so points outside its box are found too.
+class SiteGrid
 {
-  const std::vector<Eigen::Vector3d>& Points;
-  std::size_t kdtree_get_point_count() const { return Points.size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t d) const { return Points[i][static_cast<Eigen::Index>(d)]; }
-  template <class Box>
-  bool kdtree_get_bbox(Box&) const
+public:
+  // Buckets of about `size` (grown while there would be more than about
+  // 4 per site).
+  SiteGrid(const std::vector<Eigen::Vector3d>& x, double size)
+    : Points(x)
   {
-    return false;
+    const int n = static_cast<int>(x.size());
+    Eigen::Vector3d low = x.front(), high = x.front();
+    for (const Eigen::Vector3d& p : x)
+    {
+      low = low.cwiseMin(p);
+      high = high.cwiseMax(p);
+    }
+    Origin = low;
+    const Eigen::Vector3d extent = high - low;
+    const double budget = 4.0 * n + 64.0;
+    double h = size > 0.0 && std::isfinite(size) ? size : extent.maxCoeff() / std::cbrt(budget);
+    h = std::max({ h, extent.maxCoeff() / budget, std::numeric_limits<double>::min() });
+    for (;;)
+    {
+      double buckets = 1.0;
+      for (int a = 0; a < 3; ++a)
+      {
+        buckets *= std::floor(extent[a] / h) + 1.0;
+      }
+      if (buckets <= budget)
+      {
+        break;
+      }
+      h *= 1.25;
+    }
+    Size = h;
+    for (int a = 0; a < 3; ++a)
+    {
+      Dims[a] = static_cast<int>(std::floor(extent[a] / h)) + 1;
+    }
+    const std::size_t buckets = static_cast<std::size_t>(Dims[0]) * Dims[1] * Dims[2];
+    Start.assign(buckets + 1, 0);
+    std::vector<std::size_t> home(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i)
+    {
+      home[i] = index(coordinate(x[i], 0), coordinate(x[i], 1), coordinate(x[i], 2));
+      ++Start[home[i] + 1];
+    }
+    std::partial_sum(Start.begin(), Start.end(), Start.begin());
+    Members.resize(static_cast<std::size_t>(n));
+    std::vector<int> fill(Start.begin(), Start.end() - 1);
+    for (int i = 0; i < n; ++i)
+    {
+      Members[fill[home[i]]++] = i;
+    }
   }
+
+  // Appends (|q - x_j|^2, j) for every site j with |q - x_j|^2 < r2, or
+  // for every site when `all`. The squared distance is summed in the
+  // order x, y, z, as a kd-tree's L2 metric does.
+  void within(const Eigen::Vector3d& q, double r2, bool all, std::vector<std::pair<double, int>>& out) const
+  {
+    const double r = std::sqrt(r2);
+    std::array<int, 3> lo{}, hi{};
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = all ? 0 : coordinate(q[a] - r, a);
+      hi[a] = all ? Dims[a] - 1 : coordinate(q[a] + r, a);
+    }
+    for (int c = lo[2]; c <= hi[2]; ++c)
+    {
+      for (int b = lo[1]; b <= hi[1]; ++b)
+      {
+        const std::size_t row = index(0, b, c);
+        for (int e = Start[row + lo[0]]; e < Start[row + hi[0] + 1]; ++e)
+        {
+          const int j = Members[e];
+          const Eigen::Vector3d& p = Points[j];
+          const double dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
+          const double d2 = dx * dx + dy * dy + dz * dz;
+          if (all || d2 < r2)
+          {
+            out.emplace_back(d2, j);
+          }
+        }
+      }
+    }
+  }
+
+  // Whether the box of the ball (q, r) covers the whole grid.
+  bool covers(const Eigen::Vector3d& q, double r) const
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      if (coordinate(q[a] - r, a) > 0 || coordinate(q[a] + r, a) < Dims[a] - 1)
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  double bucketSize() const { return Size; }
+
+private:
+  int coordinate(const Eigen::Vector3d& p, int a) const { return coordinate(p[a], a); }
+  int coordinate(double v, int a) const
+  {
+    const double c = std::floor((v - Origin[a]) / Size);
+    return c <= 0.0 ? 0 : (c >= Dims[a] - 1 ? Dims[a] - 1 : static_cast<int>(c));
+  }
+  std::size_t index(int a, int b, int c) const
+  {
+    return (static_cast<std::size_t>(c) * Dims[1] + b) * Dims[0] + a;
+  }
+
+  const std::vector<Eigen::Vector3d>& Points;
+  Eigen::Vector3d Origin;
+  double Size = 1.0;
+  std::array<int, 3> Dims{ { 1, 1, 1 } };
+  std::vector<int> Start, Members; // bucket b holds Members[Start[b] .. Start[b + 1])
 };
+
 [[noreturn]] void throwCoincident(int i, int j, const Eigen::Vector3d& p)
 {
   std::ostringstream msg;
@@ -35,9 +151,6 @@ struct PointCloud
       << ")";
   throw InvalidSitesError(msg.str());
 }
-
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointCloud>,
-  PointCloud, 3, std::uint32_t>;
 
 } // namespace
 
@@ -54,55 +167,73 @@ void SiteNeighborhoods::query(const std::vector<Eigen::Vector3d>& x, const std::
   std::vector<double>& radius) const
 {
   const int n = static_cast<int>(x.size());
-  const PointCloud cloud{ x };
-  KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   const int k = std::min(n, minimum + 1); // + 1: the site itself
   const int count = static_cast<int>(sites.size());
+  // Buckets of the median radius asked for: a query reads about 27.
+  std::vector<double> radii;
+  radii.reserve(sites.size());
+  for (int i : sites)
+  {
+    if (radius2[i] > 0.0)
+    {
+      radii.push_back(radius2[i]);
+    }
+  }
+  double size = 0.0;
+  if (!radii.empty())
+  {
+    const auto median = radii.begin() + static_cast<std::ptrdiff_t>(radii.size() / 2);
+    std::nth_element(radii.begin(), median, radii.end());
+    size = std::sqrt(*median);
+  }
+  const SiteGrid grid(x, size);
   lists.assign(static_cast<std::size_t>(count), {});
   radius.assign(static_cast<std::size_t>(count), 0.0);
   tbb::parallel_for(tbb::blocked_range<int>(0, count, 64), [&](const tbb::blocked_range<int>& r) {
-    std::vector<std::uint32_t> indices(static_cast<std::size_t>(k));
-    std::vector<double> distances(static_cast<std::size_t>(k));
-    std::vector<std::pair<std::uint32_t, double>> found;
     for (int m = r.begin(); m != r.end(); ++m)
     {
       const int i = sites[m];
-      const double* q = x[i].data();
       std::vector<Entry>& list = lists[m];
+      list.reserve(32);
       double r2 = radius2[i];
-      found.clear();
       if (r2 > 0.0)
       {
-        tree.radiusSearch(q, r2, found, nanoflann::SearchParams(32, 0.0f, false));
+        grid.within(x[i], r2, false, list);
       }
-      if (r2 > 0.0 && found.size() >= static_cast<std::size_t>(k))
+      if (!(r2 > 0.0) || list.size() < static_cast<std::size_t>(k))
       {
-        // One radius search suffices when it finds enough sites.
-        list.reserve(found.size());
-        for (const auto& f : found)
+        // Too few within the radius: the k nearest, whose farthest sets
+        // it. They lie within any radius that holds k sites; the first
+        // guess scales the radius by the density of the sites found.
+        const double found = static_cast<double>(std::max<std::size_t>(list.size(), 1));
+        double reach = r2 > 0.0 ? std::sqrt(r2) * std::max(1.25, 1.1 * std::sqrt((k + 1.0) / found))
+                                : grid.bucketSize();
+        for (;;)
         {
-          list.emplace_back(f.second, static_cast<int>(f.first));
+          list.clear();
+          const bool all = grid.covers(x[i], reach);
+          grid.within(x[i], reach * reach, all, list);
+          if (list.size() >= static_cast<std::size_t>(k))
+          {
+            break;
+          }
+          reach *= 2.0;
         }
+        std::sort(list.begin(), list.end());
+        list.resize(static_cast<std::size_t>(k));
+        r2 = k > 0 ? list.back().first : 0.0;
       }
       else
       {
-        // Too few within the radius: the k nearest, whose farthest sets it.
-        const std::size_t got =
-          tree.knnSearch(q, static_cast<std::size_t>(k), indices.data(), distances.data());
-        for (std::size_t e = 0; e < got; ++e)
-        {
-          list.emplace_back(distances[e], static_cast<int>(indices[e]));
-        }
-        r2 = got > 0 ? distances[got - 1] : 0.0;
+        std::sort(list.begin(), list.end());
       }
       // Drop the site itself (another site at distance 0 is a coincidence,
-      // reported by store()).
+      // reported by store()); the rest stays sorted.
       const auto self = std::find_if(list.begin(), list.end(), [i](const Entry& e) { return e.second == i; });
       if (self != list.end())
       {
         list.erase(self);
       }
-      std::sort(list.begin(), list.end());
       radius[m] = std::sqrt(r2);
     }
   });
@@ -131,14 +262,6 @@ void SiteNeighborhoods::store(const std::vector<std::vector<Entry>>& lists)
   Offsets.swap(offsets);
   Sites.swap(sites);
   Distances2.swap(distances);
-}
-
-void SiteNeighborhoods::refreshOffsets(int i)
-{
-  for (int e = begin(i); e < end(i); ++e)
-  {
-    Offsets3[e] = Current[Sites[e]] - Current[i];
-  }
 }
 
 void SiteNeighborhoods::refreshGuarantees(int i)
@@ -171,11 +294,6 @@ void SiteNeighborhoods::build(
   }
   store(lists);
   Current = x;
-  Offsets3.resize(Sites.size());
-  for (int i = 0; i < n; ++i)
-  {
-    refreshOffsets(i);
-  }
   BuildPositions = x;
   BuildRadius = radius;
   Drift = 0.0;
@@ -237,22 +355,9 @@ void SiteNeighborhoods::rebuild(const std::vector<Eigen::Vector3d>& x, const std
       std::copy(Distances2.begin() + begin(i), Distances2.begin() + end(i), flatDistances.begin() + e);
     }
   }
-  std::vector<Eigen::Vector3d> flatOffsets(flatSites.size());
-  for (int i = 0; i < n; ++i)
-  {
-    if (slot[i] < 0)
-    {
-      std::copy(Offsets3.begin() + begin(i), Offsets3.begin() + end(i), flatOffsets.begin() + offsets[i]);
-    }
-  }
   Offsets.swap(offsets);
   Sites.swap(flatSites);
   Distances2.swap(flatDistances);
-  Offsets3.swap(flatOffsets);
-  for (int i : sites)
-  {
-    refreshOffsets(i);
-  }
   for (int i : sites)
   {
     refreshGuarantees(i);
@@ -277,27 +382,24 @@ void SiteNeighborhoods::update(const std::vector<Eigen::Vector3d>& x)
       refreshGuarantees(i);
       // Re-sort by the current distances: insertion sort, as the order
       // changes little between evaluations.
+      const Eigen::Vector3d& xi = x[i];
       for (int e = begin(i); e < end(i); ++e)
       {
-        Offsets3[e] = x[Sites[e]] - x[i];
-        Distances2[e] = Offsets3[e].squaredNorm();
+        Distances2[e] = (x[Sites[e]] - xi).squaredNorm();
       }
       for (int e = begin(i) + 1; e < end(i); ++e)
       {
         const double d = Distances2[e];
         const int s = Sites[e];
-        const Eigen::Vector3d o = Offsets3[e];
         int f = e;
         while (f > begin(i) && (Distances2[f - 1] > d || (Distances2[f - 1] == d && Sites[f - 1] > s)))
         {
           Distances2[f] = Distances2[f - 1];
           Sites[f] = Sites[f - 1];
-          Offsets3[f] = Offsets3[f - 1];
           --f;
         }
         Distances2[f] = d;
         Sites[f] = s;
-        Offsets3[f] = o;
       }
       coincident[i] = end(i) > begin(i) && Distances2[begin(i)] == 0.0;
     }

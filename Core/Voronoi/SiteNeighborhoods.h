@@ -11,16 +11,18 @@
 // rebuilt almost every evaluation, at a cost several times that of the
 // whole restricted diagram (see BENCHMARKS.md).
 //
-// Lists are Verlet lists: built with a kd-tree (nanoflann) from radii
-// r_i, they stay valid while the sites move. With M the sum over updates of
-// the largest move of any site, a site j not listed by i when i's list was
-// built (when M was M_i) is now at least r_i - |x_i - x_i(built)| - (M -
-// M_i) away: that is the guaranteed radius g_i. update() re-sorts the lists
+// Lists are Verlet lists: built from radii r_i (radius queries on a
+// uniform grid of buckets over the sites), they stay valid while the sites
+// move. With M the sum over updates of the largest move of any site, a
+// site j not listed by i when i's list was built (when M was M_i) is now
+// at least r_i - |x_i - x_i(built)| - (M - M_i) away: that is the guaranteed radius g_i. update() re-sorts the lists
 // by the current distances and recomputes g_i; rebuild() makes new lists
 // for the sites the caller names (the others keep theirs), with the radii
 // it asks for (the restricted diagram asks for 2R of its cells plus a
 // skin). Ties in distance are ordered by site index: the lists, hence the
-// clipping order, depend only on the current sites.
+// clipping order, depend only on the current sites. Only the sites and
+// their squared distances are stored per entry (x_j - x_i is recomputed
+// where needed: storing it made update() twice as costly).
 #ifndef CVT_VORONOI_SITENEIGHBORHOODS_H
 #define CVT_VORONOI_SITENEIGHBORHOODS_H
 
@@ -64,9 +66,6 @@ public:
   int site(int e) const { return Sites[e]; }
   /// Squared current distance of entry e from its list's site.
   double distance2(int e) const { return Distances2[e]; }
-  /// x_j - x_i for entry e (site j) of the list of site i, current positions:
-  /// the normal of their bisector plane.
-  const Eigen::Vector3d& offset(int e) const { return Offsets3[e]; }
   /// g_i^2: every site within g_i of x_i is listed (infinite when the list
   /// holds every other site).
   double guaranteed2(Eigen::Index i) const { return Guaranteed2[i]; }
@@ -81,11 +80,9 @@ private:
     std::vector<double>& radius) const;
   void store(const std::vector<std::vector<Entry>>& lists);
   void refreshGuarantees(int site);
-  void refreshOffsets(int site);
 
   std::vector<int> Offsets, Sites;
   std::vector<double> Distances2, Guaranteed2;
-  std::vector<Eigen::Vector3d> Offsets3;
   // Per site: the radius, position and M of its list's build.
   std::vector<double> BuildRadius, BuildDrift;
   std::vector<Eigen::Vector3d> BuildPositions, Current;

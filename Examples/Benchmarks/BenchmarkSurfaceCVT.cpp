@@ -146,6 +146,10 @@ void Evaluate(benchmark::State& state, const cvt::SurfaceDomain& domain)
   state.counters["triangles"] = static_cast<double>(domain.numberOfTriangles());
   state.counters["pieces"] = static_cast<double>(s.Pieces);
   state.counters["list_rebuilds"] = static_cast<double>(s.ListRebuilds);
+  state.counters["lists_built"] = static_cast<double>(s.ListsBuilt);
+  state.counters["list_entries"] = static_cast<double>(s.ListEntries);
+  state.counters["wide_searches"] = static_cast<double>(s.WideSearches);
+  state.counters["evaluations"] = static_cast<double>(s.Evaluations);
 }
 
 void EvaluateLarge(benchmark::State& state)
