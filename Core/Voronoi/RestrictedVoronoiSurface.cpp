@@ -7,6 +7,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
@@ -32,6 +33,7 @@ constexpr double CoverageTolerance = 1e-9;
 struct PolygonVertex
 {
   Eigen::Vector3d P;
+  double Norm2; // |P|^2, computed once (the clip's radius and the energy use it)
   int Label;
 };
 
@@ -53,9 +55,11 @@ public:
     }
   }
   /// Appends a vertex (within the room prepared).
-  void push(const Eigen::Vector3d& p, int label)
+  void push(const Eigen::Vector3d& p, int label) { push(p, p.squaredNorm(), label); }
+  void push(const Eigen::Vector3d& p, double norm2, int label)
   {
     Storage[Size].P = p;
+    Storage[Size].Norm2 = norm2;
     Storage[Size].Label = label;
     ++Size;
   }
@@ -111,6 +115,7 @@ constexpr int MaximumShortListPasses = 60;
 struct Block
 {
   std::vector<PieceRecord> Pieces;
+  std::vector<int> Sites;                    // Pieces[k].Site, for a compact scan
   std::vector<std::vector<Point3>> Polygons; // parallel to Pieces, on request
   std::vector<std::array<int, 3>> Duals;
   // Sites whose list did not reach twice their piece's radius, and the
@@ -209,8 +214,13 @@ bool clipByBisector(const Polygon& in, Polygon& out, std::vector<double>& side, 
   out.prepare(m + 1);
   radius2 = 0.0;
   const auto emit = [&](const Eigen::Vector3d& p, int label) {
-    out.push(p, label);
-    radius2 = std::max(radius2, p.squaredNorm());
+    const double n2 = p.squaredNorm();
+    out.push(p, n2, label);
+    radius2 = std::max(radius2, n2);
+  };
+  const auto keep = [&](const PolygonVertex& p, int label) {
+    out.push(p.P, p.Norm2, label);
+    radius2 = std::max(radius2, p.Norm2);
   };
   for (std::size_t k = 0; k < m; ++k)
   {
@@ -223,17 +233,17 @@ bool clipByBisector(const Polygon& in, Polygon& out, std::vector<double>& side, 
       {
         if (sp == 0.0)
         {
-          emit(p.P, j); // leaves along the bisector from p itself
+          keep(p, j); // leaves along the bisector from p itself
         }
         else
         {
-          emit(p.P, p.Label);
+          keep(p, p.Label);
           emit(p.P + (sp / (sp - sq)) * (in[l].P - p.P), j);
         }
       }
       else
       {
-        emit(p.P, p.Label);
+        keep(p, p.Label);
       }
     }
     else if (sq < 0.0)
@@ -554,8 +564,7 @@ bool RestrictedVoronoiSurface::Impl::clipCell(int t, int i, Scratch& s) const
   s.Current.push(v[tri[0]] - xi, -1);
   s.Current.push(v[tri[1]] - xi, -2);
   s.Current.push(v[tri[2]] - xi, -3);
-  double radius2 = std::max(
-    { s.Current[0].P.squaredNorm(), s.Current[1].P.squaredNorm(), s.Current[2].P.squaredNorm() });
+  double radius2 = std::max({ s.Current[0].Norm2, s.Current[1].Norm2, s.Current[2].Norm2 });
   for (int e = Lists.begin(i); e < Lists.end(i); ++e)
   {
     // The bisector is at distance |x_j - x_i| / 2 from x_i: beyond the
@@ -615,8 +624,16 @@ void RestrictedVoronoiSurface::Impl::recordPiece(
     switch (rho.Kind)
     {
       case Density::Kind::Constant:
-        integrateSpaceTriangleConstant(p0, p1, p2, area, zero, rho.Value, record.Moments);
+      {
+        // integrateSpaceTriangleConstant about the origin (x_i), with the
+        // |p|^2 the clip computed: the same operations, the same values.
+        const double m = rho.Value * area;
+        record.Moments.Mass += m;
+        record.Moments.Moment += (m / 3.0) * (p0 + p1 + p2);
+        record.Moments.Energy += (m / 6.0) *
+          (polygon[0].Norm2 + polygon[k].Norm2 + polygon[k + 1].Norm2 + p0.dot(p1) + p1.dot(p2) + p2.dot(p0));
         break;
+      }
       case Density::Kind::PiecewiseLinear:
         integrateSpaceTriangleLinear(p0, p1, p2, area, r0, linear(p1), linear(p2), zero, record.Moments);
         break;
@@ -655,6 +672,7 @@ void RestrictedVoronoiSurface::Impl::recordPiece(
     }
   }
   block.Pieces.push_back(record);
+  block.Sites.push_back(i);
   if (request.Pieces)
   {
     std::vector<Point3> points;
@@ -716,7 +734,7 @@ void RestrictedVoronoiSurface::Impl::processTriangle(
     s.Current.push(v[tri[2]] - xi, -3);
     recordPiece(t, i0, s.Current, request, block);
     block.Pieces.back().Needed2 = 4.0 *
-      std::max({ s.Current[0].P.squaredNorm(), s.Current[1].P.squaredNorm(), s.Current[2].P.squaredNorm() });
+      std::max({ s.Current[0].Norm2, s.Current[1].Norm2, s.Current[2].Norm2 });
     return;
   }
   // The nearest sites of the corners: their pieces contain the corners.
@@ -746,6 +764,7 @@ void RestrictedVoronoiSurface::Impl::processTriangle(
       {
         // A degenerate sliver: nothing to integrate, nothing to cross.
         block.Pieces.resize(before);
+        block.Sites.resize(before);
         if (request.Pieces)
         {
           block.Polygons.resize(before);
@@ -792,14 +811,59 @@ void RestrictedVoronoiSurface::Impl::processTriangle(
 void RestrictedVoronoiSurface::Impl::gather(const Request& request)
 {
   const Eigen::Index n = N;
-  Masses.setZero(n);
-  Energies.setZero(n);
-  Areas.setZero(n);
-  Eigen::VectorXd moments = Eigen::VectorXd::Zero(3 * n);
-  SiteFaces.assign(static_cast<std::size_t>(n), -1);
-  Contacts.assign(static_cast<std::size_t>(n), -1);
-  Needed2.assign(static_cast<std::size_t>(n), 0.0);
-  std::vector<double> faceDistance(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
+  Masses.resize(n);
+  Energies.resize(n);
+  Areas.resize(n);
+  Centroids.resize(3 * n);
+  SiteFaces.resize(static_cast<std::size_t>(n));
+  Contacts.resize(static_cast<std::size_t>(n));
+  Needed2.resize(static_cast<std::size_t>(n));
+  // Each site's pieces are summed in block order, whichever range of sites
+  // a thread sums: the sums do not depend on the number of ranges (one per
+  // thread), and the ranges run in parallel.
+  const int ranges = static_cast<int>(std::max<Eigen::Index>(
+    1, std::min<Eigen::Index>(tbb::this_task_arena::max_concurrency(), n / 256)));
+  tbb::parallel_for(0, ranges, [&](int q) {
+    const int low = static_cast<int>(n * q / ranges), high = static_cast<int>(n * (q + 1) / ranges);
+    std::vector<double> faceDistance(
+      static_cast<std::size_t>(high - low), std::numeric_limits<double>::infinity());
+    std::vector<Eigen::Vector3d> moments(static_cast<std::size_t>(high - low), Eigen::Vector3d::Zero());
+    for (int i = low; i < high; ++i)
+    {
+      Masses[i] = Energies[i] = Areas[i] = Needed2[i] = 0.0;
+      SiteFaces[i] = Contacts[i] = -1;
+    }
+    for (const Block& block : Blocks)
+    {
+      for (std::size_t k = 0; k < block.Sites.size(); ++k)
+      {
+        const int site = block.Sites[k];
+        if (site < low || site >= high)
+        {
+          continue;
+        }
+        const PieceRecord& r = block.Pieces[k];
+        Masses[site] += r.Moments.Mass;
+        moments[site - low] += r.Moments.Moment;
+        Energies[site] += r.Moments.Energy;
+        Areas[site] += r.Area;
+        Needed2[site] = std::max(Needed2[site], r.Needed2);
+        if (r.Loop >= 0 && (Contacts[site] < 0 || r.Loop < Contacts[site]))
+        {
+          Contacts[site] = r.Loop;
+        }
+        if (r.FaceDistance2 < faceDistance[site - low])
+        {
+          faceDistance[site - low] = r.FaceDistance2;
+          SiteFaces[site] = r.Face;
+        }
+      }
+    }
+    for (int i = low; i < high; ++i)
+    {
+      Centroids.segment<3>(3 * i) = Masses[i] > 0.0 ? Eigen::Vector3d(moments[i - low] / Masses[i]) : X[i];
+    }
+  });
   Pieces.clear();
   Duals.clear();
   long long pieces = 0;
@@ -808,25 +872,11 @@ void RestrictedVoronoiSurface::Impl::gather(const Request& request)
     pieces += static_cast<long long>(block.Pieces.size());
     Stats.WideSearches += block.WideSearches;
     Stats.IncompleteTriangles += block.Incomplete;
-    for (std::size_t k = 0; k < block.Pieces.size(); ++k)
+    if (request.Pieces)
     {
-      const PieceRecord& r = block.Pieces[k];
-      Masses[r.Site] += r.Moments.Mass;
-      moments.segment<3>(3 * r.Site) += r.Moments.Moment;
-      Energies[r.Site] += r.Moments.Energy;
-      Areas[r.Site] += r.Area;
-      Needed2[r.Site] = std::max(Needed2[r.Site], r.Needed2);
-      if (r.Loop >= 0 && (Contacts[r.Site] < 0 || r.Loop < Contacts[r.Site]))
+      for (std::size_t k = 0; k < block.Pieces.size(); ++k)
       {
-        Contacts[r.Site] = r.Loop;
-      }
-      if (r.FaceDistance2 < faceDistance[r.Site])
-      {
-        faceDistance[r.Site] = r.FaceDistance2;
-        SiteFaces[r.Site] = r.Face;
-      }
-      if (request.Pieces)
-      {
+        const PieceRecord& r = block.Pieces[k];
         CellPiece piece;
         piece.Site = r.Site;
         piece.Face = r.Face;
@@ -844,12 +894,6 @@ void RestrictedVoronoiSurface::Impl::gather(const Request& request)
     }
   }
   Stats.Pieces = pieces;
-  Centroids.resize(3 * n);
-  for (Eigen::Index i = 0; i < n; ++i)
-  {
-    Centroids.segment<3>(3 * i) =
-      Masses[i] > 0.0 ? Eigen::Vector3d(moments.segment<3>(3 * i) / Masses[i]) : X[i];
-  }
   TotalEnergy = Energies.sum();
   if (request.DualTriangles)
   {
@@ -883,6 +927,7 @@ void RestrictedVoronoiSurface::Impl::computeBlocks(const Request& request)
     {
       Block& block = Blocks[b];
       block.Pieces.clear();
+      block.Sites.clear();
       block.Polygons.clear();
       block.Duals.clear();
       block.ShortLists.clear();

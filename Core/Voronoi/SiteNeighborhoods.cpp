@@ -338,23 +338,27 @@ void SiteNeighborhoods::rebuild(const std::vector<Eigen::Vector3d>& x, const std
   }
   std::vector<int> flatSites(static_cast<std::size_t>(offsets[n]));
   std::vector<double> flatDistances(flatSites.size());
-  for (int i = 0; i < n; ++i)
-  {
-    int e = offsets[i];
-    if (slot[i] >= 0)
+  // The copy of every list (most unchanged) in parallel: serial, it was
+  // 2% of a bunny remesh on one thread, all of it on the main thread.
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& r) {
+    for (int i = r.begin(); i != r.end(); ++i)
     {
-      for (const Entry& entry : fresh[slot[i]])
+      int e = offsets[i];
+      if (slot[i] >= 0)
       {
-        flatDistances[e] = entry.first;
-        flatSites[e++] = entry.second;
+        for (const Entry& entry : fresh[slot[i]])
+        {
+          flatDistances[e] = entry.first;
+          flatSites[e++] = entry.second;
+        }
+      }
+      else
+      {
+        std::copy(Sites.begin() + begin(i), Sites.begin() + end(i), flatSites.begin() + e);
+        std::copy(Distances2.begin() + begin(i), Distances2.begin() + end(i), flatDistances.begin() + e);
       }
     }
-    else
-    {
-      std::copy(Sites.begin() + begin(i), Sites.begin() + end(i), flatSites.begin() + e);
-      std::copy(Distances2.begin() + begin(i), Distances2.begin() + end(i), flatDistances.begin() + e);
-    }
-  }
+  });
   Offsets.swap(offsets);
   Sites.swap(flatSites);
   Distances2.swap(flatDistances);
