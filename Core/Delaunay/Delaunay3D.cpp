@@ -27,6 +27,7 @@ namespace
 struct CellNumber
 {
   int Value = -1;
+  unsigned Checked = 0; // stamp of the last failingNear() that tested the cell
 };
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -79,6 +80,7 @@ struct Delaunay3D::Impl
   std::vector<Delaunay3D::SiteStar> Stars;
   std::vector<unsigned> Seen; // stamp per number, for the incremental update
   unsigned Stamp = 0;
+  unsigned CheckStamp = 0; // of failingNear()
 
   void build(const Eigen::VectorXd& sites)
   {
@@ -175,13 +177,21 @@ struct Delaunay3D::Impl
       Keys[k] = LastKey;
       return;
     }
-    // Smallest site first by an even permutation (keeps the orientation).
-    static constexpr int even[4][4] = { { 0, 1, 2, 3 }, { 1, 0, 3, 2 }, { 2, 3, 0, 1 },
-      { 3, 2, 1, 0 } };
-    const int m = static_cast<int>(std::min_element(v.begin(), v.end()) - v.begin());
-    CellSites[k] = { v[even[m][0]], v[even[m][1]], v[even[m][2]], v[even[m][3]] };
+    // Sorted, then the last two swapped if that takes an odd permutation of
+    // CGAL's order: positively oriented, and the same for the same cell
+    // whatever CGAL's order (so is the circumcentre computed from it).
     Keys[k] = v;
     std::sort(Keys[k].begin(), Keys[k].end());
+    int inversions = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        inversions += v[i] > v[j];
+      }
+    }
+    const Quadruple& q = Keys[k];
+    CellSites[k] = inversions % 2 == 0 ? q : Quadruple{ q[0], q[1], q[3], q[2] };
   }
 
   // Numbers every cell afresh and exports all stars.
@@ -441,6 +451,21 @@ struct Delaunay3D::Impl
     // the scheduling.
     // The finite facet of an infinite cell, as DT3::side_of_sphere orders it.
     static constexpr int hullFacet[4][3] = { { 2, 1, 3 }, { 2, 3, 0 }, { 1, 0, 3 }, { 0, 1, 2 } };
+    const int count = static_cast<int>(Handles.size());
+    std::vector<char> inverted(count, 0);
+    tbb::parallel_for(tbb::blocked_range<int>(0, count, 4096),
+      [&](const tbb::blocked_range<int>& range)
+      {
+        for (int c = range.begin(); c < range.end(); ++c)
+        {
+          if (Alive[c] && Keys[c] != LastKey)
+          {
+            const Quadruple& v = CellVertices[c];
+            inverted[c] = CGAL::orientation(site(sites, v[0]), site(sites, v[1]),
+                            site(sites, v[2]), site(sites, v[3])) != CGAL::POSITIVE;
+          }
+        }
+      });
     tbb::enumerable_thread_specific<std::vector<int>> lists;
     tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(Handles.size()), 4096),
       [&](const tbb::blocked_range<int>& range)
@@ -478,22 +503,25 @@ struct Delaunay3D::Impl
           if (Keys[c] != LastKey)
           {
             const CPoint p0 = point(v[0]), p1 = point(v[1]), p2 = point(v[2]), p3 = point(v[3]);
-            if (CGAL::orientation(p0, p1, p2, p3) != CGAL::POSITIVE)
+            if (inverted[c])
             {
               blame(v.data(), 4);
-              continue;
             }
             for (int i = 0; i < 4; ++i)
             {
               const int o = Opposite[c][i];
               // Each facet between finite cells once; finite-infinite pairs
-              // are covered by the orientation of the finite cell.
+              // are covered by the orientation of the finite cell. A facet
+              // of an inverted cell fails (the sphere test would be
+              // meaningless), so the blamed sites do not depend on which
+              // side, i.e. on the numbering, tests the facet.
               if (o < 0 || across[i] < c)
               {
                 continue;
               }
               // For a positively oriented cell the positive side is the inside.
-              if (CGAL::side_of_oriented_sphere(p0, p1, p2, p3, point(o)) == CGAL::ON_POSITIVE_SIDE)
+              if (inverted[c] || inverted[across[i]] ||
+                CGAL::side_of_oriented_sphere(p0, p1, p2, p3, point(o)) == CGAL::ON_POSITIVE_SIDE)
               {
                 const int five[5] = { v[0], v[1], v[2], v[3], o };
                 blame(five, 5);
@@ -541,16 +569,27 @@ struct Delaunay3D::Impl
   // After re-inserting vertices, every cell CGAL made is incident to a moved
   // vertex or to one of its former neighbours (the retriangulated hole), so
   // the region of those covers every test that can have changed.
+  // Cells that the call `done` (a stamp it returned in `stamp`; 0: none)
+  // tested, and their facets, are skipped.
   std::vector<int> failingNear(const std::vector<int>& region, const Eigen::VectorXd& sites,
-    const Eigen::VectorXd& previous) const
+    const Eigen::VectorXd& previous, unsigned done, unsigned& stamp)
   {
-    std::vector<CellHandle> cells;
+    stamp = ++CheckStamp;
+    const auto skipped = [&](CellHandle c) { return done != 0 && c->info().Checked == done; };
+    std::vector<CellHandle> cells, incident;
     for (int s : region)
     {
-      T.incident_cells(Vertices[s], std::back_inserter(cells));
+      incident.clear();
+      T.incident_cells(Vertices[s], std::back_inserter(incident));
+      for (CellHandle c : incident)
+      {
+        if (c->info().Checked != stamp && !skipped(c))
+        {
+          c->info().Checked = stamp;
+          cells.push_back(c);
+        }
+      }
     }
-    std::sort(cells.begin(), cells.end());
-    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
     std::vector<int> failing;
     const auto blame = [&](const VertexHandle* v, int count)
     {
@@ -587,7 +626,7 @@ struct Delaunay3D::Impl
       {
         const CellHandle n = c->neighbor(i);
         const VertexHandle opposite = n->vertex(n->index(c));
-        if (T.is_infinite(opposite) || (!finite && !T.is_infinite(n)))
+        if (T.is_infinite(opposite) || (!finite && !T.is_infinite(n)) || skipped(n))
         {
           continue; // a hull facet: the orientation of its finite cell covers it
         }
@@ -813,11 +852,11 @@ Delaunay3D::Update Delaunay3D::update(const Eigen::VectorXd& sites)
       d.setPoints(sites);
       std::sort(region.begin(), region.end());
       region.erase(std::unique(region.begin(), region.end()), region.end());
-      failing = d.failingNear(region, sites, valid);
+      unsigned checked = 0, unused = 0;
+      failing = d.failingNear(region, sites, valid, 0, checked);
       if (failing.empty())
       {
-        std::sort(touched.begin(), touched.end());
-        failing = d.failingNear(touched, sites, valid);
+        failing = d.failingNear(touched, sites, valid, checked, unused);
       }
       if (std::all_of(failing.begin(), failing.end(), [&](int s) { return moved[s] != 0; }))
       {

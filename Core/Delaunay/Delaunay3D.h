@@ -69,9 +69,10 @@ public:
   /// listed as the neighbour of every other (with empty rings).
   int dimension() const;
 
-  /// Cells by number, as site indices, positively oriented with the
-  /// smallest site first; numbers of infinite or deleted cells (unused
-  /// slots) hold {-1, -1, -1, -1}.
+  /// Cells by number, as site indices in ascending order but for the last
+  /// two, which are swapped when needed to orient the cell positively (so
+  /// the same cell reads the same whatever led to it); numbers of infinite
+  /// or deleted cells (unused slots) hold {-1, -1, -1, -1}.
   const std::vector<std::array<int, 4>>& cells() const;
 
   /// The star of one site: its Delaunay neighbours j (ascending), and for

@@ -4,7 +4,8 @@
 // each edge, named by their sites) must be those of a new Delaunay3D of the
 // same sites — the repair re-walks only the stars of the sites it touched.
 // For a co-spherical grid the Delaunay triangulation is not unique, so
-// there the restricted Voronoi diagram (unique) is compared instead.
+// there the restricted Voronoi diagram (unique) is compared instead; for
+// generic sites the diagram updated along the path is bit for bit a fresh one.
 #include "Common/Random.h"
 #include "Delaunay/Delaunay3D.h"
 #include "Domain/PolyhedronDomain.h"
@@ -194,4 +195,33 @@ TEST(Delaunay3DRepair, CosphericalGridRepairedGivesTheSameVoronoiDiagram)
     }
   }
   EXPECT_GE(repairs, 4);
+}
+
+TEST(Delaunay3DRepair, KeptDiagramEqualsAFreshOneBitForBit)
+{
+  // Cells are read in a canonical order and rings start canonically, so a
+  // diagram updated along a path (kept, repaired, rebuilt) is bit for bit
+  // the diagram computed afresh for the same (generic) sites.
+  const cvt::testing::Surface box =
+    cvt::testing::boxSurface(cvt::Point3::Zero(), cvt::Point3::Ones());
+  const cvt::PolyhedronDomain cube = cvt::PolyhedronDomain::fromSurface(box.Points, box.Triangles);
+  cvt::RandomGenerator random(3);
+  Eigen::VectorXd x(3 * 300);
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+  {
+    x[i] = random.uniform();
+  }
+  cvt::RestrictedVoronoi3D kept(cube, cvt::Density());
+  kept.compute(x);
+  for (int step = 0; step < 24; ++step)
+  {
+    x += (step % 3 == 0 ? 0.3 : 1e-3) * (kept.centroids() - x);
+    kept.compute(x);
+    cvt::RestrictedVoronoi3D fresh(cube, cvt::Density());
+    fresh.compute(x);
+    ASSERT_EQ(kept.energy(), fresh.energy()) << "step " << step;
+    ASSERT_EQ(kept.centroids(), fresh.centroids()) << "step " << step;
+  }
+  EXPECT_GE(kept.statistics().Repairs, 4);
+  EXPECT_GE(kept.statistics().Kept + kept.statistics().Repairs, 12);
 }
