@@ -44,6 +44,25 @@ using Quadruple = std::array<int, 4>;
 constexpr Quadruple NoCell = { -1, -1, -1, -1 };
 constexpr Quadruple LastKey = { INT_MAX, INT_MAX, INT_MAX, INT_MAX };
 
+// Lexicographic order of sorted quadruples (std::array's operators call
+// memcmp / a generic loop; this is the hot comparison of the ring export).
+inline bool before(const Quadruple& a, const Quadruple& b)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    if (a[k] != b[k])
+    {
+      return a[k] < b[k];
+    }
+  }
+  return a[3] < b[3];
+}
+
+inline bool isFinite(const Quadruple& key)
+{
+  return key[0] != INT_MAX;
+}
+
 CPoint site(const Eigen::VectorXd& sites, Eigen::Index i)
 {
   return CPoint(sites[3 * i], sites[3 * i + 1], sites[3 * i + 2]);
@@ -251,7 +270,8 @@ struct Delaunay3D::Impl
     }
     // Each edge (u, v), u < v, walked once, in order of u then v: every
     // site gets its lower neighbours first (ascending), then its higher.
-    std::vector<int> neighbors, starts, ring;
+    std::vector<int> neighbors, starts;
+    Ring ring;
     for (int u = 0; u < n; ++u)
     {
       edgesOf(u, u, neighbors, starts);
@@ -300,8 +320,15 @@ struct Delaunay3D::Impl
   // The cells around edge (u, v), from `start`, in the canonical order:
   // from the cell with the smallest sorted sites, towards the smaller of
   // its two ring neighbours (infinite cells count as the largest), so that
-  // it depends neither on CGAL nor on the numbering. Infinite cells as -1.
-  void walkRing(int u, int v, int start, std::vector<int>& ring) const
+  // it depends neither on CGAL nor on the numbering: `ring` is the walk,
+  // `first` and `backwards` say how to read it (Ring::appendTo).
+  struct Ring
+  {
+    std::vector<int> Cells;
+    int First = 0;
+    bool Backwards = false;
+  };
+  void walkRing(int u, int v, int start, Ring& walk) const
   {
     const auto position = [&](int c, int s)
     {
@@ -311,6 +338,7 @@ struct Delaunay3D::Impl
     // Leave the current cell through the facet opposite w (it holds u, v
     // and z); in the next cell the new vertex w' is opposite the facet we
     // came through; continue with (w, z) = (z, w').
+    std::vector<int>& ring = walk.Cells;
     ring.clear();
     int w = -2, z = -2;
     for (int s : CellVertices[start])
@@ -345,25 +373,26 @@ struct Delaunay3D::Impl
     int first = 0;
     for (int k = 1; k < m; ++k)
     {
-      if (Keys[ring[k]] < Keys[ring[first]])
+      if (before(Keys[ring[k]], Keys[ring[first]]))
       {
         first = k;
       }
     }
-    const bool backwards = m > 2 && Keys[ring[(first + m - 1) % m]] < Keys[ring[(first + 1) % m]];
-    std::vector<int> ordered(m);
-    for (int k = 0; k < m; ++k)
-    {
-      const int c = ring[((backwards ? first - k : first + k) % m + m) % m];
-      ordered[k] = Keys[c] == LastKey ? -1 : c;
-    }
-    ring.swap(ordered);
+    walk.First = first;
+    walk.Backwards = m > 2 && before(Keys[ring[(first + m - 1) % m]], Keys[ring[(first + 1) % m]]);
   }
 
-  static void appendEdge(Delaunay3D::SiteStar& star, int neighbor, const std::vector<int>& ring)
+  // Appends the edge to `neighbor` with its ring in the canonical order,
+  // infinite cells as -1.
+  void appendEdge(Delaunay3D::SiteStar& star, int neighbor, const Ring& walk) const
   {
     star.Neighbors.push_back(neighbor);
-    star.RingCells.insert(star.RingCells.end(), ring.begin(), ring.end());
+    const int m = static_cast<int>(walk.Cells.size());
+    for (int k = 0; k < m; ++k)
+    {
+      const int c = walk.Cells[((walk.Backwards ? walk.First - k : walk.First + k) % m + m) % m];
+      star.RingCells.push_back(isFinite(Keys[c]) ? c : -1);
+    }
     star.RingOffsets.push_back(static_cast<int>(star.RingCells.size()));
   }
 
@@ -420,7 +449,8 @@ struct Delaunay3D::Impl
       std::sort(lists[t].begin(), lists[t].end());
       SiteCells[touched[t]].swap(lists[t]);
     }
-    std::vector<int> neighbors, starts, ring;
+    std::vector<int> neighbors, starts;
+    Ring ring;
     for (int u : touched)
     {
       Delaunay3D::SiteStar& star = Stars[u];
@@ -458,7 +488,7 @@ struct Delaunay3D::Impl
       {
         for (int c = range.begin(); c < range.end(); ++c)
         {
-          if (Alive[c] && Keys[c] != LastKey)
+          if (Alive[c] && isFinite(Keys[c]))
           {
             const Quadruple& v = CellVertices[c];
             inverted[c] = CGAL::orientation(site(sites, v[0]), site(sites, v[1]),
@@ -500,7 +530,7 @@ struct Delaunay3D::Impl
           }
           const Quadruple& v = CellVertices[c];
           const Quadruple& across = CellNeighbors[c];
-          if (Keys[c] != LastKey)
+          if (isFinite(Keys[c]))
           {
             const CPoint p0 = point(v[0]), p1 = point(v[1]), p2 = point(v[2]), p3 = point(v[3]);
             if (inverted[c])
