@@ -2,7 +2,6 @@
 
 #include "Common/Errors.h"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -57,21 +56,6 @@ NearbyTriangles::NearbyTriangles(const SurfaceDomain& domain, Eigen::Index sites
   , Lists(static_cast<std::size_t>(sites))
   , Renewals(static_cast<std::size_t>(sites), 0)
 {
-  const std::vector<Point3>& v = domain.vertices();
-  const std::vector<Triangle>& triangles = domain.triangles();
-  Centres.resize(triangles.size());
-  Radii.resize(triangles.size());
-  for (std::size_t f = 0; f < triangles.size(); ++f)
-  {
-    const Triangle& t = triangles[f];
-    Centres[f] = (v[t[0]] + v[t[1]] + v[t[2]]) / 3.0;
-    const double r = std::sqrt(std::max({ (v[t[0]] - Centres[f]).squaredNorm(),
-      (v[t[1]] - Centres[f]).squaredNorm(), (v[t[2]] - Centres[f]).squaredNorm() }));
-    // Inflated past the rounding of the centre, the norms and the closest
-    // points (relative to the coordinates' size), so pruning never drops
-    // a triangle that could be the nearest or tie with it.
-    Radii[f] = r * (1.0 + 1e-9) + 1e-12 * (Centres[f].cwiseAbs().maxCoeff() + r) + 1e-300;
-  }
   if (!(skin > 0.0) || !std::isfinite(skin))
   {
     throw InvalidArgumentError("the skin of the nearby-triangle lists must be finite and > 0, got " +
@@ -79,39 +63,22 @@ NearbyTriangles::NearbyTriangles(const SurfaceDomain& domain, Eigen::Index sites
   }
 }
 
-SurfacePoint NearbyTriangles::nearestListed(
-  const List& list, const Point3& p, int first, double& distance2) const
+SurfacePoint NearbyTriangles::nearestListed(const List& list, const Point3& p, double& distance2) const
 {
   const std::vector<Point3>& v = Domain.vertices();
   const std::vector<Triangle>& triangles = Domain.triangles();
   SurfacePoint best;
   distance2 = std::numeric_limits<double>::infinity();
-  double distance = distance2;
-  // Ties go to the lowest index, whatever the order of the tries.
-  const auto tryFace = [&](int f) {
+  for (int f : list.Faces) // increasing index: ties go to the lowest
+  {
     const Triangle& t = triangles[f];
     const Point3 q = closestPointOnTriangle(p, v[t[0]], v[t[1]], v[t[2]]);
     const double d2 = (q - p).squaredNorm();
-    if (d2 < distance2 || (d2 == distance2 && f < best.Face))
+    if (d2 < distance2)
     {
       distance2 = d2;
-      distance = std::sqrt(d2);
       best.Position = q;
       best.Face = f;
-    }
-  };
-  if (first >= 0 && std::binary_search(list.Faces.begin(), list.Faces.end(), first))
-  {
-    tryFace(first);
-  }
-  for (int f : list.Faces)
-  {
-    // Skip a triangle whose bounding sphere is farther than the best
-    // (with a margin for the rounding of both distances).
-    const double lower = (p - Centres[f]).norm() - Radii[f];
-    if (f != first && !(lower > distance * (1.0 + 1e-9)))
-    {
-      tryFace(f);
     }
   }
   return best;
@@ -123,7 +90,7 @@ SurfacePoint NearbyTriangles::closestPoint(Eigen::Index i, const Point3& p, int 
   double d2 = 0.0;
   if (list.Radius >= 0.0)
   {
-    const SurfacePoint found = nearestListed(list, p, hintFace, d2);
+    const SurfacePoint found = nearestListed(list, p, d2);
     if (found.Face >= 0 && std::sqrt(d2) + (p - list.Anchor).norm() <= list.Radius)
     {
       return found;
@@ -148,7 +115,7 @@ SurfacePoint NearbyTriangles::closestPoint(Eigen::Index i, const Point3& p, int 
   // A slightly larger ball: the tree's test rounds differently from ours.
   Domain.trianglesWithin(p, list.Radius * (1.0 + 1e-9), list.Faces);
   ++Renewals[static_cast<std::size_t>(i)];
-  SurfacePoint found = nearestListed(list, p, hintFace, d2);
+  SurfacePoint found = nearestListed(list, p, d2);
   if (found.Face < 0)
   {
     found = Domain.closestPoint(p); // cannot happen: the hint's triangle is listed

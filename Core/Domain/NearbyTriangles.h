@@ -45,16 +45,10 @@ private:
     double Radius = -1.0; // no list yet
     std::vector<int> Faces;
   };
-  // Nearest of the listed triangles of `list` to p (Face -1 if none);
-  // `first`, if listed, is tried first (a near one prunes the others).
-  SurfacePoint nearestListed(const List& list, const Point3& p, int first, double& distance2) const;
+  // Nearest of the listed triangles of `list` to p (Face -1 if none).
+  SurfacePoint nearestListed(const List& list, const Point3& p, double& distance2) const;
 
   const SurfaceDomain& Domain;
-  // Per triangle, a bounding sphere: |p - centre| - radius bounds the
-  // distance from p from below, so most listed triangles need no closest
-  // point.
-  std::vector<Point3> Centres;
-  std::vector<double> Radii;
   double Skin;
   std::vector<List> Lists;
   std::vector<long long> Renewals; // per site, summed on request
