@@ -40,11 +40,3 @@ if (VTKCVT_USE_TETGEN)
   endif ()
 endif ()
 
-# nanoflann (Debian libnanoflann-dev, BSD, header-only): the kd-tree behind
-# the neighbour lists of surface sites (Voronoi/SiteNeighborhoods.cpp).
-find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp)
-if (NOT NANOFLANN_INCLUDE_DIR)
-  message(FATAL_ERROR "nanoflann.hpp not found: apt-get install libnanoflann-dev "
-    "(or run scripts/install-dependencies.sh)")
-endif ()
-target_include_directories(cvtcore PRIVATE "${NANOFLANN_INCLUDE_DIR}")

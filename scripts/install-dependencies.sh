@@ -11,8 +11,6 @@ packages=(
   libvtk9-dev libcgal-dev libeigen3-dev libtbb-dev libspectra-dev
   # TetGen: boundary-conforming tetrahedralisation of non-convex 3D domains
   libtet1.5-dev
-  # nanoflann (header-only kd-tree): neighbour lists of surface CVT sites
-  libnanoflann-dev
   # tests and benchmarks
   libgtest-dev libbenchmark-dev
   # the demo's offscreen picture needs an X server (Debian's VTK renders through GLX)
