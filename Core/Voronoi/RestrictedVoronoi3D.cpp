@@ -56,6 +56,15 @@ struct Scratch
   std::vector<std::pair<int, int>> LocalVertex; // (Delaunay cell, polytope vertex)
   std::vector<int> Face, Tetrahedra;
   std::vector<CellPiece3D> Pieces; // one cell's pieces, for output
+  std::vector<Eigen::Vector4d> Bisectors; // (n, h): the cell is n . x <= h for all
+};
+
+// Where a domain tetrahedron lies against a cell.
+enum class TetrahedronSide
+{
+  Inside,
+  Outside,
+  Straddles
 };
 
 // Orients the faces of a closed polyhedron outward. Combinatorially where
@@ -348,6 +357,45 @@ struct RestrictedVoronoi3D::Impl
     }
   }
 
+  // The cell of site i as the intersection of the half-spaces n . x <= h
+  // of the bisectors with its Delaunay neighbours (the faces of the cell;
+  // a tetrahedron of the domain lies inside the start box of an unbounded
+  // cell, so the box adds nothing).
+  void bisectorsOf(int i, std::vector<Eigen::Vector4d>& bisectors) const
+  {
+    const Eigen::Vector3d xi = site(i);
+    bisectors.clear();
+    for (int j : Triangulation.star(i).Neighbors)
+    {
+      const Eigen::Vector3d xj = site(j), n = xj - xi;
+      bisectors.emplace_back(n.x(), n.y(), n.z(), n.dot(0.5 * (xi + xj)));
+    }
+  }
+
+  // Tetrahedron t against the cell: inside every bisector half-space
+  // (closed), strictly outside one, or neither. Corners on a bisector
+  // count as inside: the piece beyond it has no volume.
+  TetrahedronSide classify(int t, const std::vector<Eigen::Vector4d>& bisectors) const
+  {
+    const Tetrahedron& tet = Domain.tetrahedra()[t];
+    const std::vector<Point3>& v = Domain.vertices();
+    bool inside = true;
+    for (const Eigen::Vector4d& b : bisectors)
+    {
+      int out = 0;
+      for (int k = 0; k < 4; ++k)
+      {
+        out += b.head<3>().dot(v[tet[k]]) > b[3];
+      }
+      if (out == 4)
+      {
+        return TetrahedronSide::Outside;
+      }
+      inside = inside && out == 0;
+    }
+    return inside ? TetrahedronSide::Inside : TetrahedronSide::Straddles;
+  }
+
   // The Voronoi cell of site i as a polytope: the dual of its Delaunay star
   // when bounded, else the start shape cut by the neighbours' bisectors.
   void buildCell(int i, bool bounded, Scratch& s) const
@@ -513,8 +561,29 @@ struct RestrictedVoronoi3D::Impl
           s.Cell.bounds(lo, hi);
           Domain.tetrahedraOverlapping(lo, hi, s.Tetrahedra);
           s.Pieces.clear();
+          if (!sink)
+          {
+            bisectorsOf(i, s.Bisectors);
+          }
           for (int t : s.Tetrahedra)
           {
+            if (!sink)
+            {
+              // Most tetrahedra of a fine mesh lie wholly inside the cell
+              // or outside it: integrated whole or skipped, not clipped.
+              const TetrahedronSide side = classify(t, s.Bisectors);
+              if (side == TetrahedronSide::Outside)
+              {
+                continue;
+              }
+              if (side == TetrahedronSide::Inside)
+              {
+                const Tetrahedron& tet = Domain.tetrahedra()[t];
+                const std::vector<Point3>& v = Domain.vertices();
+                addTetrahedron(v[tet[0]], v[tet[1]], v[tet[2]], v[tet[3]], xi, t, m);
+                continue;
+              }
+            }
             s.Piece = s.Cell;
             bool nonEmpty = true;
             for (int f = 0; f < 4 && nonEmpty; ++f)
