@@ -192,7 +192,7 @@ int PlanarCVTObjective::freezeBlockedSites(
   std::vector<int> candidates;
   for (Eigen::Index i = 0; i < Sites; ++i)
   {
-    if (siteStep(x, d, i, t, candidates) < 0.01 * t)
+    if (siteStep(x, d, i, t, candidates) < BlockedStepFraction * t)
     {
       d[2 * i] = d[2 * i + 1] = 0.0;
       ++frozen;

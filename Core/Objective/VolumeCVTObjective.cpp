@@ -76,7 +76,7 @@ int VolumeCVTObjective::freezeBlockedSites(
   {
     const Point3 direction = d.segment<3>(3 * i);
     if (direction.squaredNorm() > 0.0 &&
-      Domain.admissibleStep(x.segment<3>(3 * i), direction, t) < 0.01 * t)
+      Domain.admissibleStep(x.segment<3>(3 * i), direction, t) < BlockedStepFraction * t)
     {
       d.segment<3>(3 * i).setZero();
       ++frozen;

@@ -33,8 +33,6 @@ public:
   void lloydMap(const Eigen::VectorXd& x, Eigen::VectorXd& next) const override;
   double admissibleStep(
     const Eigen::VectorXd& x, const Eigen::VectorXd& d, double tMax) const override;
-  /// Sites that could move less than 1% of the way before leaving the
-  /// domain (pressed against its boundary) sit the step out.
   int freezeBlockedSites(const Eigen::VectorXd& x, Eigen::VectorXd& d, double t) const override;
   bool isAdmissible(const Eigen::VectorXd& x, Eigen::Index site) const override;
   bool hasHessian() const override { return true; }

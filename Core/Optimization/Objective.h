@@ -59,9 +59,10 @@ public:
   }
 
   /// Active-set step control: zeroes the direction of every site that
-  /// admissibleStep() would stop before 1% of the trial step t — a site
-  /// pressed against the domain boundary — so that it does not block the
-  /// others; returns how many were frozen. Default: none.
+  /// admissibleStep() would stop before BlockedStepFraction of the trial
+  /// step t — a site pressed against the domain boundary — so that it does
+  /// not block the others; returns how many were frozen. Default: none.
+  static constexpr double BlockedStepFraction = 0.01;
   virtual int freezeBlockedSites(
     const Eigen::VectorXd& /*x*/, Eigen::VectorXd& /*d*/, double /*t*/) const
   {
