@@ -1,6 +1,6 @@
 # cvt, the command-line tool (cvt --help): polygon and volume domains with
 # vtkCVTFilter, surface remeshing with vtkCCVTRemesher.
-if (NOT (VTKCVT_BUILD_FILTERS AND TARGET VTK::IOXML AND TARGET VTK::IOGeometry
+if (NOT (VTKCVT_BUILD_FILTERS AND TARGET VTK::IOXML AND TARGET VTK::IOLegacy AND TARGET VTK::IOGeometry
     AND TARGET VTK::IOPLY AND TARGET VTK::FiltersGeometry))
   return ()
 endif ()
@@ -14,7 +14,7 @@ add_executable(cvt
   vtkCVTOFFReader.cxx)
 target_link_libraries(cvt PRIVATE
   vtkCVT::FiltersCVT VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  VTK::IOXML VTK::IOGeometry VTK::IOPLY VTK::FiltersGeometry)
+  VTK::IOXML VTK::IOLegacy VTK::IOGeometry VTK::IOPLY VTK::FiltersGeometry)
 set_target_properties(cvt PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
 if (VTKCVT_BUILD_TESTING)

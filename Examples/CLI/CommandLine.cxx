@@ -184,7 +184,7 @@ std::string helpText(Command command)
     case Command::Polygon:
       return "cvt polygon: centroidal Voronoi tessellation of a planar domain\n\n"
              "Usage: cvt polygon [options] DOMAIN\n\n"
-             "DOMAIN is a file (.vtp .vtu .stl .obj .ply .off) holding polygons or closed\n"
+             "DOMAIN is a file (.vtp .vtu .vtk .stl .obj .ply .off) holding polygons or closed\n"
              "polylines in one plane (a loop inside another is a hole), or a triangle mesh in\n"
              "one plane. The cells are written as polygons (.vtp) with the cell arrays\n"
              "SiteId, Mass, Centroid and Energy.\n\n" +
@@ -199,7 +199,7 @@ std::string helpText(Command command)
     case Command::Surface:
       return "cvt surface: remesh a triangle surface by a constrained CVT\n\n"
              "Usage: cvt surface [options] SURFACE\n\n"
-             "SURFACE is a triangle mesh (.stl .obj .ply .off .vtp .vtu). The sites move on\n"
+             "SURFACE is a triangle mesh (.stl .obj .ply .off .vtp .vtu .vtk). The sites move on\n"
              "the surface; the output (.vtp) is the remeshed surface: triangles on the sites,\n"
              "point data Mass. Boundary loops keep sites (holes survive).\n\n" +
         options + "\nExample:\n  cvt surface -n 2000 -o remesh.vtp bunny.off\n";
@@ -217,7 +217,7 @@ std::string helpText(Command command)
          "  cvt volume  [options] DOMAIN    a 3D volume (closed surface or tetrahedral mesh)\n"
          "  cvt surface [options] SURFACE   remesh a triangle surface\n"
          "  cvt COMMAND --help              the options of a command\n\n"
-         "Input files: .vtp .vtu (VTK XML), .stl, .obj, .ply, .off.\n\n" +
+         "Input files: .vtp .vtu (VTK XML), .vtk (legacy VTK), .stl, .obj, .ply, .off.\n\n" +
     options +
     "\nExit status: 0 done (also when the iteration budget ran out: see the summary),\n"
     "1 the computation or writing failed, 2 a bad command line or an unreadable input\n"

@@ -4,6 +4,7 @@
 #include "vtkCVTOFFReader.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkDataSetReader.h"
 #include "vtkExecutive.h"
 #include "vtkGeometryFilter.h"
 #include "vtkNew.h"
@@ -78,6 +79,14 @@ vtkSmartPointer<vtkAlgorithm> makeReader(const std::string& path, const std::str
     reader->SetFileName(path.c_str());
     return reader;
   }
+  if (extension == ".vtk")
+  {
+    // Legacy VTK: the reader picks the dataset type the file declares
+    // (POLYDATA, UNSTRUCTURED_GRID, ...); readPointSet() refuses the rest.
+    auto reader = vtkSmartPointer<vtkDataSetReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
   if (extension == ".off")
   {
     auto reader = vtkSmartPointer<vtkCVTOFFReader>::New();
@@ -145,7 +154,7 @@ vtkSmartPointer<vtkPointSet> readPointSet(const std::string& path)
   if (!reader)
   {
     throw InputError("cannot read '" + path + "': unknown file kind '" + extension +
-      "' (cvt reads .vtp .vtu .stl .obj .ply .off)");
+      "' (cvt reads .vtp .vtu .vtk .stl .obj .ply .off)");
   }
   std::string message;
   if (!updateCapturingErrors(reader, message))

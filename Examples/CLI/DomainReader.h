@@ -1,4 +1,4 @@
-// Reading `cvt`'s input files by extension (.vtp .vtu .stl .obj .ply .off),
+// Reading `cvt`'s input files by extension (.vtp .vtu .vtk .stl .obj .ply .off),
 // with the readers' error messages turned into one clear exception.
 #ifndef CVT_CLI_DOMAINREADER_H
 #define CVT_CLI_DOMAINREADER_H

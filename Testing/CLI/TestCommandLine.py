@@ -19,8 +19,9 @@ from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkMassProperties
 from vtkmodules.vtkIOGeometry import vtkOBJWriter, vtkSTLWriter
+from vtkmodules.vtkIOLegacy import vtkPolyDataWriter, vtkUnstructuredGridWriter
 from vtkmodules.vtkIOPLY import vtkPLYWriter
-from vtkmodules.vtkCommonDataModel import VTK_POLYHEDRON
+from vtkmodules.vtkCommonDataModel import VTK_POLYHEDRON, VTK_TETRA, vtkUnstructuredGrid
 from vtkmodules.vtkIOXML import (vtkXMLPolyDataReader, vtkXMLPolyDataWriter,
                                  vtkXMLUnstructuredGridReader)
 
@@ -185,7 +186,7 @@ class Runs(unittest.TestCase):
     def test_every_input_format(self):
         square = unit_square_triangles()
         files = [write(vtkSTLWriter, square, "square.stl"), write(vtkPLYWriter, square, "square.ply"),
-                 write(vtkOBJWriter, square, "square.obj")]
+                 write(vtkOBJWriter, square, "square.obj"), write(vtkPolyDataWriter, square, "square.vtk")]
         off = path("square.off")
         with open(off, "w") as f:
             f.write("OFF\n# the unit square as two triangles\n4 2 0\n"
@@ -253,6 +254,22 @@ class Runs(unittest.TestCase):
         r = run("volume", "-q", "-n", "10", "-o", path("hole.vtu"), holed_file)
         self.assertEqual(r.returncode, 1, r.stderr)
         self.assertIn("closed", r.stderr)
+        # A tetrahedral mesh in a legacy .vtk file: the unit cube as 5 tets.
+        cube = vtkUnstructuredGrid()
+        corners = vtkPoints()
+        for k in range(8):
+            corners.InsertNextPoint(k & 1, (k >> 1) & 1, (k >> 2) & 1)
+        cube.SetPoints(corners)
+        for tet in ((0, 1, 2, 4), (1, 3, 2, 7), (1, 4, 5, 7), (2, 4, 7, 6), (1, 2, 4, 7)):
+            cube.InsertNextCell(VTK_TETRA, 4, tet)
+        tets = write(vtkUnstructuredGridWriter, cube, "cube_tets.vtk")
+        r = run("volume", "-q", "-n", "20", "-i", "10", "-o", path("cube_tets.vtu"), tets)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        reader.SetFileName(path("cube_tets.vtu"))
+        reader.Update()
+        mass = reader.GetOutput().GetCellData().GetArray("Mass")
+        self.assertAlmostEqual(sum(mass.GetValue(i) for i in range(mass.GetNumberOfTuples())), 1.0,
+                               delta=1e-9)
         square = write(vtkXMLPolyDataWriter, unit_square_triangles(2), "square_volume.vtp")
         r = run("volume", "-q", "-n", "10", "-o", path("square.vtu"), square)
         self.assertEqual(r.returncode, 2, r.stderr)
