@@ -227,6 +227,7 @@ vtkCCVTRemesher::vtkCCVTRemesher()
   , LBFGSMemory(7)
   , DensityArrayName(nullptr)
   , CornerAngle(45.0)
+  , FeatureAngle(45.0)
   , CurrentIteration(-1)
   , CurrentEnergy(0.0)
   , CurrentGradientNorm(0.0)
@@ -356,6 +357,13 @@ int vtkCCVTRemesher::RequestData(
     }
     parameters.RandomSeed = this->RandomSeed;
     parameters.CornerDefect = this->CornerAngle * M_PI / 180.0;
+    if (!(this->FeatureAngle >= 0.0 && this->FeatureAngle <= 180.0))
+    {
+      throw cvt::InvalidArgumentError("FeatureAngle must be between 0 and 180 degrees (0: no "
+                                      "feature lines), got " +
+        std::to_string(this->FeatureAngle));
+    }
+    parameters.FeatureAngle = this->FeatureAngle * M_PI / 180.0;
     parameters.TheMethod = this->Method == LLOYD ? cvt::Method::Lloyd : cvt::Method::LBFGS;
     parameters.LBFGSMemory = this->LBFGSMemory;
     parameters.MaximumIterations = this->MaximumNumberOfIterations;
@@ -386,6 +394,14 @@ int vtkCCVTRemesher::RequestData(
     report->SetName("MeshReport");
     report->InsertNextValue(result.Mesh.describe());
     remesh->GetFieldData()->AddArray(report);
+    for (const auto& [name, value] :
+      { std::make_pair("FeatureLines", result.FeatureLines), std::make_pair("FixedSites", result.FixedSites) })
+    {
+      vtkNew<vtkIdTypeArray> count;
+      count->SetName(name);
+      count->InsertNextValue(static_cast<vtkIdType>(value));
+      remesh->GetFieldData()->AddArray(count);
+    }
     const std::string cleaning = domain.report().describe();
     if (!cleaning.empty())
     {
@@ -427,4 +443,5 @@ void vtkCCVTRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DensityArrayName: "
      << (this->DensityArrayName ? this->DensityArrayName : "(none)") << "\n";
   os << indent << "CornerAngle: " << this->CornerAngle << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
 }

@@ -17,7 +17,11 @@
  * On a surface with boundary some sites move along the boundary loops, so
  * the remesh keeps every hole; vertices where the input concentrates
  * curvature (spikes, cone points, boundary corners: an angle defect of at
- * least CornerAngle) keep a site each.
+ * least CornerAngle) keep a site each. Sharp creases are kept as mesh
+ * edges: interior edges whose two triangles' normals differ by more than
+ * FeatureAngle (as vtkFeatureEdges' FeatureAngle) form feature lines; their
+ * junctions and ends keep a fixed site each, and sites on a line move only
+ * along it, so that no triangle of the remesh cuts across a crease.
  *
  * Input 0 (required): a vtkPolyData surface. Polygons are triangulated and
  * triangle strips split; vertices and lines are ignored (an input with no
@@ -34,8 +38,10 @@
  *  - 0, the remesh: vtkPolyData of triangles on the sites, oriented like
  *    the input. Point data: Mass (\int rho over the site's cell). Field
  *    data: Energy, GradientNorm, Iterations, Evaluations, StopReason,
- *    StopMessage, Optimizer (as vtkCVTFilter), and MeshReport (a string:
- *    triangles, boundary loops, and any defect of the dual mesh).
+ *    StopMessage, Optimizer (as vtkCVTFilter), MeshReport (a string:
+ *    triangles, boundary loops, and any defect of the dual mesh),
+ *    FeatureLines and FixedSites (the feature lines found and the sites
+ *    fixed at corners and at their junctions and ends).
  *  - 1, the restricted Voronoi cells: vtkPolyData, one polygon per piece of
  *    a cell on a mesh triangle. Cell data: SiteId, Mass, Centroid (3
  *    components, in space), Energy.
@@ -174,6 +180,18 @@ public:
 
   ///@{
   /**
+   * Interior edges where the normals of the two triangles differ by more
+   * than this many degrees (90 at a cube's edges; vtkFeatureEdges'
+   * FeatureAngle) are feature lines that the remesh keeps as edges (default
+   * 45; 0 turns feature lines off). A value outside [0, 180] is an error at
+   * the update.
+   */
+  vtkSetMacro(FeatureAngle, double);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  ///@{
+  /**
    * Connect the optional initial sites (input port 1).
    */
   void SetInitialSitesConnection(vtkAlgorithmOutput* output);
@@ -220,6 +238,7 @@ protected:
   int LBFGSMemory;
   char* DensityArrayName;
   double CornerAngle;
+  double FeatureAngle;
 
   int CurrentIteration;
   double CurrentEnergy;

@@ -14,30 +14,42 @@
 namespace cvt
 {
 
-SurfaceCVTObjective::SurfaceCVTObjective(
-  const SurfaceDomain& domain, const Density& density, std::vector<int> constraints)
+SurfaceCVTObjective::SurfaceCVTObjective(const SurfaceDomain& domain,
+  const ConstraintCurves& curves, const Density& density, std::vector<int> constraints)
   : Domain(domain)
+  , Curves(curves)
   , Constraints(std::move(constraints))
   // Lists reach half a cell size beyond the triangle a site is on.
   , Nearby(Domain, static_cast<Eigen::Index>(Constraints.size()),
       0.5 * std::sqrt(domain.area() / static_cast<double>(std::max<std::size_t>(Constraints.size(), 1))))
   , Diagram(domain, density)
-  , BoundarySegments(Constraints.size(), -1)
+  , CurveSegments(Constraints.size(), -1)
 {
   if (Constraints.empty())
   {
     throw InvalidSitesError("a surface CVT needs at least one site");
   }
-  const int loops = static_cast<int>(domain.boundaryLoops().size());
+  if (curves.domain().numberOfTriangles() != domain.numberOfTriangles() ||
+    curves.domain().numberOfVertices() != domain.numberOfVertices())
+  {
+    throw InvalidArgumentError("the constraint curves belong to another surface");
+  }
+  const int count = curves.size();
   for (std::size_t i = 0; i < Constraints.size(); ++i)
   {
-    if (Constraints[i] < FixedSite || Constraints[i] >= loops)
+    if (Constraints[i] < FixedSite || Constraints[i] >= count)
     {
       throw InvalidSitesError("site " + std::to_string(i) + " has constraint " +
         std::to_string(Constraints[i]) + ": neither free (-1), fixed (-2) nor one of the " +
-        std::to_string(loops) + " boundary loops");
+        std::to_string(count) + " constraint curves");
     }
   }
+}
+
+SurfaceCVTObjective::SurfaceCVTObjective(
+  const SurfaceDomain& domain, const Density& density, std::vector<int> constraints)
+  : SurfaceCVTObjective(domain, ConstraintCurves(domain), density, std::move(constraints))
+{
 }
 
 void SurfaceCVTObjective::setStepLimit(double cellSizes)
@@ -77,11 +89,10 @@ double SurfaceCVTObjective::evaluate(
     }
     else if (Constraints[i] >= 0)
     {
-      // Along the boundary: the tangent of the segment the site is on.
-      const BoundaryPoint b =
-        Domain.closestBoundaryPoint(x.segment<3>(3 * i), Constraints[i], BoundarySegments[i]);
-      BoundarySegments[i] = b.Segment;
-      const Eigen::Vector3d u = Domain.boundaryTangent(b.Loop, b.Segment);
+      // Along the curve: the tangent of the segment the site is on.
+      const CurvePoint b = Curves.closestPoint(x.segment<3>(3 * i), Constraints[i], CurveSegments[i]);
+      CurveSegments[i] = b.Segment;
+      const Eigen::Vector3d u = Curves.tangent(b.Curve, b.Segment);
       g = g.dot(u) * u;
     }
     else if (faces[i] >= 0)
@@ -97,7 +108,8 @@ Point3 SurfaceCVTObjective::project(Eigen::Index i, const Point3& p) const
 {
   if (Constraints[i] >= 0)
   {
-    return Domain.closestBoundaryPoint(p, Constraints[i], BoundarySegments[i]).Position;
+    // On an open line, short of the fixed sites at its ends.
+    return Curves.closestInnerPoint(p, Constraints[i], CurveSegments[i]).Position;
   }
   const std::vector<int>& faces = Diagram.siteFaces();
   const int hint = static_cast<std::size_t>(i) < faces.size() ? faces[i] : -1;
@@ -138,8 +150,39 @@ void SurfaceCVTObjective::lloydMap(const Eigen::VectorXd& x, Eigen::VectorXd& ne
     });
 }
 
+double SurfaceCVTObjective::lineEndStep(
+  const Eigen::VectorXd& x, const Eigen::VectorXd& d, Eigen::Index i) const
+{
+  const int curve = Constraints[i];
+  const double move = d.segment<3>(3 * i).norm();
+  if (curve < 0 || Curves.isClosed(curve) || move == 0.0)
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  // Half the way to the end it heads for, along the line.
+  const CurvePoint b = Curves.closestPoint(x.segment<3>(3 * i), curve, CurveSegments[i]);
+  const double along = d.segment<3>(3 * i).dot(Curves.tangent(curve, b.Segment));
+  const double left = along > 0.0 ? Curves.length(curve) - b.ArcLength : b.ArcLength;
+  return 0.5 * left / move;
+}
+
+int SurfaceCVTObjective::freezeBlockedSites(
+  const Eigen::VectorXd& x, Eigen::VectorXd& d, double t) const
+{
+  int frozen = 0;
+  for (Eigen::Index i = 0; i < numberOfSites(); ++i)
+  {
+    if (lineEndStep(x, d, i) < BlockedStepFraction * t)
+    {
+      d.segment<3>(3 * i).setZero();
+      ++frozen;
+    }
+  }
+  return frozen;
+}
+
 double SurfaceCVTObjective::admissibleStep(
-  const Eigen::VectorXd& /*x*/, const Eigen::VectorXd& d, double tMax) const
+  const Eigen::VectorXd& x, const Eigen::VectorXd& d, double tMax) const
 {
   const Eigen::VectorXd& areas = Diagram.areas();
   const Eigen::Index n = numberOfSites();
@@ -157,6 +200,7 @@ double SurfaceCVTObjective::admissibleStep(
     {
       const double reach = StepLimit * std::sqrt(std::max(areas[i], floorArea));
       t = std::min(t, reach / move);
+      t = std::min(t, lineEndStep(x, d, i));
     }
   }
   return t;

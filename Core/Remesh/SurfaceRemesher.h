@@ -6,7 +6,18 @@
 // boundary: a free site whose cell still reaches the boundary after the
 // optimization joins the boundary loop it reaches, and the optimization
 // continues (at most 3 rounds of at most 30 iterations), so the boundary
-// gets as many sites as the interior spacing calls for.
+// gets as many sites as the interior spacing calls for. The same holds for
+// feature lines (below): a free site whose cell reaches one joins it.
+//
+// Sharp creases are kept the same way: the interior edges whose normals
+// differ by more than FeatureAngle form feature lines
+// (Domain/ConstraintCurves.h) with fixed sites at their junctions and ends
+// and sites that move along them, so that consecutive sites along a crease
+// become mesh edges and no triangle cuts across it. Lines shorter than
+// three spacings of the sites are left out (the few sharp edges of a
+// coarse mesh of a smooth shape are not creases to keep). A fixed site at a sharp tip that
+// the restricted Delaunay triangulation leaves out is put back
+// (Remesh/TipInsertion.h).
 //
 // This is the whole of what vtkCCVTRemesher does, without VTK.
 #ifndef CVT_REMESH_SURFACEREMESHER_H
@@ -21,6 +32,7 @@
 #include "Sampling/SurfaceSites.h"
 #include "Voronoi/RestrictedVoronoiSurface.h"
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -43,6 +55,11 @@ struct SurfaceRemeshParameters
   /// Vertices with an angle defect of at least this (radians) get a fixed
   /// site: the remesh keeps the surface's spikes and corners (0: none).
   double CornerDefect = 0.0;
+  /// Interior edges whose two triangles' normals differ by more than this
+  /// (radians, in [0, pi]; 0: none) are feature lines the remesh keeps
+  /// (default 45 degrees: sharper than the coarse bunny's 30-degree edges).
+  double FeatureAngle = DefaultFeatureAngle;
+  static constexpr double DefaultFeatureAngle = M_PI / 4;
 
   Method TheMethod = Method::LBFGS; ///< Lloyd or LBFGS
   int LBFGSMemory = 7;
@@ -69,6 +86,14 @@ struct SurfaceRemeshResult
   /// Free sites moved onto a boundary loop because their cell reached it
   /// (the boundary sampling was too sparse there).
   long long BoundarySitesAdded = 0;
+  /// Free sites moved onto a feature line because their cell reached it.
+  long long FeatureSitesAdded = 0;
+  /// Fixed sites at sharp tips put into the remesh by splitting the
+  /// triangle that capped them (Remesh/TipInsertion.h).
+  long long TipsInserted = 0;
+  long long FeatureEdges = 0; ///< interior edges sharper than FeatureAngle
+  long long FeatureLines = 0; ///< the polylines they form
+  long long FixedSites = 0;   ///< corners, feature line junctions and ends
 };
 
 /// Runs the remeshing. The callback (progress, abort) is called after every

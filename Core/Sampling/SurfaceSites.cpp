@@ -142,6 +142,13 @@ std::vector<int> surfaceCorners(const SurfaceDomain& domain, double cornerDefect
 SurfaceSites randomSurfaceSites(const SurfaceDomain& domain, const Density& density,
   long long count, std::uint64_t seed, double cornerDefect)
 {
+  return randomSurfaceSites(
+    domain, ConstraintCurves(domain, 0.0, surfaceCorners(domain, cornerDefect)), density, count, seed);
+}
+
+SurfaceSites randomSurfaceSites(const SurfaceDomain& domain, const ConstraintCurves& curves,
+  const Density& density, long long count, std::uint64_t seed)
+{
   if (count < 1 || count > MaximumNumberOfSurfaceSites)
   {
     throw InvalidSitesError("the number of sites must be in [1, " +
@@ -160,47 +167,55 @@ SurfaceSites randomSurfaceSites(const SurfaceDomain& domain, const Density& dens
     sqrtRhoTotal += sqrtMass;
   }
 
-  // Boundary sites per loop (see the header): measure B_L = \int_L rho^(1/4),
+  // Curve sites per curve (see the header): measure B_L = \int_L rho^(1/4),
   // spacing h = sqrt(2 S / (sqrt 3 n_eff)), S = \int rho^(1/2), where
-  // boundary cells count as half cells: n_eff = count - K / 2.
-  const std::vector<std::vector<int>>& loops = domain.boundaryLoops();
+  // boundary cells count as half cells (feature line cells are whole, on
+  // both sides of the crease): n_eff = count - fixed - K_boundary / 2.
+  const int nc = curves.size();
   const std::vector<Point3>& v = domain.vertices();
-  std::vector<std::vector<double>> measure(loops.size()); // cumulative at loop vertices
-  for (std::size_t l = 0; l < loops.size(); ++l)
+  std::vector<std::vector<double>> measure(static_cast<std::size_t>(nc)); // cumulative at curve vertices
+  for (int c = 0; c < nc; ++c)
   {
-    const std::vector<int>& loop = loops[l];
-    measure[l].assign(loop.size() + 1, 0.0);
-    for (std::size_t k = 0; k < loop.size(); ++k)
+    const std::vector<int>& curve = curves.vertices(c);
+    const int segments = curves.numberOfSegments(c);
+    measure[c].assign(static_cast<std::size_t>(segments) + 1, 0.0);
+    for (int k = 0; k < segments; ++k)
     {
-      const int a = loop[k], b = loop[(k + 1) % loop.size()];
+      const int a = curve[k], b = curve[(k + 1) % curve.size()];
       const double w = 0.5 *
         (std::pow(densityAtVertex(domain, density, a), 0.25) +
           std::pow(densityAtVertex(domain, density, b), 0.25));
-      measure[l][k + 1] = measure[l][k] + w * (v[b] - v[a]).norm();
+      measure[c][k + 1] = measure[c][k] + w * (v[b] - v[a]).norm();
     }
   }
-  const std::vector<int> corners = surfaceCorners(domain, cornerDefect);
-  const long long cornerSites = static_cast<long long>(corners.size());
-  std::vector<long long> perLoop(loops.size(), 0);
-  long long boundarySites = 0;
-  for (int iteration = 0; iteration < 4 && !loops.empty(); ++iteration)
+  const std::vector<int>& fixedVertices = curves.fixedVertices();
+  const long long fixedSites = static_cast<long long>(fixedVertices.size());
+  std::vector<long long> perCurve(static_cast<std::size_t>(nc), 0);
+  long long boundarySites = 0, curveSites = 0;
+  for (int iteration = 0; iteration < 4 && nc > 0; ++iteration)
   {
     const double effective =
-      std::max(1.0, static_cast<double>(count - cornerSites) - 0.5 * boundarySites);
+      std::max(1.0, static_cast<double>(count - fixedSites) - 0.5 * boundarySites);
     const double spacing = std::sqrt(2.0 * sqrtRhoTotal / (std::sqrt(3.0) * effective));
-    boundarySites = 0;
-    for (std::size_t l = 0; l < loops.size(); ++l)
+    boundarySites = curveSites = 0;
+    for (int c = 0; c < nc; ++c)
     {
-      perLoop[l] = std::max<long long>(3, std::llround(measure[l].back() / spacing));
-      boundarySites += perLoop[l];
+      const long long intervals = std::llround(measure[c].back() / spacing);
+      perCurve[c] = curves.isClosed(c) ? std::max<long long>(3, intervals)
+                                       : std::max<long long>(1, intervals) - 1;
+      curveSites += perCurve[c];
+      boundarySites += curves.isBoundaryLoop(c) ? perCurve[c] : 0;
     }
   }
-  if (cornerSites + boundarySites >= count)
+  if (fixedSites + curveSites >= count)
   {
     std::ostringstream msg;
-    msg << "too few sites: the surface's " << cornerSites << " corner(s) and " << loops.size()
-        << " boundary loop(s) take " << cornerSites + boundarySites << " of the " << count
-        << " sites (one per corner, at least 3 per loop) and leave none for the interior";
+    msg << "too few sites: the surface's " << fixedSites
+        << " fixed vertex(es) (corners, feature line junctions and ends), "
+        << curves.numberOfBoundaryLoops() << " boundary loop(s) and "
+        << curves.numberOfFeatureLines() << " feature line(s) take " << fixedSites + curveSites
+        << " of the " << count
+        << " sites (one per fixed vertex, at least 3 per closed curve) and leave none for the interior";
     throw InvalidSitesError(msg.str());
   }
 
@@ -209,51 +224,54 @@ SurfaceSites randomSurfaceSites(const SurfaceDomain& domain, const Density& dens
   sites.Positions.resize(3 * count);
   sites.Constraints.assign(static_cast<std::size_t>(count), FreeSite);
   long long next = 0;
-  std::vector<char> isCorner(v.size(), 0);
-  for (int corner : corners)
+  std::vector<char> isFixed(v.size(), 0);
+  for (int corner : fixedVertices)
   {
     sites.Positions.segment<3>(3 * next) = v[corner];
     sites.Constraints[next++] = FixedSite;
-    isCorner[corner] = 1;
+    isFixed[corner] = 1;
   }
-  for (std::size_t l = 0; l < loops.size(); ++l)
+  for (int c = 0; c < nc; ++c)
   {
-    const std::vector<int>& loop = loops[l];
-    const std::vector<double>& m = measure[l];
-    const double step = m.back() / static_cast<double>(perLoop[l]);
-    const double offset = random.uniform() * step;
-    std::vector<double> cornerAt; // measure of the loop's corners
-    for (std::size_t k = 0; k < loop.size(); ++k)
+    const std::vector<int>& curve = curves.vertices(c);
+    const std::vector<double>& m = measure[c];
+    const bool closed = curves.isClosed(c);
+    // An open line's sites divide it into equal intervals between its
+    // fixed ends; a closed curve's start from a random offset.
+    const double step = m.back() / static_cast<double>(closed ? perCurve[c] : perCurve[c] + 1);
+    const double offset = closed ? random.uniform() * step : step;
+    std::vector<double> fixedAt; // measure of the closed curve's fixed vertices
+    for (std::size_t k = 0; closed && k < curve.size(); ++k)
     {
-      if (isCorner[loop[k]])
+      if (isFixed[curve[k]])
       {
-        cornerAt.push_back(m[k]);
+        fixedAt.push_back(m[k]);
       }
     }
     std::size_t segment = 0;
-    for (long long k = 0; k < perLoop[l]; ++k)
+    for (long long k = 0; k < perCurve[c]; ++k)
     {
       const double u = offset + static_cast<double>(k) * step;
-      bool nearCorner = false;
-      for (double c : cornerAt)
+      bool nearFixed = false;
+      for (double f : fixedAt)
       {
-        const double gap = std::abs(u - c);
-        nearCorner = nearCorner || std::min(gap, m.back() - gap) < 0.5 * step;
+        const double gap = std::abs(u - f);
+        nearFixed = nearFixed || std::min(gap, m.back() - gap) < 0.5 * step;
       }
-      if (nearCorner)
+      if (nearFixed)
       {
         continue;
       }
-      while (segment + 1 < loop.size() && m[segment + 1] < u)
+      while (segment + 2 < m.size() && m[segment + 1] < u)
       {
         ++segment;
       }
       const double width = m[segment + 1] - m[segment];
       const double s = width > 0.0 ? std::clamp((u - m[segment]) / width, 0.0, 1.0) : 0.0;
-      const Point3& a = v[loop[segment]];
-      const Point3& b = v[loop[(segment + 1) % loop.size()]];
+      const Point3& a = v[curve[segment]];
+      const Point3& b = v[curve[(segment + 1) % curve.size()]];
       sites.Positions.segment<3>(3 * next) = (1.0 - s) * a + s * b;
-      sites.Constraints[next] = static_cast<int>(l);
+      sites.Constraints[next] = c;
       ++next;
     }
   }
@@ -301,6 +319,11 @@ SurfaceSites randomSurfaceSites(const SurfaceDomain& domain, const Density& dens
 
 SurfaceSites vertexSurfaceSites(const SurfaceDomain& domain, double cornerDefect)
 {
+  return vertexSurfaceSites(domain, ConstraintCurves(domain, 0.0, surfaceCorners(domain, cornerDefect)));
+}
+
+SurfaceSites vertexSurfaceSites(const SurfaceDomain& domain, const ConstraintCurves& curves)
+{
   const std::vector<Point3>& v = domain.vertices();
   SurfaceSites sites;
   sites.Positions.resize(3 * static_cast<Eigen::Index>(v.size()));
@@ -309,22 +332,27 @@ SurfaceSites vertexSurfaceSites(const SurfaceDomain& domain, double cornerDefect
     sites.Positions.segment<3>(3 * static_cast<Eigen::Index>(i)) = v[i];
   }
   sites.Constraints.assign(v.size(), FreeSite);
-  const std::vector<std::vector<int>>& loops = domain.boundaryLoops();
-  for (std::size_t l = 0; l < loops.size(); ++l)
+  for (int c = 0; c < curves.size(); ++c)
   {
-    for (int vertex : loops[l])
+    for (int vertex : curves.vertices(c))
     {
-      sites.Constraints[vertex] = static_cast<int>(l);
+      sites.Constraints[vertex] = c;
     }
   }
-  for (int corner : surfaceCorners(domain, cornerDefect))
+  for (int vertex : curves.fixedVertices())
   {
-    sites.Constraints[corner] = FixedSite;
+    sites.Constraints[vertex] = FixedSite;
   }
   return sites;
 }
 
 SurfaceSites projectedSurfaceSites(const SurfaceDomain& domain, const Eigen::VectorXd& points)
+{
+  return projectedSurfaceSites(domain, ConstraintCurves(domain), points);
+}
+
+SurfaceSites projectedSurfaceSites(
+  const SurfaceDomain& domain, const ConstraintCurves& curves, const Eigen::VectorXd& points)
 {
   if (points.size() == 0 || points.size() % 3 != 0)
   {
@@ -335,16 +363,6 @@ SurfaceSites projectedSurfaceSites(const SurfaceDomain& domain, const Eigen::Vec
   if (n > MaximumNumberOfSurfaceSites)
   {
     throw InvalidSitesError("too many sites: " + std::to_string(n));
-  }
-  // Loops through each vertex, to test only the loops near a point.
-  std::vector<int> vertexLoop(domain.vertices().size(), -1);
-  const std::vector<std::vector<int>>& loops = domain.boundaryLoops();
-  for (std::size_t l = 0; l < loops.size(); ++l)
-  {
-    for (int vertex : loops[l])
-    {
-      vertexLoop[vertex] = static_cast<int>(l);
-    }
   }
   const double tolerance = 1e-12 * domain.diagonal();
   SurfaceSites sites;
@@ -359,17 +377,19 @@ SurfaceSites projectedSurfaceSites(const SurfaceDomain& domain, const Eigen::Vec
     }
     const SurfacePoint s = domain.closestPoint(p);
     Point3 position = s.Position;
+    // Only the curves through the triangle's corners can pass through s.
     const Triangle& tri = domain.triangles()[s.Face];
-    for (int k = 0; k < 3; ++k)
+    bool placed = false;
+    for (int k = 0; k < 3 && !placed; ++k)
     {
-      const int l = vertexLoop[tri[k]];
-      if (l >= 0 && sites.Constraints[i] != l)
+      for (int c : curves.curvesAt(tri[k]))
       {
-        const BoundaryPoint b = domain.closestBoundaryPoint(p, l);
+        const CurvePoint b = curves.closestPoint(p, c);
         if ((b.Position - s.Position).norm() <= tolerance)
         {
           position = b.Position;
-          sites.Constraints[i] = l;
+          sites.Constraints[i] = c;
+          placed = true;
           break;
         }
       }
@@ -390,6 +410,11 @@ SurfaceSites projectedSurfaceSites(const SurfaceDomain& domain, const Eigen::Vec
 
 void checkSurfaceSites(const SurfaceDomain& domain, const SurfaceSites& sites)
 {
+  checkSurfaceSites(ConstraintCurves(domain), sites);
+}
+
+void checkSurfaceSites(const ConstraintCurves& curves, const SurfaceSites& sites)
+{
   if (sites.Positions.size() == 0 || sites.Positions.size() % 3 != 0)
   {
     throw InvalidSitesError("site coordinates must come in (x, y, z) triples, got " +
@@ -401,18 +426,18 @@ void checkSurfaceSites(const SurfaceDomain& domain, const SurfaceSites& sites)
     throw InvalidSitesError("got " + std::to_string(sites.Constraints.size()) +
       " site constraints for " + std::to_string(n) + " sites");
   }
-  const int loops = static_cast<int>(domain.boundaryLoops().size());
+  const int count = curves.size();
   for (Eigen::Index i = 0; i < n; ++i)
   {
     if (!sites.Positions.segment<3>(3 * i).allFinite())
     {
       throw InvalidSitesError("site " + std::to_string(i) + " has a non-finite coordinate");
     }
-    if (sites.Constraints[i] < FixedSite || sites.Constraints[i] >= loops)
+    if (sites.Constraints[i] < FixedSite || sites.Constraints[i] >= count)
     {
       throw InvalidSitesError("site " + std::to_string(i) + " has constraint " +
         std::to_string(sites.Constraints[i]) + ": neither free (-1), fixed (-2) nor one of the " +
-        std::to_string(loops) + " boundary loops");
+        std::to_string(count) + " constraint curves");
     }
   }
   const std::pair<int, int> pair = firstCoincidence(sites.Positions);

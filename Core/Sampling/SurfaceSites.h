@@ -1,9 +1,10 @@
 // Initial sites on a triangle surface (paper §6): random by area x rho,
 // the mesh vertices themselves (paper §6.3), or user points projected.
 //
-// On a surface with boundary, some sites are constrained to the boundary
-// loops (a site on a loop moves along it), so that the dual triangle mesh
-// keeps the boundary and holes stay holes. Their number per loop follows
+// Some sites are constrained to curves (Domain/ConstraintCurves.h; a site
+// on a curve moves along it): to the boundary loops of an open surface, so
+// that the dual triangle mesh keeps the boundary and holes stay holes, and
+// to the feature lines, so that it keeps the creases. Their number per curve follows
 // the spacing a CVT has in the interior: with h(x) the distance between
 // neighbouring sites of a hexagonal CVT, n sites cover an area A with
 // cells of (sqrt 3 / 2) h^2, and h scales as rho^(-1/4) (cell size in a
@@ -15,11 +16,13 @@
 // an angle defect |2 pi - (sum of the angles at the vertex)| (pi - sum on
 // the boundary) of at least `cornerDefect` — can get a fixed site each, so
 // that the remesh keeps spikes, cone points and boundary corners that a
-// CVT would otherwise cut off (its sites sit at centroids, inside).
+// CVT would otherwise cut off (its sites sit at centroids, inside). The
+// junctions and ends of feature lines get fixed sites too.
 #ifndef CVT_SAMPLING_SURFACESITES_H
 #define CVT_SAMPLING_SURFACESITES_H
 
 #include "Density/Density.h"
+#include "Domain/ConstraintCurves.h"
 #include "Domain/SurfaceDomain.h"
 
 #include <cstdint>
@@ -29,7 +32,8 @@ namespace cvt
 {
 
 /// The constraint of a site: free on the surface, fixed (at a corner), or,
-/// when >= 0, the boundary loop it moves along.
+/// when >= 0, the constraint curve it moves along (ConstraintCurves: the
+/// boundary loops first, then the feature lines).
 constexpr int FreeSite = -1;
 constexpr int FixedSite = -2;
 
@@ -37,7 +41,7 @@ constexpr int FixedSite = -2;
 struct SurfaceSites
 {
   Eigen::VectorXd Positions; ///< stacked (x_0, y_0, z_0, x_1, ...)
-  std::vector<int> Constraints; ///< per site: FreeSite, FixedSite or a loop index
+  std::vector<int> Constraints; ///< per site: FreeSite, FixedSite or a curve index
 
   Eigen::Index size() const { return Positions.size() / 3; }
 };
@@ -46,34 +50,46 @@ struct SurfaceSites
 /// `cornerDefect` radians (none when it is not finite and > 0).
 std::vector<int> surfaceCorners(const SurfaceDomain& domain, double cornerDefect);
 
-/// `count` distinct sites: first a fixed site at each corner (see
-/// surfaceCorners), then on an open surface the boundary sites (evenly spaced
-/// as described above, from a random offset, none within half a spacing of
-/// a corner), then the others drawn with probability proportional to area x rho: a triangle by
+/// `count` distinct sites: first a fixed site at each fixed vertex of
+/// `curves` (corners, feature line junctions and ends), then the curve sites
+/// (evenly spaced as described above; on a closed curve from a random
+/// offset and none within half a spacing of a fixed vertex), then the
+/// others drawn with probability proportional to area x rho: a triangle by
 /// its mass, a uniform point in it accepted with probability rho(x) /
 /// rho_max(triangle) (exact for constant and piecewise-linear rho). The same
 /// seed gives the same sites. Throws InvalidSitesError when count < 1,
 /// count exceeds MaximumNumberOfSurfaceSites, or count leaves no site for the
-/// interior after the corners and 3 per boundary loop.
+/// interior after the fixed and curve sites.
+SurfaceSites randomSurfaceSites(const SurfaceDomain& domain, const ConstraintCurves& curves,
+  const Density& density, long long count, std::uint64_t seed);
+/// The same with the boundary loops as the only curves and the corners of
+/// `cornerDefect` (see surfaceCorners) as the fixed vertices.
 SurfaceSites randomSurfaceSites(const SurfaceDomain& domain, const Density& density,
   long long count, std::uint64_t seed, double cornerDefect = 0.0);
 
-/// The mesh vertices as sites; vertices on a boundary loop are constrained
-/// to it, corners (see surfaceCorners) are fixed.
+/// The mesh vertices as sites; the fixed vertices of `curves` are fixed,
+/// the others on a curve constrained to it.
+SurfaceSites vertexSurfaceSites(const SurfaceDomain& domain, const ConstraintCurves& curves);
+/// The same with the boundary loops and the corners of `cornerDefect`.
 SurfaceSites vertexSurfaceSites(const SurfaceDomain& domain, double cornerDefect = 0.0);
 
 /// User points (stacked x, y, z), each moved to its nearest surface point;
-/// a point whose nearest surface point is on a boundary loop is constrained
-/// to that loop. Throws InvalidSitesError for non-finite or mis-sized input
+/// a point whose nearest surface point is on a curve is constrained to that
+/// curve. Throws InvalidSitesError for non-finite or mis-sized input
 /// and for points that coincide after projection.
+SurfaceSites projectedSurfaceSites(
+  const SurfaceDomain& domain, const ConstraintCurves& curves, const Eigen::VectorXd& points);
+/// The same with the boundary loops as the only curves.
 SurfaceSites projectedSurfaceSites(const SurfaceDomain& domain, const Eigen::VectorXd& points);
 
 /// Largest number of sites the samplers accept (memory and sanity bound).
 constexpr long long MaximumNumberOfSurfaceSites = 50000000;
 
 /// Throws InvalidSitesError naming the first problem: sizes that do not
-/// match, no sites, a non-finite coordinate, a constraint out of range, or
-/// two sites at the same point.
+/// match, no sites, a non-finite coordinate, a constraint out of range (a
+/// curve index must be below curves.size()), or two sites at the same point.
+void checkSurfaceSites(const ConstraintCurves& curves, const SurfaceSites& sites);
+/// The same with the boundary loops as the only curves.
 void checkSurfaceSites(const SurfaceDomain& domain, const SurfaceSites& sites);
 
 } // namespace cvt

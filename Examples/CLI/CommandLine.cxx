@@ -176,6 +176,9 @@ std::string helpText(Command command)
       "      --relative-tolerance R  also stop when |grad F| <= R |grad F| at the start (default 1e-3)\n"
       "      --corner-angle DEG   vertices with an angle defect of at least DEG degrees keep a fixed\n"
       "                           site: spikes and corners survive (default 45; 0: none)\n"
+      "      --feature-angle DEG  edges where the normals of the two triangles differ by more than DEG\n"
+      "                           degrees are creases the remesh keeps as edges, with fixed sites\n"
+      "                           where creases meet or end (default 45; 0: none)\n"
       "      --voronoi-output FILE  also write the restricted Voronoi cells (.vtp)\n";
   }
 
@@ -309,6 +312,14 @@ Options parseCommandLine(int argc, char* argv[])
       if (options.CornerAngle < 0.0 || options.CornerAngle > 360.0)
       {
         throw UsageError(arg + " must be between 0 and 360 degrees");
+      }
+    }
+    else if (arg == "--feature-angle")
+    {
+      options.FeatureAngle = parseReal(arg, value());
+      if (!(options.FeatureAngle >= 0.0 && options.FeatureAngle <= 180.0))
+      {
+        throw UsageError(arg + " must be between 0 and 180 degrees");
       }
     }
     else if (arg == "-i" || arg == "--max-iterations")

@@ -40,6 +40,7 @@ struct Options
   bool MaxIterationsGiven = false;
   double RelativeTolerance = 1e-3;  ///< surface: relative to the first |grad F|
   double CornerAngle = 45.0;        ///< surface: angle defect (degrees) of fixed sites
+  double FeatureAngle = 45.0;       ///< surface: normal angle (degrees) of feature edges
   std::uint64_t Seed = 0;
   std::string DensityArray;         ///< point array giving rho; empty: rho = 1
   bool Quiet = false;

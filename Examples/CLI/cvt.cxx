@@ -143,6 +143,11 @@ int runAndWrite(Filter* filter, const cvtcli::Options& options, const char* what
   {
     std::cout << "  mesh          " << fieldString(fd, "MeshReport") << "\n";
   }
+  if (fd->GetArray("FeatureLines"))
+  {
+    std::cout << "  features      " << fieldNumber(fd, "FeatureLines") << " feature lines, "
+              << fieldNumber(fd, "FixedSites") << " fixed sites\n";
+  }
 
   int status = Done;
   auto report = [&](bool written, const std::string& path, const std::string& kind) {
@@ -278,6 +283,7 @@ int surface(const cvtcli::Options& options)
   remesher->SetRandomSeed(options.Seed);
   remesher->SetRelativeGradientTolerance(options.RelativeTolerance);
   remesher->SetCornerAngle(options.CornerAngle);
+  remesher->SetFeatureAngle(options.FeatureAngle);
   if (options.ToleranceGiven) // else the remesher's defaults, made for remeshing
   {
     remesher->SetGradientTolerance(options.Tolerance);

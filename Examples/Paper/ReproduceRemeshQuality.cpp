@@ -1,7 +1,8 @@
 // Remesh quality figures of issue 5 (the ACVD comparison): remesh a triangle
 // surface to N vertices with the constrained CVT (L-BFGS(7), at most 100
 // iterations or |grad F| reduced 1000x, corners of angle defect >= 45
-// degrees fixed, as in Testing/Core/TestSurfaceRemesher.cpp) and print
+// degrees fixed, feature lines of 45 degrees (or the angle given; 0: none)
+// kept, as in Testing/Core/TestSurfaceRemesher.cpp) and print
 //  - closed / manifold, boundary loops of the input and of the remesh,
 //  - valence-6 share of the interior vertices, smallest angle, share of
 //    triangles whose smallest angle is under 30 degrees,
@@ -12,6 +13,7 @@
 // smallest angle 27.8 degrees, 0.01% under 30 degrees, Hausdorff 0.55%, 0.84 s.
 //
 //   cvt_remesh_quality <mesh.off> [vertices = 5000] [threads = 2] [iterations = 100]
+//                      [feature angle in degrees = 45]
 #include "Common/OffFile.h"
 
 #include "Density/Density.h"
@@ -32,7 +34,9 @@ int main(int argc, char** argv)
 {
   if (argc < 2)
   {
-    std::fprintf(stderr, "usage: %s <mesh.off> [vertices = 5000] [threads = 2] [iterations = 100]\n", argv[0]);
+    std::fprintf(stderr,
+      "usage: %s <mesh.off> [vertices = 5000] [threads = 2] [iterations = 100] [feature angle = 45]\n",
+      argv[0]);
     return 2;
   }
   try
@@ -40,6 +44,7 @@ int main(int argc, char** argv)
     const long long vertices = argc > 2 ? std::atoll(argv[2]) : 5000;
     const int threads = argc > 3 ? std::atoi(argv[3]) : 2;
     const int iterations = argc > 4 ? std::atoi(argv[4]) : 100;
+    const double featureAngle = argc > 5 ? std::atof(argv[5]) : 45.0;
     tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, threads);
     const cvt::examples::OffMesh mesh = cvt::examples::readOffFile(argv[1]);
     const cvt::SurfaceDomain input = cvt::SurfaceDomain::fromTriangles(mesh.Points, mesh.Triangles);
@@ -52,6 +57,7 @@ int main(int argc, char** argv)
     parameters.NumberOfSites = vertices;
     parameters.MaximumIterations = iterations;
     parameters.CornerDefect = M_PI / 4;
+    parameters.FeatureAngle = featureAngle * M_PI / 180.0;
     const std::clock_t cpu0 = std::clock();
     const auto wall0 = std::chrono::steady_clock::now();
     const cvt::SurfaceRemeshResult result = cvt::remeshSurface(input, cvt::Density(), parameters);
@@ -77,6 +83,8 @@ int main(int argc, char** argv)
       result.Mesh.isClosedManifold() ? "closed" : "not closed", result.Mesh.BoundaryLoops,
       input.boundaryLoops().size(), result.Mesh.IsolatedSites, result.BoundarySitesAdded);
     std::printf("restricted Delaunay triangulation: %s\n", result.Mesh.describe().c_str());
+    std::printf("feature lines (%.0f degrees): %lld lines of %lld edges, %lld fixed sites\n", featureAngle,
+      result.FeatureLines, result.FeatureEdges, result.FixedSites);
     std::printf("valence 6: %.1f%% of %lld interior vertices\n", 100.0 * q.InteriorValence6, q.InteriorVertices);
     std::printf("smallest angle: %.1f degrees (mean of the smallest angles %.1f)\n", q.MinimumAngle,
       q.MeanMinimumAngle);

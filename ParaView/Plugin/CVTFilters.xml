@@ -440,6 +440,18 @@
           paper's plain constrained CVT).
         </Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="FeatureAngle"
+                            label="Feature Angle"
+                            command="SetFeatureAngle"
+                            number_of_elements="1"
+                            default_values="45">
+        <DoubleRangeDomain name="range" min="0" max="180" />
+        <Documentation>
+          Interior edges where the normals of the two triangles differ by more
+          than this many degrees are creases that the remesh keeps as edges,
+          with fixed sites where creases meet or end (0: none).
+        </Documentation>
+      </DoubleVectorProperty>
       <OutputPort index="0" name="Remesh" />
       <OutputPort index="1" name="Cells" />
       <OutputPort index="2" name="History" />

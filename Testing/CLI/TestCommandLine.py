@@ -15,7 +15,7 @@ import subprocess
 import sys
 import unittest
 
-from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkMassProperties
 from vtkmodules.vtkIOGeometry import vtkOBJWriter, vtkSTLWriter
@@ -143,7 +143,8 @@ class Help(unittest.TestCase):
             # Each command lists the options it takes, and only those.
             second_order = ("plbfgs", "newton", "--hessian-period", "--no-stability",
                             "--sites-output")
-            surface_only = ("--corner-angle", "--voronoi-output", "--relative-tolerance")
+            surface_only = ("--corner-angle", "--feature-angle", "--voronoi-output",
+                            "--relative-tolerance")
             for option in second_order:
                 (self.assertNotIn if command == "surface" else self.assertIn)(option, r.stdout)
             for option in surface_only:
@@ -297,10 +298,49 @@ class Runs(unittest.TestCase):
             self.assertGreater(len(f.readlines()), 2)
         for args, words in ((("-m", "newton"), "lbfgs or lloyd"),
                             (("--sites-output", path("s.vtp")), "remesh's vertices are the sites"),
-                            (("--corner-angle", "400"), "between 0 and 360")):
+                            (("--corner-angle", "400"), "between 0 and 360"),
+                            (("--feature-angle", "200"), "between 0 and 180"),
+                            (("--feature-angle", "nan"), "wants a number")):
             r = run("surface", *args, bunny)
             self.assertEqual(r.returncode, 2, r.stderr)
             self.assertIn(words, r.stderr)
+
+
+    def test_surface_feature_lines(self):
+        # The cube [-1, 1]^3 (libcgal-demo's cube.off): its 12 edges are
+        # feature lines at the default angle, so every remesh triangle lies in
+        # a face; with --feature-angle 0 some cut across an edge.
+        cube = path("cube.off")
+        with open(cube, "w") as f:
+            f.write("OFF\n8 12 0\n-1 -1 -1\n-1 1 -1\n1 1 -1\n1 -1 -1\n-1 -1 1\n-1 1 1\n1 1 1\n"
+                    "1 -1 1\n3 0 1 3\n3 3 1 2\n3 0 4 1\n3 1 4 5\n3 3 2 7\n3 7 2 6\n3 4 0 3\n"
+                    "3 7 4 3\n3 6 4 7\n3 6 5 4\n3 1 5 6\n3 2 1 6\n")
+
+        def triangles_off_the_faces(remesh):
+            points = remesh.GetPoints()
+            ids = vtkIdList()
+            off = 0
+            polys = remesh.GetPolys()
+            polys.InitTraversal()
+            while polys.GetNextCell(ids):
+                p = [points.GetPoint(ids.GetId(k)) for k in range(3)]
+                off += not any(all(abs(q[axis] - side) < 1e-12 for q in p)
+                               for axis in range(3) for side in (-1.0, 1.0))
+            return off
+
+        for angle, lines in ((None, 12), ("0", 0)):
+            extra = ("--feature-angle", angle) if angle else ()
+            r = run("surface", "-n", "300", "-i", "30", *extra, "-o", path("cube_remesh.vtp"), cube)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("%d feature lines" % lines, r.stdout)
+            remesh = read_cells("cube_remesh.vtp")
+            self.assertEqual(remesh.GetNumberOfPoints(), 300)
+            self.assertEqual(remesh.GetFieldData().GetArray("FeatureLines").GetValue(0), lines)
+            if lines:
+                self.assertEqual(remesh.GetFieldData().GetArray("FixedSites").GetValue(0), 8)
+                self.assertEqual(triangles_off_the_faces(remesh), 0)
+            else:
+                self.assertGreater(triangles_off_the_faces(remesh), 0)
 
 
 class BadInput(unittest.TestCase):

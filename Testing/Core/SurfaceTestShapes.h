@@ -151,6 +151,71 @@ inline TriangleSurface plate(int k, const std::vector<int>& holes = {})
   return s;
 }
 
+/// The surface of the cube [-1, 1]^3, each face a k x k grid of split
+/// quads, outward. Faces are built apart; SurfaceDomain merges their
+/// common vertices (identical coordinates).
+inline TriangleSurface cube(int k)
+{
+  TriangleSurface s;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (double side : { -1.0, 1.0 })
+    {
+      // u x v = side * e_axis, so that the quads face outward.
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      const int first = static_cast<int>(s.Points.size());
+      for (int j = 0; j <= k; ++j)
+      {
+        for (int i = 0; i <= k; ++i)
+        {
+          Point3 p;
+          p[axis] = side;
+          p[u] = -1.0 + 2.0 * i / k;
+          p[v] = -1.0 + 2.0 * j / k;
+          s.Points.push_back(p);
+        }
+      }
+      for (int j = 0; j < k; ++j)
+      {
+        for (int i = 0; i < k; ++i)
+        {
+          const int a = first + j * (k + 1) + i, b = a + 1, c = a + k + 1, d = c + 1;
+          if (side > 0)
+          {
+            s.Triangles.push_back({ a, b, d });
+            s.Triangles.push_back({ a, d, c });
+          }
+          else
+          {
+            s.Triangles.push_back({ a, d, b });
+            s.Triangles.push_back({ a, c, d });
+          }
+        }
+      }
+    }
+  }
+  return s;
+}
+
+/// A closed cylinder: openCylinder's lateral surface and two flat caps,
+/// each a fan around its centre, outward. Its two rims are creases of 90
+/// degrees without a junction.
+inline TriangleSurface cappedCylinder(int around, int along, double r = 1.0, double h = 2.0)
+{
+  TriangleSurface s = openCylinder(around, along, r, h);
+  const int bottom = static_cast<int>(s.Points.size());
+  s.Points.emplace_back(0.0, 0.0, 0.0);
+  s.Points.emplace_back(0.0, 0.0, h);
+  const int top = bottom + 1, topRing = along * around;
+  for (int i = 0; i < around; ++i)
+  {
+    const int next = (i + 1) % around;
+    s.Triangles.push_back({ bottom, next, i });
+    s.Triangles.push_back({ top, topRing + i, topRing + next });
+  }
+  return s;
+}
+
 /// Reads a triangle OFF file.
 inline TriangleSurface readOff(const std::string& path)
 {

@@ -1,6 +1,7 @@
 // SurfaceCVTObjective: the constrained gradient against finite differences
-// along tangent directions, retraction and Lloyd map onto the surface and
-// the boundary loops, Lloyd and L-BFGS on the bunny, the sphere oracle.
+// along tangent directions (on the surface, along boundary loops and along
+// feature lines), retraction and Lloyd map onto the surface, the boundary
+// loops and the feature lines, Lloyd and L-BFGS on the bunny, the sphere oracle.
 #include "Common/Errors.h"
 #include "Common/Random.h"
 #include "Objective/SurfaceCVTObjective.h"
@@ -20,20 +21,25 @@ using namespace cvt::testing;
 namespace
 {
 // A random direction tangent to the constraint of every site: in the plane
-// of its face, or along its boundary segment.
+// of its face, or along its curve segment; none for a fixed site.
 Eigen::VectorXd tangentDirection(const SurfaceCVTObjective& objective, const Eigen::VectorXd& x,
   std::uint64_t seed)
 {
   RandomGenerator random(seed);
   const SurfaceDomain& domain = objective.domain();
+  const ConstraintCurves& curves = objective.curves();
   Eigen::VectorXd d(x.size());
   for (Eigen::Index i = 0; i < objective.numberOfSites(); ++i)
   {
     const Eigen::Vector3d r(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
-    if (objective.constraints()[i] >= 0)
+    if (objective.constraints()[i] == FixedSite)
     {
-      const BoundaryPoint b = domain.closestBoundaryPoint(x.segment<3>(3 * i), objective.constraints()[i]);
-      const Eigen::Vector3d u = domain.boundaryTangent(b.Loop, b.Segment);
+      d.segment<3>(3 * i).setZero();
+    }
+    else if (objective.constraints()[i] >= 0)
+    {
+      const CurvePoint b = curves.closestPoint(x.segment<3>(3 * i), objective.constraints()[i]);
+      const Eigen::Vector3d u = curves.tangent(b.Curve, b.Segment);
       d.segment<3>(3 * i) = r.dot(u) * u;
     }
     else
@@ -48,17 +54,22 @@ Eigen::VectorXd tangentDirection(const SurfaceCVTObjective& objective, const Eig
 // Sites moved into the interior of their face (or segment), so that small
 // tangent moves stay on it: the finite differences then see F∘retract
 // without a kink.
-Eigen::VectorXd awayFromEdges(const SurfaceDomain& domain, const SurfaceSites& sites)
+Eigen::VectorXd awayFromEdges(
+  const SurfaceDomain& domain, const ConstraintCurves& curves, const SurfaceSites& sites)
 {
   Eigen::VectorXd x = sites.Positions;
   for (Eigen::Index i = 0; i < sites.size(); ++i)
   {
+    if (sites.Constraints[i] == FixedSite)
+    {
+      continue;
+    }
     if (sites.Constraints[i] >= 0)
     {
-      const BoundaryPoint b = domain.closestBoundaryPoint(x.segment<3>(3 * i), sites.Constraints[i]);
-      const std::vector<int>& loop = domain.boundaryLoops()[b.Loop];
-      const Point3& a = domain.vertices()[loop[b.Segment]];
-      const Point3& c = domain.vertices()[loop[(b.Segment + 1) % loop.size()]];
+      const CurvePoint b = curves.closestPoint(x.segment<3>(3 * i), sites.Constraints[i]);
+      const std::vector<int>& curve = curves.vertices(b.Curve);
+      const Point3& a = domain.vertices()[curve[b.Segment]];
+      const Point3& c = domain.vertices()[curve[(b.Segment + 1) % curve.size()]];
       const double s = std::clamp((b.Position - a).dot(c - a) / (c - a).squaredNorm(), 0.2, 0.8);
       x.segment<3>(3 * i) = a + s * (c - a);
     }
@@ -73,11 +84,12 @@ Eigen::VectorXd awayFromEdges(const SurfaceDomain& domain, const SurfaceSites& s
   return x;
 }
 
-void checkTangentGradient(const SurfaceDomain& domain, long long n, std::uint64_t seed)
+void checkTangentGradient(const SurfaceDomain& domain, const ConstraintCurves& curves, long long n,
+  std::uint64_t seed)
 {
-  const SurfaceSites sites = randomSurfaceSites(domain, Density(), n, seed);
-  SurfaceCVTObjective objective(domain, Density(), sites.Constraints);
-  const Eigen::VectorXd x = awayFromEdges(domain, sites);
+  const SurfaceSites sites = randomSurfaceSites(domain, curves, Density(), n, seed);
+  SurfaceCVTObjective objective(domain, curves, Density(), sites.Constraints);
+  const Eigen::VectorXd x = awayFromEdges(domain, curves, sites);
   Eigen::VectorXd g;
   objective.evaluate(x, g);
 
@@ -85,10 +97,14 @@ void checkTangentGradient(const SurfaceDomain& domain, long long n, std::uint64_
   for (Eigen::Index i = 0; i < objective.numberOfSites(); ++i)
   {
     const Eigen::Vector3d gi = g.segment<3>(3 * i);
-    if (sites.Constraints[i] >= 0)
+    if (sites.Constraints[i] == FixedSite)
     {
-      const BoundaryPoint b = domain.closestBoundaryPoint(x.segment<3>(3 * i), sites.Constraints[i]);
-      const Eigen::Vector3d u = domain.boundaryTangent(b.Loop, b.Segment);
+      EXPECT_EQ(gi.norm(), 0.0);
+    }
+    else if (sites.Constraints[i] >= 0)
+    {
+      const CurvePoint b = curves.closestPoint(x.segment<3>(3 * i), sites.Constraints[i]);
+      const Eigen::Vector3d u = curves.tangent(b.Curve, b.Segment);
       EXPECT_LT((gi - gi.dot(u) * u).norm(), 1e-12 * (1 + gi.norm()));
     }
     else
@@ -118,7 +134,8 @@ void checkTangentGradient(const SurfaceDomain& domain, long long n, std::uint64_
 
 TEST(SurfaceCVTObjective, TangentGradientMatchesFiniteDifferencesOnTheBunny)
 {
-  checkTangentGradient(domainOf(bunny()), 400, 3);
+  const SurfaceDomain rabbit = domainOf(bunny());
+  checkTangentGradient(rabbit, ConstraintCurves(rabbit), 400, 3);
 }
 
 TEST(SurfaceCVTObjective, TangentGradientMatchesFiniteDifferencesWithBoundary)
@@ -126,7 +143,89 @@ TEST(SurfaceCVTObjective, TangentGradientMatchesFiniteDifferencesWithBoundary)
   const SurfaceDomain holes =
     domainOf(withHoles(icosphere(3), { { 1, 0, 0 }, { 0, 1, 1 } }, 0.6));
   ASSERT_EQ(holes.boundaryLoops().size(), 2u);
-  checkTangentGradient(holes, 300, 8);
+  checkTangentGradient(holes, ConstraintCurves(holes), 300, 8);
+}
+
+TEST(SurfaceCVTObjective, TangentGradientMatchesFiniteDifferencesAlongFeatureLines)
+{
+  // The cube's 12 edges are open feature lines between fixed corners; the
+  // capped cylinder's two rims are closed ones.
+  const SurfaceDomain box = domainOf(cube(4));
+  const ConstraintCurves boxCurves(box, M_PI / 6, {});
+  ASSERT_EQ(boxCurves.numberOfFeatureLines(), 12);
+  checkTangentGradient(box, boxCurves, 300, 5);
+  const SurfaceDomain can = domainOf(cappedCylinder(32, 8));
+  const ConstraintCurves canCurves(can, M_PI / 6, {});
+  ASSERT_EQ(canCurves.numberOfFeatureLines(), 2);
+  checkTangentGradient(can, canCurves, 300, 6);
+}
+
+TEST(SurfaceCVTObjective, FeatureLineSitesStayOnTheirLinesAndShortOfTheirEnds)
+{
+  const SurfaceDomain box = domainOf(cube(3));
+  const ConstraintCurves curves(box, M_PI / 6, {});
+  const SurfaceSites sites = randomSurfaceSites(box, curves, Density(), 400, 2);
+  long long onLines = 0, fixed = 0;
+  for (int c : sites.Constraints)
+  {
+    onLines += c >= 0;
+    fixed += c == FixedSite;
+  }
+  EXPECT_EQ(fixed, 8);
+  // Edges of total length 24 at the spacing of 400 sites on an area of 24.
+  const double spacing = std::sqrt(2.0 * 24.0 / (std::sqrt(3.0) * (400 - 8)));
+  EXPECT_NEAR(static_cast<double>(onLines), 24.0 / spacing - 12.0, 12.0);
+  SurfaceCVTObjective objective(box, curves, Density(), sites.Constraints);
+  Eigen::VectorXd g;
+  objective.evaluate(sites.Positions, g);
+  // A step that would push every line site past the end it heads for is
+  // cut to half the way there; the moved sites stay on their lines.
+  Eigen::VectorXd d = Eigen::VectorXd::Zero(g.size());
+  for (Eigen::Index i = 0; i < objective.numberOfSites(); ++i)
+  {
+    if (sites.Constraints[i] >= 0)
+    {
+      d.segment<3>(3 * i) = curves.tangent(sites.Constraints[i], 0);
+    }
+  }
+  const double t = objective.admissibleStep(sites.Positions, d, 10.0);
+  EXPECT_GT(t, 0.0);
+  Eigen::VectorXd moved = sites.Positions + t * d;
+  objective.retract(moved);
+  for (Eigen::Index i = 0; i < objective.numberOfSites(); ++i)
+  {
+    const int c = sites.Constraints[i];
+    if (c >= 0)
+    {
+      const CurvePoint p = curves.closestPoint(moved.segment<3>(3 * i), c);
+      EXPECT_LT((p.Position - moved.segment<3>(3 * i)).norm(), 1e-14);
+      EXPECT_GT(p.ArcLength, 0.0);
+      EXPECT_LT(p.ArcLength, curves.length(c));
+    }
+  }
+  // Even a retraction of a point far beyond a line's end keeps the site off
+  // the fixed corner there.
+  Eigen::VectorXd beyond = sites.Positions;
+  for (Eigen::Index i = 0; i < objective.numberOfSites(); ++i)
+  {
+    if (sites.Constraints[i] >= 0)
+    {
+      const int end = curves.vertices(sites.Constraints[i]).back();
+      beyond.segment<3>(3 * i) = 3.0 * box.vertices()[end];
+    }
+  }
+  objective.retract(beyond);
+  for (Eigen::Index i = 0; i < objective.numberOfSites(); ++i)
+  {
+    if (sites.Constraints[i] >= 0)
+    {
+      const int end = curves.vertices(sites.Constraints[i]).back();
+      EXPECT_GT((beyond.segment<3>(3 * i) - box.vertices()[end]).norm(), 0.0);
+    }
+  }
+  // Active set: a site pressed against its line's end sits the step out.
+  Eigen::VectorXd pressed = d;
+  EXPECT_GT(objective.freezeBlockedSites(beyond, pressed, 1.0), 0);
 }
 
 TEST(SurfaceCVTObjective, RetractAndLloydMapStayOnTheConstraints)

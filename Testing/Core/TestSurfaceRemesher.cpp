@@ -1,7 +1,9 @@
 // Remeshing: the restricted Delaunay triangulation of known samplings, the
 // quality of the bunny remesh at 5000 vertices (the targets), open
-// surfaces keeping their boundary loops, determinism and bad parameters.
+// surfaces keeping their boundary loops, sharp creases kept as edges (cube,
+// tetrahedron, capped cylinder), determinism and bad parameters.
 #include "Common/Errors.h"
+#include "Domain/ConstraintCurves.h"
 #include "Remesh/MeshQuality.h"
 #include "Remesh/RestrictedDelaunaySurface.h"
 #include "Remesh/SurfaceRemesher.h"
@@ -43,6 +45,61 @@ void expectOrientedLike(const SurfaceDomain& input, const std::vector<Point3>& p
     against += n.dot(input.normals()[input.closestPoint(centre).Face]) <= 0.0;
   }
   EXPECT_EQ(against, 0) << "triangles facing against the input";
+}
+
+// Every feature line of `curves` is a chain of remesh edges: its sites
+// (and the fixed sites at its ends) in order along it, each consecutive
+// pair an edge of the remesh.
+void expectFeatureLinesKept(const ConstraintCurves& curves, const SurfaceRemeshResult& result)
+{
+  std::set<std::pair<int, int>> edges;
+  for (const Triangle& t : result.Triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      edges.emplace(std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]));
+    }
+  }
+  const SurfaceDomain& domain = curves.domain();
+  for (int c = curves.numberOfBoundaryLoops(); c < curves.size(); ++c)
+  {
+    std::vector<std::pair<double, int>> along;
+    for (Eigen::Index i = 0; i < result.Sites.size(); ++i)
+    {
+      const Point3 p = result.Sites.Positions.segment<3>(3 * i);
+      const int constraint = result.Sites.Constraints[i];
+      if (constraint == c)
+      {
+        along.emplace_back(curves.closestPoint(p, c).ArcLength, static_cast<int>(i));
+      }
+      else if (constraint == FixedSite && !curves.isClosed(c))
+      {
+        if (p == domain.vertices()[curves.vertices(c).front()])
+        {
+          along.emplace_back(0.0, static_cast<int>(i));
+        }
+        if (p == domain.vertices()[curves.vertices(c).back()])
+        {
+          along.emplace_back(curves.length(c), static_cast<int>(i));
+        }
+      }
+    }
+    std::sort(along.begin(), along.end());
+    ASSERT_GE(along.size(), 2u) << "line " << c;
+    const std::size_t pairs = curves.isClosed(c) ? along.size() : along.size() - 1;
+    for (std::size_t k = 0; k < pairs; ++k)
+    {
+      const int a = along[k].second, b = along[(k + 1) % along.size()].second;
+      EXPECT_TRUE(edges.count({ std::min(a, b), std::max(a, b) }))
+        << "line " << c << ": sites " << a << " and " << b << " are not connected";
+    }
+  }
+}
+
+double relativeHausdorff(const SurfaceDomain& input, const SurfaceRemeshResult& result)
+{
+  const SurfaceDomain remesh = SurfaceDomain::fromTriangles(pointsOf(result.Sites), result.Triangles);
+  return hausdorffDistance(input, remesh, 8) / input.diagonal();
 }
 } // namespace
 
@@ -154,6 +211,101 @@ TEST(SurfaceRemesher, OpenSurfacesKeepTheirBoundaryLoops)
   }
 }
 
+TEST(SurfaceRemesher, CubeKeepsItsTwelveEdgesAndEightCorners)
+{
+  const SurfaceDomain box = domainOf(cube(4));
+  SurfaceRemeshParameters parameters;
+  parameters.NumberOfSites = 800;
+  parameters.MaximumIterations = 60;
+  parameters.CornerDefect = M_PI / 4;
+  const SurfaceRemeshResult result = remeshSurface(box, Density(), parameters);
+  EXPECT_EQ(result.FeatureLines, 12);
+  EXPECT_EQ(result.FixedSites, 8);
+  EXPECT_TRUE(result.Mesh.isClosedManifold()) << result.Mesh.describe();
+  EXPECT_EQ(result.Mesh.IsolatedSites, 0);
+  const std::vector<Point3> points = pointsOf(result.Sites);
+  expectOrientedLike(box, points, result.Triangles);
+  // Every vertex on the cube, every corner a vertex, and every triangle
+  // in one face's plane: no triangle cuts an edge.
+  int corners = 0;
+  for (const Point3& p : points)
+  {
+    EXPECT_NEAR(p.cwiseAbs().maxCoeff(), 1.0, 1e-14);
+    corners += p.cwiseAbs() == Point3(1, 1, 1);
+  }
+  EXPECT_EQ(corners, 8);
+  for (const Triangle& t : result.Triangles)
+  {
+    bool inAFace = false;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      for (double side : { -1.0, 1.0 })
+      {
+        inAFace = inAFace ||
+          (std::abs(points[t[0]][axis] - side) < 1e-14 && std::abs(points[t[1]][axis] - side) < 1e-14 &&
+            std::abs(points[t[2]][axis] - side) < 1e-14);
+      }
+    }
+    EXPECT_TRUE(inAFace) << "triangle (" << t[0] << ", " << t[1] << ", " << t[2] << ") cuts an edge";
+  }
+  expectFeatureLinesKept(ConstraintCurves(box, parameters.FeatureAngle, surfaceCorners(box, M_PI / 4)), result);
+  const double kept = relativeHausdorff(box, result);
+  RecordProperty("hausdorff", std::to_string(kept));
+  EXPECT_LT(kept, 1e-9);
+
+  // Without feature lines the edges are cut.
+  parameters.FeatureAngle = 0.0;
+  const SurfaceRemeshResult cut = remeshSurface(box, Density(), parameters);
+  EXPECT_EQ(cut.FeatureLines, 0);
+  EXPECT_GT(relativeHausdorff(box, cut), 1e-3);
+}
+
+TEST(SurfaceRemesher, TetrahedronTipsAreInTheRemesh)
+{
+  // libcgal-demo's tetrahedron.off, with the settings of `cvt surface -n
+  // 1000 -i 30`: with its corners fixed but its edges free, a tip's cell
+  // could be ringed by a neighbour's and its site left out of the remesh.
+  TriangleSurface tetrahedron;
+  tetrahedron.Points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+  tetrahedron.Triangles = { { 0, 1, 2 }, { 0, 3, 1 }, { 0, 2, 3 }, { 1, 3, 2 } };
+  const SurfaceDomain domain = domainOf(tetrahedron);
+  SurfaceRemeshParameters parameters;
+  parameters.NumberOfSites = 1000;
+  parameters.MaximumIterations = 30;
+  parameters.CornerDefect = M_PI / 4;
+  const SurfaceRemeshResult result = remeshSurface(domain, Density(), parameters);
+  EXPECT_EQ(result.FeatureLines, 6);
+  EXPECT_EQ(result.FixedSites, 4);
+  EXPECT_TRUE(result.Mesh.isClosedManifold()) << result.Mesh.describe();
+  EXPECT_EQ(result.Mesh.IsolatedSites, 0);
+  EXPECT_EQ(1000 - static_cast<long long>(result.Triangles.size()) / 2, 2);
+  expectFeatureLinesKept(ConstraintCurves(domain, parameters.FeatureAngle, surfaceCorners(domain, M_PI / 4)), result);
+  const double hausdorff = relativeHausdorff(domain, result);
+  RecordProperty("hausdorff", std::to_string(hausdorff));
+  EXPECT_LT(hausdorff, 1e-9);
+}
+
+TEST(SurfaceRemesher, CappedCylinderKeepsItsRims)
+{
+  // Closed creases without a junction on a surface that is curved elsewhere.
+  const SurfaceDomain can = domainOf(cappedCylinder(64, 16));
+  SurfaceRemeshParameters parameters;
+  parameters.NumberOfSites = 1200;
+  parameters.MaximumIterations = 60;
+  parameters.CornerDefect = M_PI / 4;
+  const SurfaceRemeshResult result = remeshSurface(can, Density(), parameters);
+  EXPECT_EQ(result.FeatureLines, 2);
+  EXPECT_TRUE(result.Mesh.isClosedManifold()) << result.Mesh.describe();
+  EXPECT_EQ(result.Mesh.IsolatedSites, 0);
+  expectFeatureLinesKept(ConstraintCurves(can, parameters.FeatureAngle, surfaceCorners(can, M_PI / 4)), result);
+  const double kept = relativeHausdorff(can, result);
+  parameters.FeatureAngle = 0.0;
+  const double cut = relativeHausdorff(can, remeshSurface(can, Density(), parameters));
+  RecordProperty("hausdorff", std::to_string(kept));
+  RecordProperty("hausdorff_without_features", std::to_string(cut));
+  EXPECT_LT(kept, 0.5 * cut);
+}
+
 TEST(SurfaceRemesher, LloydAlsoWorksAndResultsAreDeterministic)
 {
   const SurfaceDomain sphere = domainOf(icosphere(4));
@@ -197,6 +349,19 @@ TEST(SurfaceRemesher, BadParameters)
   given.GivenSites = Eigen::VectorXd(6);
   given.GivenSites << 0, 0, 2, 0, 0, 3;
   EXPECT_THROW(remeshSurface(sphere, Density(), given), InvalidSitesError);
+  // Feature angles outside [0, 180] degrees.
+  SurfaceRemeshParameters sharp;
+  for (double angle : { -0.1, M_PI + 0.1, std::nan("") })
+  {
+    sharp.FeatureAngle = angle;
+    EXPECT_THROW(remeshSurface(sphere, Density(), sharp), InvalidArgumentError);
+  }
+  // No site left for the interior after the fixed ones (the cube's 8
+  // corners) and those on the feature lines.
+  SurfaceRemeshParameters crowded;
+  crowded.NumberOfSites = 8;
+  crowded.CornerDefect = M_PI / 4;
+  EXPECT_THROW(remeshSurface(domainOf(cube(4)), Density(), crowded), InvalidSitesError);
   // A density with the wrong number of vertex values.
   EXPECT_THROW(remeshSurface(sphere, Density::piecewiseLinear({ 1.0, 2.0 }), SurfaceRemeshParameters()),
     InvalidDensityError);

@@ -1,5 +1,6 @@
 // vtkCCVTRemesher end to end: outputs and their arrays on the bunny,
-// polygon and strip input, open surfaces, initial sites, density, progress
+// polygon and strip input, open surfaces, a cube's edges kept as feature
+// lines, initial sites, density, progress
 // and abort, determinism, properties; bad input gives errors and empty
 // outputs, never a crash.
 #include "vtkCCVTRemesher.h"
@@ -293,6 +294,58 @@ TEST(CCVTRemesher, PolygonsAndStripsAreTriangulated)
   }
 }
 
+TEST(CCVTRemesher, CubeEdgesAreKeptAsFeatureLines)
+{
+  // Every triangle of the remesh lies in a face of the cube [0,1]^3 when
+  // the edges are feature lines; without them some cut across an edge.
+  const auto trianglesInAFace = [](vtkPolyData* mesh, long long& outside) {
+    outside = 0;
+    auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      const vtkIdList* ids = it->GetCurrentCell();
+      bool inAFace = false;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        for (double side : { 0.0, 1.0 })
+        {
+          bool all = true;
+          for (vtkIdType k = 0; k < 3; ++k)
+          {
+            double p[3];
+            mesh->GetPoint(const_cast<vtkIdList*>(ids)->GetId(k), p);
+            all = all && std::abs(p[axis] - side) < 1e-14;
+          }
+          inAFace = inAFace || all;
+        }
+      }
+      outside += !inAFace;
+    }
+  };
+  vtkNew<vtkCCVTRemesher> f;
+  f->SetInputData(cube(4, false));
+  f->SetNumberOfSites(400);
+  f->SetMaximumNumberOfIterations(40);
+  EXPECT_EQ(f->GetFeatureAngle(), 45.0);
+  f->Update();
+  vtkPolyData* kept = f->GetOutput();
+  ASSERT_EQ(kept->GetNumberOfPoints(), 400);
+  EXPECT_EQ(kept->GetFieldData()->GetArray("FeatureLines")->GetTuple1(0), 12.0);
+  EXPECT_EQ(kept->GetFieldData()->GetArray("FixedSites")->GetTuple1(0), 8.0);
+  long long boundary, nonManifold, outside;
+  edgeCounts(kept, boundary, nonManifold);
+  EXPECT_EQ(boundary, 0);
+  EXPECT_EQ(nonManifold, 0);
+  trianglesInAFace(kept, outside);
+  EXPECT_EQ(outside, 0);
+
+  f->SetFeatureAngle(0.0);
+  f->Update();
+  EXPECT_EQ(f->GetOutput()->GetFieldData()->GetArray("FeatureLines")->GetTuple1(0), 0.0);
+  trianglesInAFace(f->GetOutput(), outside);
+  EXPECT_GT(outside, 0);
+}
+
 TEST(CCVTRemesher, SliverPolygonsAreTriangulated)
 {
   // Caps that VTK's ear cutting rejects: the hole filling takes over.
@@ -467,6 +520,7 @@ TEST(CCVTRemesher, PropertiesAndPrintSelf)
   EXPECT_EQ(f->GetRandomSeed(), 0u);
   EXPECT_EQ(f->GetDensityArrayName(), nullptr);
   EXPECT_EQ(f->GetCornerAngle(), 45.0);
+  EXPECT_EQ(f->GetFeatureAngle(), 45.0);
   f->SetMethod(7);
   EXPECT_EQ(f->GetMethod(), vtkCCVTRemesher::LBFGS);
   f->SetMethodToLloyd();
@@ -477,7 +531,7 @@ TEST(CCVTRemesher, PropertiesAndPrintSelf)
   f->Print(os);
   for (const char* name : { "Method", "NumberOfSites", "UseInputVerticesAsSites", "RandomSeed",
          "MaximumNumberOfIterations", "GradientTolerance", "RelativeGradientTolerance",
-         "LBFGSMemory", "DensityArrayName", "CornerAngle" })
+         "LBFGSMemory", "DensityArrayName", "CornerAngle", "FeatureAngle" })
   {
     EXPECT_NE(os.str().find(std::string(name) + ":"), std::string::npos) << name;
   }
@@ -553,8 +607,16 @@ TEST(CCVTRemesher, BadInputs)
   f->SetDensityArrayName("vector");
   expectFailure(f, { "components" });
 
-  // Given sites: none, or one with a NaN coordinate.
+  // Feature angles outside [0, 180] degrees.
   f->SetDensityArrayName(nullptr);
+  for (double angle : { -1.0, 200.0, std::nan("") })
+  {
+    f->SetFeatureAngle(angle);
+    expectFailure(f, { "FeatureAngle must be between 0 and 180" });
+  }
+  f->SetFeatureAngle(45.0);
+
+  // Given sites: none, or one with a NaN coordinate.
   vtkNew<vtkPolyData> noSites;
   noSites->SetPoints(vtkNew<vtkPoints>());
   f->SetInitialSitesData(noSites);
