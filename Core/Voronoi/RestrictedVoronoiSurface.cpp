@@ -323,7 +323,7 @@ struct RestrictedVoronoiSurface::Impl
   double listReach2(Eigen::Index i) const;
   void rebuildLists(const std::vector<int>& sites);
   void locateVertices();
-  void computeBlocks(const Request& request);
+  void computeBlocks(const Request& request, const std::vector<int>& blocks);
   int nearestSite(const Eigen::Vector3d& q, int start) const;
   void processTriangle(int t, const Request& request, Block& block, Scratch& scratch) const;
   bool clipCell(int t, int i, Scratch& scratch) const;
@@ -911,11 +911,15 @@ RestrictedVoronoiSurface::RestrictedVoronoiSurface(const SurfaceDomain& domain, 
 
 RestrictedVoronoiSurface::~RestrictedVoronoiSurface() = default;
 
-void RestrictedVoronoiSurface::Impl::computeBlocks(const Request& request)
+// Computes the blocks named (all of them when `blocks` is empty).
+void RestrictedVoronoiSurface::Impl::computeBlocks(const Request& request, const std::vector<int>& blocks)
 {
   const int nt = static_cast<int>(Domain.numberOfTriangles());
-  const int blocks = (nt + TrianglesPerBlock - 1) / TrianglesPerBlock;
-  Blocks.resize(static_cast<std::size_t>(blocks));
+  if (blocks.empty())
+  {
+    Blocks.resize(static_cast<std::size_t>((nt + TrianglesPerBlock - 1) / TrianglesPerBlock));
+  }
+  const int count = blocks.empty() ? static_cast<int>(Blocks.size()) : static_cast<int>(blocks.size());
   const auto run = [&](const tbb::blocked_range<int>& r) {
     Scratch& s = Scratches.local();
     if (s.Stamp.size() != static_cast<std::size_t>(N))
@@ -923,8 +927,9 @@ void RestrictedVoronoiSurface::Impl::computeBlocks(const Request& request)
       s.Stamp.assign(static_cast<std::size_t>(N), 0);
       s.StampValue = 0;
     }
-    for (int b = r.begin(); b != r.end(); ++b)
+    for (int m = r.begin(); m != r.end(); ++m)
     {
+      const int b = blocks.empty() ? m : blocks[m];
       Block& block = Blocks[b];
       block.Pieces.clear();
       block.Sites.clear();
@@ -941,11 +946,11 @@ void RestrictedVoronoiSurface::Impl::computeBlocks(const Request& request)
   };
   if (Rho.kind() == Density::Kind::Function && !Rho.threadSafe())
   {
-    run(tbb::blocked_range<int>(0, blocks));
+    run(tbb::blocked_range<int>(0, count));
   }
   else
   {
-    tbb::parallel_for(tbb::blocked_range<int>(0, blocks), run);
+    tbb::parallel_for(tbb::blocked_range<int>(0, count), run);
   }
 }
 
@@ -984,21 +989,31 @@ void RestrictedVoronoiSurface::compute(const Eigen::VectorXd& sites, const Reque
     }
     d.locateVertices();
     // A list shorter than a cell needs shows when the cell is clipped: then
-    // rebuild the lists with more reach and compute again. The piece
-    // clipped by too few bisectors is larger than the true one, so its
-    // radius is enough; growing by ShortListGrowth at most keeps a piece
-    // the size of a coarse triangle from listing most of the sites.
+    // rebuild the lists with more reach and compute again the blocks where
+    // it showed. The piece clipped by too few bisectors is larger than the
+    // true one, so its radius is enough; growing by ShortListGrowth at most
+    // keeps a piece the size of a coarse triangle from listing most of the
+    // sites. The other blocks stand: their pieces were clipped by every
+    // site within twice their radius, and no farther site can cut (the
+    // security radius), whatever the lists hold beyond that.
+    std::vector<int> blocks; // all of them, at the first pass
     for (int pass = 0;; ++pass)
     {
-      d.computeBlocks(request);
+      d.computeBlocks(request, blocks);
       std::vector<int> shortLists;
-      for (const Block& block : d.Blocks)
+      blocks.clear();
+      for (std::size_t b = 0; b < d.Blocks.size(); ++b)
       {
+        const Block& block = d.Blocks[b];
         for (const auto& [site, needed2] : block.ShortLists)
         {
           const double grown = std::min(needed2, ShortListGrowth * std::max(d.Lists.guaranteed2(site), 0.0));
           d.Needed2[site] = std::max(d.Needed2[site], grown);
           shortLists.push_back(site);
+        }
+        if (!block.ShortLists.empty())
+        {
+          blocks.push_back(static_cast<int>(b));
         }
       }
       if (shortLists.empty())
