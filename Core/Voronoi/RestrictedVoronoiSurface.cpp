@@ -64,6 +64,9 @@ public:
     ++Size;
   }
   const PolygonVertex& operator[](std::size_t k) const { return Storage[k]; }
+  /// The room prepared, to be filled directly and then sized by resize().
+  PolygonVertex* data() { return Storage.data(); }
+  void resize(std::size_t n) { Size = n; }
   const PolygonVertex* begin() const { return Storage.data(); }
   const PolygonVertex* end() const { return Storage.data() + Size; }
   void swap(Polygon& other)
@@ -192,71 +195,68 @@ double squaredDistanceToTriangle(
 // untouched); otherwise `out` is the clipped polygon (empty if nothing is
 // left) and radius2 the largest |p|^2 of its vertices.
 template <typename Normal>
-bool clipByBisector(const Polygon& in, Polygon& out, std::vector<double>& side, const Normal& n,
+bool clipByBisector(const Polygon& in, Polygon& out, std::vector<double>& sides, const Normal& n,
   double h, int j, double& radius2)
 {
   const std::size_t m = in.size();
-  if (side.size() < m)
+  if (sides.size() < m)
   {
-    side.resize(2 * m); // grows only: resizing each call cost 1.5% of a remesh
+    sides.resize(2 * m); // grows only: resizing each call cost 1.5% of a remesh
   }
+  double* side = sides.data();
+  const PolygonVertex* v = in.begin();
   bool anyOutside = false;
   for (std::size_t k = 0; k < m; ++k)
   {
-    side[k] = in[k].P.dot(n) - h;
-    anyOutside = anyOutside || side[k] > 0.0;
+    side[k] = v[k].P.dot(n) - h;
+    anyOutside |= side[k] > 0.0;
   }
   if (!anyOutside)
   {
     return false;
   }
-  // A convex polygon cut by a plane gains at most one vertex.
+  // A convex polygon cut by a plane gains at most one vertex. Written
+  // through a local pointer and count: through `out`, every store would
+  // reload them.
   out.prepare(m + 1);
-  radius2 = 0.0;
-  const auto emit = [&](const Eigen::Vector3d& p, int label) {
-    const double n2 = p.squaredNorm();
-    out.push(p, n2, label);
-    radius2 = std::max(radius2, n2);
-  };
-  const auto keep = [&](const PolygonVertex& p, int label) {
-    out.push(p.P, p.Norm2, label);
-    radius2 = std::max(radius2, p.Norm2);
+  PolygonVertex* o = out.data();
+  std::size_t count = 0;
+  double r2 = 0.0;
+  const auto emit = [&](const PolygonVertex& p, const PolygonVertex& q, double t, int label) {
+    PolygonVertex& w = o[count++];
+    w.P = p.P + t * (q.P - p.P);
+    w.Norm2 = w.P.squaredNorm();
+    w.Label = label;
+    r2 = std::max(r2, w.Norm2);
   };
   for (std::size_t k = 0; k < m; ++k)
   {
     const std::size_t l = k + 1 == m ? 0 : k + 1;
-    const PolygonVertex& p = in[k];
+    const PolygonVertex& p = v[k];
     const double sp = side[k], sq = side[l];
     if (sp <= 0.0)
     {
-      if (sq > 0.0)
+      // Kept; where it leaves along the bisector from p itself (sp == 0),
+      // its edge is the bisector's.
+      PolygonVertex& w = o[count++];
+      w.P = p.P;
+      w.Norm2 = p.Norm2;
+      w.Label = sp == 0.0 && sq > 0.0 ? j : p.Label;
+      r2 = std::max(r2, p.Norm2);
+      if (sp < 0.0 && sq > 0.0)
       {
-        if (sp == 0.0)
-        {
-          keep(p, j); // leaves along the bisector from p itself
-        }
-        else
-        {
-          keep(p, p.Label);
-          emit(p.P + (sp / (sp - sq)) * (in[l].P - p.P), j);
-        }
-      }
-      else
-      {
-        keep(p, p.Label);
+        emit(p, v[l], sp / (sp - sq), j);
       }
     }
     else if (sq < 0.0)
     {
       // Enters through edge p-q, which keeps p's label; (sq == 0: q itself
       // is the entry point and is output in its own turn).
-      emit(p.P + (sp / (sp - sq)) * (in[l].P - p.P), p.Label);
+      emit(p, v[l], sp / (sp - sq), p.Label);
     }
   }
-  if (out.size() < 3)
-  {
-    out.clear();
-  }
+  radius2 = r2;
+  out.resize(count < 3 ? 0 : count);
   return true;
 }
 
@@ -565,17 +565,22 @@ bool RestrictedVoronoiSurface::Impl::clipCell(int t, int i, Scratch& s) const
   s.Current.push(v[tri[1]] - xi, -2);
   s.Current.push(v[tri[2]] - xi, -3);
   double radius2 = std::max({ s.Current[0].Norm2, s.Current[1].Norm2, s.Current[2].Norm2 });
-  for (int e = Lists.begin(i); e < Lists.end(i); ++e)
+  // Raw arrays: the polygons' stores could alias the vectors' pointers.
+  const double* distances2 = Lists.distances2();
+  const int* sites = Lists.sites();
+  const Eigen::Vector3d* x = X.data();
+  const int end = Lists.end(i);
+  for (int e = Lists.begin(i); e < end; ++e)
   {
     // The bisector is at distance |x_j - x_i| / 2 from x_i: beyond the
     // polygon's radius it cannot cut, nor can any farther neighbour's.
-    const double d2 = Lists.distance2(e);
+    const double d2 = distances2[e];
     if (d2 > 4.0 * radius2)
     {
       break;
     }
-    const int j = Lists.site(e);
-    const Eigen::Vector3d normal = X[j] - xi; // bitwise the x_j - x_i of d2
+    const int j = sites[e];
+    const Eigen::Vector3d normal = x[j] - xi; // bitwise the x_j - x_i of d2
     if (clipByBisector(s.Current, s.Next, s.Side, normal, 0.5 * d2, j, radius2))
     {
       s.Current.swap(s.Next);

@@ -29,7 +29,6 @@ public:
   // Buckets of about `size` (grown while there would be more than about
   // 4 per site).
   SiteGrid(const std::vector<Eigen::Vector3d>& x, double size)
-    : Points(x)
   {
     const int n = static_cast<int>(x.size());
     Eigen::Vector3d low = x.front(), high = x.front();
@@ -71,9 +70,11 @@ public:
     }
     std::partial_sum(Start.begin(), Start.end(), Start.begin());
     Members.resize(static_cast<std::size_t>(n));
+    Positions.resize(static_cast<std::size_t>(n));
     std::vector<int> fill(Start.begin(), Start.end() - 1);
     for (int i = 0; i < n; ++i)
     {
+      Positions[fill[home[i]]] = x[i];
       Members[fill[home[i]]++] = i;
     }
   }
@@ -97,13 +98,12 @@ public:
         const std::size_t row = index(0, b, c);
         for (int e = Start[row + lo[0]]; e < Start[row + hi[0] + 1]; ++e)
         {
-          const int j = Members[e];
-          const Eigen::Vector3d& p = Points[j];
+          const Eigen::Vector3d& p = Positions[e];
           const double dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
           const double d2 = dx * dx + dy * dy + dz * dz;
           if (all || d2 < r2)
           {
-            out.emplace_back(d2, j);
+            out.emplace_back(d2, Members[e]);
           }
         }
       }
@@ -137,11 +137,13 @@ private:
     return (static_cast<std::size_t>(c) * Dims[1] + b) * Dims[0] + a;
   }
 
-  const std::vector<Eigen::Vector3d>& Points;
   Eigen::Vector3d Origin;
   double Size = 1.0;
   std::array<int, 3> Dims{ { 1, 1, 1 } };
   std::vector<int> Start, Members; // bucket b holds Members[Start[b] .. Start[b + 1])
+  // The members' positions in the same order: a query reads them in a row
+  // instead of one cache line per site.
+  std::vector<Eigen::Vector3d> Positions;
 };
 
 [[noreturn]] void throwCoincident(int i, int j, const Eigen::Vector3d& p)
@@ -163,8 +165,8 @@ bool SiteNeighborhoods::built(Eigen::Index n) const
 }
 
 void SiteNeighborhoods::query(const std::vector<Eigen::Vector3d>& x, const std::vector<int>& sites,
-  const std::vector<double>& radius2, int minimum, std::vector<std::vector<Entry>>& lists,
-  std::vector<double>& radius) const
+  const std::vector<double>& radius2, const std::vector<double>& hint2, int minimum,
+  std::vector<std::vector<Entry>>& lists, std::vector<double>& radius) const
 {
   const int n = static_cast<int>(x.size());
   const int k = std::min(n, minimum + 1); // + 1: the site itself
@@ -189,43 +191,61 @@ void SiteNeighborhoods::query(const std::vector<Eigen::Vector3d>& x, const std::
   const SiteGrid grid(x, size);
   lists.assign(static_cast<std::size_t>(count), {});
   radius.assign(static_cast<std::size_t>(count), 0.0);
+  const auto byDistance = [](const Entry& a, const Entry& b) { return a < b; };
   tbb::parallel_for(tbb::blocked_range<int>(0, count, 64), [&](const tbb::blocked_range<int>& r) {
+    std::vector<Entry> found; // reused by the range's queries
+    found.reserve(128);
     for (int m = r.begin(); m != r.end(); ++m)
     {
       const int i = sites[m];
-      std::vector<Entry>& list = lists[m];
-      list.reserve(32);
+      found.clear();
       double r2 = radius2[i];
-      if (r2 > 0.0)
+      // One scan of the larger of the radius asked for and the hint (the
+      // reach of the site's last list, which the k nearest may need): the
+      // sites within r2 are among those found, and so are the k nearest if
+      // k were found. The list is the same as from scanning r2 first.
+      // (A hint far beyond the radius, from a list grown for a larger
+      // cell, would only cost a larger scan.)
+      const double scan2 = r2 > 0.0 ? std::max(r2, std::min(hint2.empty() ? 0.0 : hint2[i], 4.0 * r2)) : 0.0;
+      if (scan2 > 0.0)
       {
-        grid.within(x[i], r2, false, list);
+        grid.within(x[i], scan2, false, found);
       }
-      if (!(r2 > 0.0) || list.size() < static_cast<std::size_t>(k))
+      const auto inside = std::partition(
+        found.begin(), found.end(), [r2](const Entry& e) { return e.first < r2; });
+      std::vector<Entry>& list = lists[m];
+      if (r2 > 0.0 && inside - found.begin() >= k)
+      {
+        std::sort(found.begin(), inside, byDistance);
+        list.assign(found.begin(), inside);
+      }
+      else
       {
         // Too few within the radius: the k nearest, whose farthest sets
         // it. They lie within any radius that holds k sites; the first
         // guess scales the radius by the density of the sites found.
-        const double found = static_cast<double>(std::max<std::size_t>(list.size(), 1));
-        double reach = r2 > 0.0 ? std::sqrt(r2) * std::max(1.25, 1.1 * std::sqrt((k + 1.0) / found))
-                                : grid.bucketSize();
-        for (;;)
+        if (found.size() < static_cast<std::size_t>(k))
         {
-          list.clear();
-          const bool all = grid.covers(x[i], reach);
-          grid.within(x[i], reach * reach, all, list);
-          if (list.size() >= static_cast<std::size_t>(k))
+          const double within = static_cast<double>(std::max<std::ptrdiff_t>(inside - found.begin(), 1));
+          double reach = r2 > 0.0 ? std::sqrt(r2) * std::max(1.25, 1.1 * std::sqrt((k + 1.0) / within))
+                                  : grid.bucketSize();
+          reach = std::max(reach, std::sqrt(scan2));
+          for (;;)
           {
-            break;
+            found.clear();
+            const bool all = grid.covers(x[i], reach);
+            grid.within(x[i], reach * reach, all, found);
+            if (found.size() >= static_cast<std::size_t>(k))
+            {
+              break;
+            }
+            reach *= 2.0;
           }
-          reach *= 2.0;
         }
-        std::sort(list.begin(), list.end());
-        list.resize(static_cast<std::size_t>(k));
+        std::nth_element(found.begin(), found.begin() + (k - 1), found.end(), byDistance);
+        std::sort(found.begin(), found.begin() + k, byDistance);
+        list.assign(found.begin(), found.begin() + k);
         r2 = k > 0 ? list.back().first : 0.0;
-      }
-      else
-      {
-        std::sort(list.begin(), list.end());
       }
       // Drop the site itself (another site at distance 0 is a coincidence,
       // reported by store()); the rest stays sorted.
@@ -284,7 +304,7 @@ void SiteNeighborhoods::build(
   std::iota(all.begin(), all.end(), 0);
   std::vector<std::vector<Entry>> lists;
   std::vector<double> radius;
-  query(x, all, radius2, minimum, lists, radius);
+  query(x, all, radius2, {}, minimum, lists, radius);
   for (int i = 0; i < n; ++i)
   {
     if (!lists[i].empty() && lists[i].front().first == 0.0)
@@ -316,7 +336,14 @@ void SiteNeighborhoods::rebuild(const std::vector<Eigen::Vector3d>& x, const std
   const int n = static_cast<int>(x.size());
   std::vector<std::vector<Entry>> fresh;
   std::vector<double> radius;
-  query(x, sites, radius2, minimum, fresh, radius);
+  // The k nearest usually lie about where they did: their last reach
+  // spares a second scan.
+  std::vector<double> hint2(static_cast<std::size_t>(n), 0.0);
+  for (int i : sites)
+  {
+    hint2[i] = BuildRadius[i] * BuildRadius[i];
+  }
+  query(x, sites, radius2, hint2, minimum, fresh, radius);
   // Splice the new lists into the flat arrays.
   std::vector<int> slot(static_cast<std::size_t>(n), -1);
   for (std::size_t m = 0; m < sites.size(); ++m)

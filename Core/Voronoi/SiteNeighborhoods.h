@@ -66,6 +66,9 @@ public:
   int site(int e) const { return Sites[e]; }
   /// Squared current distance of entry e from its list's site.
   double distance2(int e) const { return Distances2[e]; }
+  /// All entries' sites and squared distances, indexed by entry.
+  const int* sites() const { return Sites.data(); }
+  const double* distances2() const { return Distances2.data(); }
   /// g_i^2: every site within g_i of x_i is listed (infinite when the list
   /// holds every other site).
   double guaranteed2(Eigen::Index i) const { return Guaranteed2[i]; }
@@ -76,8 +79,8 @@ public:
 private:
   using Entry = std::pair<double, int>; // (squared distance, site)
   void query(const std::vector<Eigen::Vector3d>& x, const std::vector<int>& sites,
-    const std::vector<double>& radius2, int minimum, std::vector<std::vector<Entry>>& lists,
-    std::vector<double>& radius) const;
+    const std::vector<double>& radius2, const std::vector<double>& hint2, int minimum,
+    std::vector<std::vector<Entry>>& lists, std::vector<double>& radius) const;
   void store(const std::vector<std::vector<Entry>>& lists);
   void refreshGuarantees(int site);
 
