@@ -260,6 +260,16 @@ bool clipByBisector(const Polygon& in, Polygon& out, std::vector<double>& sides,
   return true;
 }
 
+// A hint to the cache that `address` will be read soon.
+inline void prefetch(const void* address)
+{
+#if defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(address);
+#else
+  (void)address;
+#endif
+}
+
 // rho on one mesh triangle.
 struct FaceDensity
 {
@@ -716,9 +726,15 @@ void RestrictedVoronoiSurface::Impl::processTriangle(
   ++s.StampValue;
   s.Stack.clear();
   s.Visited.clear();
-  const auto push = [&s](int site) {
+  const auto push = [&](int site) {
     if (s.Stamp[site] != s.StampValue)
     {
+      // The site's list and position are read when it is popped, soon:
+      // fetch them now (sites are not numbered by place, so they are
+      // rarely in cache: 6% of an evaluation on the bunny).
+      prefetch(Lists.distances2() + Lists.begin(site));
+      prefetch(Lists.sites() + Lists.begin(site));
+      prefetch(X.data() + site);
       s.Stamp[site] = s.StampValue;
       s.Stack.push_back(site);
       s.Visited.push_back(site);
