@@ -2,6 +2,7 @@
 
 #include "Common/Errors.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -53,6 +54,9 @@ Point3 closestPointOnTriangle(const Point3& p, const Point3& a, const Point3& b,
 NearbyTriangles::NearbyTriangles(const SurfaceDomain& domain, Eigen::Index sites, double skin)
   : Domain(domain)
   , Skin(skin)
+  , Margin(1e-9 *
+      std::max({ domain.diagonal(), domain.lowerCorner().cwiseAbs().maxCoeff(),
+        domain.upperCorner().cwiseAbs().maxCoeff() }))
   , Lists(static_cast<std::size_t>(sites))
   , Renewals(static_cast<std::size_t>(sites), 0)
 {
@@ -61,24 +65,53 @@ NearbyTriangles::NearbyTriangles(const SurfaceDomain& domain, Eigen::Index sites
     throw InvalidArgumentError("the skin of the nearby-triangle lists must be finite and > 0, got " +
       std::to_string(skin));
   }
+  const std::vector<Point3>& v = domain.vertices();
+  const std::vector<Triangle>& triangles = domain.triangles();
+  const std::vector<Eigen::Vector3d>& normals = domain.normals();
+  PlaneOffsets.resize(triangles.size());
+  for (std::size_t f = 0; f < triangles.size(); ++f)
+  {
+    PlaneOffsets[f] = normals[f].dot(v[triangles[f][0]]);
+  }
 }
 
-SurfacePoint NearbyTriangles::nearestListed(const List& list, const Point3& p, double& distance2) const
+SurfacePoint NearbyTriangles::nearestListed(
+  const List& list, const Point3& p, int hintFace, double& distance2) const
 {
   const std::vector<Point3>& v = Domain.vertices();
   const std::vector<Triangle>& triangles = Domain.triangles();
+  const std::vector<Eigen::Vector3d>& normals = Domain.normals();
+  // A triangle is no nearer than its plane. The triangle the point was
+  // near (hint) bounds the distance first; a listed triangle whose plane
+  // is farther by more than a margin far above rounding (so that skipping
+  // changes no answer) is not computed. For a point near a smooth surface
+  // that skips most of them. (The margin also covers the rounding of
+  // n.p - n.v0 far from the origin: it scales with the coordinates.)
+  double bound = std::numeric_limits<double>::infinity();
+  Point3 hinted = Point3::Zero();
+  if (hintFace >= 0 && hintFace < static_cast<int>(triangles.size()))
+  {
+    const Triangle& t = triangles[hintFace];
+    hinted = closestPointOnTriangle(p, v[t[0]], v[t[1]], v[t[2]]);
+    bound = (hinted - p).norm() + Margin;
+  }
   SurfacePoint best;
   distance2 = std::numeric_limits<double>::infinity();
   for (int f : list.Faces) // increasing index: ties go to the lowest
   {
+    if (f != hintFace && std::abs(normals[f].dot(p) - PlaneOffsets[f]) > bound)
+    {
+      continue;
+    }
     const Triangle& t = triangles[f];
-    const Point3 q = closestPointOnTriangle(p, v[t[0]], v[t[1]], v[t[2]]);
+    const Point3 q = f == hintFace ? hinted : closestPointOnTriangle(p, v[t[0]], v[t[1]], v[t[2]]);
     const double d2 = (q - p).squaredNorm();
     if (d2 < distance2)
     {
       distance2 = d2;
       best.Position = q;
       best.Face = f;
+      bound = std::min(bound, std::sqrt(d2) + Margin);
     }
   }
   return best;
@@ -90,7 +123,7 @@ SurfacePoint NearbyTriangles::closestPoint(Eigen::Index i, const Point3& p, int 
   double d2 = 0.0;
   if (list.Radius >= 0.0)
   {
-    const SurfacePoint found = nearestListed(list, p, d2);
+    const SurfacePoint found = nearestListed(list, p, hintFace, d2);
     if (found.Face >= 0 && std::sqrt(d2) + (p - list.Anchor).norm() <= list.Radius)
     {
       return found;
@@ -115,7 +148,7 @@ SurfacePoint NearbyTriangles::closestPoint(Eigen::Index i, const Point3& p, int 
   // A slightly larger ball: the tree's test rounds differently from ours.
   Domain.trianglesWithin(p, list.Radius * (1.0 + 1e-9), list.Faces);
   ++Renewals[static_cast<std::size_t>(i)];
-  SurfacePoint found = nearestListed(list, p, d2);
+  SurfacePoint found = nearestListed(list, p, hintFace, d2);
   if (found.Face < 0)
   {
     found = Domain.closestPoint(p); // cannot happen: the hint's triangle is listed

@@ -12,7 +12,9 @@
 //
 // Closest points on a triangle are computed here (after Ericson,
 // Real-Time Collision Detection 5.1.5): a few listed triangles cost far
-// less than a traversal of the tree from its root per query.
+// less than a traversal of the tree from its root per query. A listed
+// triangle whose plane is farther than the best distance so far (the hint
+// triangle's first) is skipped: for points near the surface, most are.
 #ifndef CVT_DOMAIN_NEARBYTRIANGLES_H
 #define CVT_DOMAIN_NEARBYTRIANGLES_H
 
@@ -45,11 +47,14 @@ private:
     double Radius = -1.0; // no list yet
     std::vector<int> Faces;
   };
-  // Nearest of the listed triangles of `list` to p (Face -1 if none).
-  SurfacePoint nearestListed(const List& list, const Point3& p, double& distance2) const;
+  // Nearest of the listed triangles of `list` to p (Face -1 if none);
+  // hintFace (or -1) is a triangle p is likely nearest to.
+  SurfacePoint nearestListed(const List& list, const Point3& p, int hintFace, double& distance2) const;
 
   const SurfaceDomain& Domain;
   double Skin;
+  double Margin; // a length far above rounding, far below the distances compared
+  std::vector<double> PlaneOffsets; // n_f . v0_f: the plane of each triangle
   std::vector<List> Lists;
   std::vector<long long> Renewals; // per site, summed on request
 };

@@ -290,6 +290,7 @@ struct RestrictedVoronoiSurface::Impl
     , Normals(Domain.normals())
     , FaceAreas(Domain.areas())
     , EdgeLoops(Domain.edgeLoops())
+    , HasBoundary(!Domain.boundaryLoops().empty())
   {
   }
 
@@ -302,6 +303,7 @@ struct RestrictedVoronoiSurface::Impl
   const std::vector<Eigen::Vector3d>& Normals;
   const std::vector<double>& FaceAreas;
   const std::vector<std::array<int, 3>>& EdgeLoops;
+  const bool HasBoundary; // no edge to look up in EdgeLoops otherwise
   std::vector<FaceDensity> FaceDensities;
   std::vector<int> VertexOrder, VertexParent; // breadth-first over mesh edges
 
@@ -626,33 +628,40 @@ void RestrictedVoronoiSurface::Impl::recordPiece(
   // The polygon is relative to x_i: energies need nothing more, moments
   // get m x_i added at the end, rho is evaluated at p + x_i.
   const Eigen::Vector3d& p0 = polygon[0].P;
-  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
-  const double base = rho.Value + rho.Gradient.dot(xi - v[tri[0]]);
-  const auto linear = [&](const Eigen::Vector3d& p) { return base + rho.Gradient.dot(p); };
-  const double r0 = rho.Kind == Density::Kind::PiecewiseLinear ? linear(p0) : 0.0;
-  for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
+  if (rho.Kind == Density::Kind::Constant)
   {
-    const Eigen::Vector3d& p1 = polygon[k].P;
-    const Eigen::Vector3d& p2 = polygon[k + 1].P;
-    const double area = 0.5 * normal.dot((p1 - p0).cross(p2 - p0));
-    record.Area += area;
-    switch (rho.Kind)
+    // integrateSpaceTriangleConstant about the origin (x_i), with the
+    // |p|^2 the clip computed: the same operations, the same values.
+    for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
     {
-      case Density::Kind::Constant:
+      const Eigen::Vector3d& p1 = polygon[k].P;
+      const Eigen::Vector3d& p2 = polygon[k + 1].P;
+      const double area = 0.5 * normal.dot((p1 - p0).cross(p2 - p0));
+      record.Area += area;
+      const double m = rho.Value * area;
+      record.Moments.Mass += m;
+      record.Moments.Moment += (m / 3.0) * (p0 + p1 + p2);
+      record.Moments.Energy += (m / 6.0) *
+        (polygon[0].Norm2 + polygon[k].Norm2 + polygon[k + 1].Norm2 + p0.dot(p1) + p1.dot(p2) + p2.dot(p0));
+    }
+  }
+  else
+  {
+    const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+    const double base = rho.Value + rho.Gradient.dot(xi - v[tri[0]]);
+    const auto linear = [&](const Eigen::Vector3d& p) { return base + rho.Gradient.dot(p); };
+    const double r0 = rho.Kind == Density::Kind::PiecewiseLinear ? linear(p0) : 0.0;
+    for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
+    {
+      const Eigen::Vector3d& p1 = polygon[k].P;
+      const Eigen::Vector3d& p2 = polygon[k + 1].P;
+      const double area = 0.5 * normal.dot((p1 - p0).cross(p2 - p0));
+      record.Area += area;
+      if (rho.Kind == Density::Kind::PiecewiseLinear)
       {
-        // integrateSpaceTriangleConstant about the origin (x_i), with the
-        // |p|^2 the clip computed: the same operations, the same values.
-        const double m = rho.Value * area;
-        record.Moments.Mass += m;
-        record.Moments.Moment += (m / 3.0) * (p0 + p1 + p2);
-        record.Moments.Energy += (m / 6.0) *
-          (polygon[0].Norm2 + polygon[k].Norm2 + polygon[k + 1].Norm2 + p0.dot(p1) + p1.dot(p2) + p2.dot(p0));
-        break;
-      }
-      case Density::Kind::PiecewiseLinear:
         integrateSpaceTriangleLinear(p0, p1, p2, area, r0, linear(p1), linear(p2), zero, record.Moments);
-        break;
-      case Density::Kind::Function:
+      }
+      else
       {
         // Quadrature points in space, moments about the origin: undo the
         // shift that is added below.
@@ -660,7 +669,6 @@ void RestrictedVoronoiSurface::Impl::recordPiece(
         integrateSpaceTriangleQuadrature(p0 + xi, p1 + xi, p2 + xi, area, xi, Rho, Rho.subdivisions(), absolute);
         absolute.Moment -= absolute.Mass * xi;
         record.Moments += absolute;
-        break;
       }
     }
   }
@@ -675,11 +683,11 @@ void RestrictedVoronoiSurface::Impl::recordPiece(
     record.FaceDistance2 = squaredDistanceToTriangle(xi, v[tri[0]], v[tri[1]], v[tri[2]]);
   }
   record.Loop = -1;
-  for (const PolygonVertex& p : polygon)
+  for (const PolygonVertex* p = HasBoundary ? polygon.begin() : polygon.end(); p != polygon.end(); ++p)
   {
-    if (p.Label < 0)
+    if (p->Label < 0)
     {
-      const int loop = EdgeLoops[t][-1 - p.Label];
+      const int loop = EdgeLoops[t][-1 - p->Label];
       if (loop >= 0 && (record.Loop < 0 || loop < record.Loop))
       {
         record.Loop = loop;
