@@ -5,7 +5,8 @@
 //    200,000-triangle surface (goal < 0.1 s with 2 threads) and 5,000 on
 //    the bunny;
 //  - RemeshBunny: the bunny to 5,000 vertices, to |grad F| reduced 1000x or
-//    100 L-BFGS iterations (goal < 0.5 s with 2 threads);
+//    100 L-BFGS iterations (goal < 0.5 s with 2 threads), without and with
+//    feature lines;
 //  - Remesh25k: 25,000 vertices on the 200,000-triangle surface, 30 L-BFGS
 //    iterations (goal < 5 s).
 // The 200,000-triangle surface is a torus (500 x 200 quads) unless
@@ -164,7 +165,8 @@ void EvaluateBunny(benchmark::State& state)
 }
 BENCHMARK(EvaluateBunny)->ArgsProduct({ { 5000 }, { 1, 2 } })->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void Remesh(benchmark::State& state, const cvt::SurfaceDomain& domain, int iterations, double relative)
+void Remesh(benchmark::State& state, const cvt::SurfaceDomain& domain, int iterations, double relative,
+  double featureAngle = cvt::SurfaceRemeshParameters::DefaultFeatureAngle)
 {
   tbb::global_control threads(
     tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(1)));
@@ -173,6 +175,7 @@ void Remesh(benchmark::State& state, const cvt::SurfaceDomain& domain, int itera
   parameters.MaximumIterations = iterations;
   parameters.RelativeGradientTolerance = relative;
   parameters.CornerDefect = M_PI / 4;
+  parameters.FeatureAngle = featureAngle;
   cvt::SurfaceRemeshResult result;
   for (auto _ : state)
   {
@@ -185,11 +188,15 @@ void Remesh(benchmark::State& state, const cvt::SurfaceDomain& domain, int itera
   state.counters["closed_manifold"] = result.Mesh.isClosedManifold() ? 1 : 0;
 }
 
+// The last argument is the feature angle in degrees: 0 is the issue's
+// case (one optimization of at most 100 iterations); with the default 45,
+// the bunny's few sharp edges make feature lines and the sites that reach
+// them take a second round of at most 30 iterations.
 void RemeshBunny(benchmark::State& state)
 {
-  Remesh(state, bunny(), 100, 1e-3);
+  Remesh(state, bunny(), 100, 1e-3, static_cast<double>(state.range(2)) * M_PI / 180.0);
 }
-BENCHMARK(RemeshBunny)->ArgsProduct({ { 5000 }, { 1, 2 } })->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(RemeshBunny)->ArgsProduct({ { 5000 }, { 1, 2 }, { 0, 45 } })->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void Remesh25k(benchmark::State& state)
 {
