@@ -16,7 +16,8 @@
 // neighbour farther than twice the polygon's radius around x_i (the
 // security radius: no farther bisector can cut), and the result is exact
 // when the list reaches that far; when it does not, the lists are rebuilt
-// with the reach the cells showed and the diagram computed again. The
+// with the reach the cells showed and the blocks of triangles where that
+// showed are computed again (the others' pieces stand). The
 // cells are the same as with the 3D Delaunay neighbours (the bisectors
 // that cut are Delaunay neighbours' in any case), without the cost of
 // keeping a 3D Delaunay triangulation of surface samples, whose sliver
