@@ -13,6 +13,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <climits>
 #include <cstdint>
 #include <sstream>
@@ -100,6 +101,13 @@ struct Delaunay3D::Impl
   std::vector<unsigned> Seen; // stamp per number, for the incremental update
   unsigned Stamp = 0;
   unsigned CheckStamp = 0; // of failingNear()
+  // edgesOf(): per site, the call that last listed it; and its list.
+  std::vector<unsigned> Listed;
+  unsigned ListStamp = 0;
+  std::vector<std::pair<int, int>> Edges;
+  // failingSites(): whether each site is blamed.
+  std::unique_ptr<std::atomic<unsigned char>[]> Blamed;
+  std::size_t BlamedSize = 0;
 
   void build(const Eigen::VectorXd& sites)
   {
@@ -286,24 +294,23 @@ struct Delaunay3D::Impl
 
   // The neighbours v > above of site u (ascending), each with a cell
   // containing the edge (u, v).
-  void edgesOf(int u, int above, std::vector<int>& neighbors, std::vector<int>& starts) const
+  void edgesOf(int u, int above, std::vector<int>& neighbors, std::vector<int>& starts)
   {
-    std::vector<std::pair<int, int>> local;
+    if (Listed.size() != Vertices.size() || ++ListStamp == 0)
+    {
+      Listed.assign(Vertices.size(), 0);
+      ListStamp = 1;
+    }
+    std::vector<std::pair<int, int>>& local = Edges;
+    local.clear();
     for (int c : SiteCells[u])
     {
       for (int v : CellVertices[c])
       {
-        if (v > above && v != u)
+        if (v > above && v != u && Listed[v] != ListStamp)
         {
-          bool known = false;
-          for (const auto& l : local)
-          {
-            known = known || l.first == v;
-          }
-          if (!known)
-          {
-            local.emplace_back(v, c);
-          }
+          Listed[v] = ListStamp;
+          local.emplace_back(v, c);
         }
       }
     }
@@ -357,14 +364,9 @@ struct Delaunay3D::Impl
       {
         break;
       }
-      int fresh = -2;
-      for (int s : CellVertices[next])
-      {
-        if (s != u && s != v && s != z)
-        {
-          fresh = s;
-        }
-      }
+      // The next cell holds u, v, z and one more vertex (-1: infinite).
+      const Quadruple& q = CellVertices[next];
+      const int fresh = q[0] ^ q[1] ^ q[2] ^ q[3] ^ u ^ v ^ z;
       w = z;
       z = fresh;
       current = next;
@@ -388,9 +390,10 @@ struct Delaunay3D::Impl
   {
     star.Neighbors.push_back(neighbor);
     const int m = static_cast<int>(walk.Cells.size());
-    for (int k = 0; k < m; ++k)
+    const int step = walk.Backwards ? m - 1 : 1;
+    for (int k = 0, r = walk.First; k < m; ++k, r = r + step < m ? r + step : r + step - m)
     {
-      const int c = walk.Cells[((walk.Backwards ? walk.First - k : walk.First + k) % m + m) % m];
+      const int c = walk.Cells[r];
       star.RingCells.push_back(isFinite(Keys[c]) ? c : -1);
     }
     star.RingOffsets.push_back(static_cast<int>(star.RingCells.size()));
@@ -472,57 +475,81 @@ struct Delaunay3D::Impl
   // locally Delaunay (the neighbour's opposite vertex not strictly inside
   // the circumsphere), every hull edge convex (across two hull facets, the
   // opposite vertex not strictly outside the plane). For each failing cell
-  // or facet, the site that moved farthest since `previous` is returned
-  // (re-inserting it is the likeliest repair).
-  std::vector<int> failingSites(const Eigen::VectorXd& sites, const Eigen::VectorXd& previous) const
+  // or facet, the site that moved farthest since `previous` is blamed
+  // (re-inserting it is the likeliest repair); `failing` lists the blamed
+  // sites, ascending. Returns false, the list incomplete, as soon as more
+  // than `maximum` sites are blamed: the caller rebuilds then, and the rest
+  // of the check would be wasted (early L-BFGS steps blame a third of the
+  // sites). The tests are independent and run in parallel chunks; a site
+  // is counted once, when its flag is first set, so the count only grows
+  // and whether the check stops does not depend on the scheduling.
+  bool failingSites(const Eigen::VectorXd& sites, const Eigen::VectorXd& previous,
+    std::size_t maximum, std::vector<int>& failing)
   {
-    // The tests are independent: run them in parallel chunks, each with its
-    // own list; the merged list is sorted, so the result does not depend on
-    // the scheduling.
     // The finite facet of an infinite cell, as DT3::side_of_sphere orders it.
     static constexpr int hullFacet[4][3] = { { 2, 1, 3 }, { 2, 3, 0 }, { 1, 0, 3 }, { 0, 1, 2 } };
+    const std::size_t n = Vertices.size();
+    if (BlamedSize != n)
+    {
+      Blamed = std::make_unique<std::atomic<unsigned char>[]>(n);
+      BlamedSize = n;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      Blamed[i].store(0, std::memory_order_relaxed);
+    }
+    std::atomic<std::size_t> blamed{ 0 };
+    const auto stopped = [&]() { return blamed.load(std::memory_order_relaxed) > maximum; };
+    const auto blame = [&](const int* v, int count)
+    {
+      int worst = -1;
+      double largest = -1.0;
+      for (int k = 0; k < count; ++k)
+      {
+        if (v[k] < 0)
+        {
+          continue;
+        }
+        const double d = (sites.segment<3>(3 * v[k]) - previous.segment<3>(3 * v[k])).squaredNorm();
+        if (d > largest)
+        {
+          largest = d;
+          worst = v[k];
+        }
+      }
+      if (Blamed[worst].exchange(1, std::memory_order_relaxed) == 0)
+      {
+        blamed.fetch_add(1, std::memory_order_relaxed);
+      }
+    };
+    const auto point = [&](int s) { return site(sites, s); };
     const int count = static_cast<int>(Handles.size());
     std::vector<char> inverted(count, 0);
     tbb::parallel_for(tbb::blocked_range<int>(0, count, 4096),
       [&](const tbb::blocked_range<int>& range)
       {
-        for (int c = range.begin(); c < range.end(); ++c)
+        for (int c = range.begin(); c < range.end() && !stopped(); ++c)
         {
           if (Alive[c] && isFinite(Keys[c]))
           {
             const Quadruple& v = CellVertices[c];
-            inverted[c] = CGAL::orientation(site(sites, v[0]), site(sites, v[1]),
-                            site(sites, v[2]), site(sites, v[3])) != CGAL::POSITIVE;
+            inverted[c] =
+              CGAL::orientation(point(v[0]), point(v[1]), point(v[2]), point(v[3])) != CGAL::POSITIVE;
+            if (inverted[c])
+            {
+              blame(v.data(), 4);
+            }
           }
         }
       });
-    tbb::enumerable_thread_specific<std::vector<int>> lists;
-    tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(Handles.size()), 4096),
+    if (stopped())
+    {
+      return false;
+    }
+    tbb::parallel_for(tbb::blocked_range<int>(0, count, 4096),
       [&](const tbb::blocked_range<int>& range)
       {
-        std::vector<int>& failing = lists.local();
-        const auto point = [&](int s) { return site(sites, s); };
-        const auto blame = [&](const int* v, int count)
-        {
-          int worst = -1;
-          double largest = -1.0;
-          for (int k = 0; k < count; ++k)
-          {
-            if (v[k] < 0)
-            {
-              continue;
-            }
-            const double d =
-              (sites.segment<3>(3 * v[k]) - previous.segment<3>(3 * v[k])).squaredNorm();
-            if (d > largest)
-            {
-              largest = d;
-              worst = v[k];
-            }
-          }
-          failing.push_back(worst);
-        };
-        for (int c = range.begin(); c < range.end(); ++c)
+        for (int c = range.begin(); c < range.end() && !stopped(); ++c)
         {
           if (!Alive[c])
           {
@@ -533,10 +560,6 @@ struct Delaunay3D::Impl
           if (isFinite(Keys[c]))
           {
             const CPoint p0 = point(v[0]), p1 = point(v[1]), p2 = point(v[2]), p3 = point(v[3]);
-            if (inverted[c])
-            {
-              blame(v.data(), 4);
-            }
             for (int i = 0; i < 4; ++i)
             {
               const int o = Opposite[c][i];
@@ -582,14 +605,19 @@ struct Delaunay3D::Impl
           }
         }
       });
-    std::vector<int> failing;
-    for (const auto& list : lists)
+    if (stopped())
     {
-      failing.insert(failing.end(), list.begin(), list.end());
+      return false;
     }
-    std::sort(failing.begin(), failing.end());
-    failing.erase(std::unique(failing.begin(), failing.end()), failing.end());
-    return failing;
+    failing.clear();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      if (Blamed[i].load(std::memory_order_relaxed))
+      {
+        failing.push_back(static_cast<int>(i));
+      }
+    }
+    return true;
   }
 
   // The same exact tests, on the CGAL triangulation itself, for the cells
@@ -793,9 +821,19 @@ Delaunay3D::Update Delaunay3D::update(const Eigen::VectorXd& sites)
     return rebuild();
   }
 
+  // Repairing more than a twentieth of the sites costs more than a
+  // rebuild: a CGAL move is a removal and an insertion, and the moves
+  // cascade (2000 sites, the first L-BFGS step from random sites: 748
+  // blamed, 1846 moves; repairing all of the first 50 iterations'
+  // evaluations instead of rebuilding them took 3.3x the time).
+  const std::size_t limit = std::max<std::size_t>(8, static_cast<std::size_t>(n / 20));
   const Eigen::VectorXd previous = d.Sites;
   d.setPoints(sites);
-  std::vector<int> failing = d.failingSites(sites, previous);
+  std::vector<int> failing;
+  if (!d.failingSites(sites, previous, limit, failing))
+  {
+    return rebuild();
+  }
   if (failing.empty())
   {
     d.Sites = sites;
@@ -812,7 +850,6 @@ Delaunay3D::Update Delaunay3D::update(const Eigen::VectorXd& sites)
   // the cells around every site touched by the repair are checked once
   // more: the other tests passed the first check and their cells and
   // points have not changed since.
-  const std::size_t limit = std::max<std::size_t>(8, static_cast<std::size_t>(n / 20));
   Eigen::VectorXd valid = previous;
   std::vector<char> moved(n, 0), touchedFlag(n, 0);
   std::vector<int> region, touched;

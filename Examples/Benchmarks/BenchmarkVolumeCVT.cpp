@@ -6,7 +6,8 @@
 //              convergence: the check passes or a few vertices are repaired);
 //   lbfgs    - the mean cost per evaluation over an L-BFGS(7) run of 50
 //              iterations from the random sites (includes the optimizer).
-// Usage: cvt_benchmark_volumecvt [sites...] [--threads T] [--repeat R]
+// Usage: cvt_benchmark_volumecvt [sites...] [--threads T] [--repeat R] [--case C]
+// (--case runs only case C, e.g. under callgrind; may be repeated).
 // Prints a table: sites, threads, case, wall and CPU milliseconds per
 // evaluation (medians over R repetitions; CPU time is the process's, summed
 // over threads, which stays meaningful when other jobs share the cores),
@@ -66,11 +67,13 @@ cvt::PolyhedronDomain unitCube()
   return cvt::PolyhedronDomain::fromSurface(p, t);
 }
 
+// The last column is the energy of the case's last evaluation, to all
+// digits: a change that should not alter results can be checked by it.
 void row(long n, int threads, const char* what, double ms, double cpu,
-  const cvt::RestrictedVoronoi3D::Statistics& s)
+  const cvt::RestrictedVoronoi3D::Statistics& s, double energy)
 {
-  std::printf("| %7ld | %7d | %-8s | %10.3f | %10.3f | %6lld | %6lld | %7lld |\n", n, threads, what,
-    ms, cpu, s.Builds, s.Kept, s.Repairs);
+  std::printf("| %7ld | %7d | %-8s | %10.3f | %10.3f | %6lld | %6lld | %7lld | %.17g |\n", n, threads,
+    what, ms, cpu, s.Builds, s.Kept, s.Repairs, energy);
 }
 
 } // namespace
@@ -79,6 +82,7 @@ int main(int argc, char** argv)
 {
   std::vector<long> sizes;
   int threads = 1, repeat = 11;
+  std::vector<std::string> cases;
   for (int a = 1; a < argc; ++a)
   {
     if (!std::strcmp(argv[a], "--threads") && a + 1 < argc)
@@ -89,13 +93,17 @@ int main(int argc, char** argv)
     {
       repeat = std::atoi(argv[++a]);
     }
+    else if (!std::strcmp(argv[a], "--case") && a + 1 < argc)
+    {
+      cases.emplace_back(argv[++a]);
+    }
     else if (std::atol(argv[a]) > 0)
     {
       sizes.push_back(std::atol(argv[a]));
     }
     else
     {
-      std::fprintf(stderr, "usage: %s [SITES ...] [--threads T] [--repeat R]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [SITES ...] [--threads T] [--repeat R] [--case scratch|same|moved|lbfgs]\n", argv[0]);
       return 2;
     }
   }
@@ -103,11 +111,13 @@ int main(int argc, char** argv)
   {
     sizes = { 2000, 100000 };
   }
+  const auto wanted = [&](const char* name)
+  { return cases.empty() || std::find(cases.begin(), cases.end(), name) != cases.end(); };
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   const cvt::PolyhedronDomain cube = unitCube();
 
-  std::printf("| sites   | threads | case     | wall ms    | cpu ms     | builds | kept   | repairs |\n");
-  std::printf("|---------|---------|----------|------------|------------|--------|--------|---------|\n");
+  std::printf("| sites   | threads | case     | wall ms    | cpu ms     | builds | kept   | repairs | energy |\n");
+  std::printf("|---------|---------|----------|------------|------------|--------|--------|---------|--------|\n");
   for (long n : sizes)
   {
     const Eigen::VectorXd x = cvt::randomSitesInVolume(cube, cvt::Density(), n, 1);
@@ -116,7 +126,8 @@ int main(int argc, char** argv)
 
     std::vector<double> times, cpu;
     cvt::RestrictedVoronoi3D::Statistics stats;
-    for (int k = 0; k < r; ++k)
+    double energy = 0.0;
+    for (int k = 0; k < r && wanted("scratch"); ++k)
     {
       cvt::RestrictedVoronoi3D rvd(cube, cvt::Density());
       const double c0 = cpuMilliseconds();
@@ -126,14 +137,18 @@ int main(int argc, char** argv)
       times.push_back(milliseconds(t0, Clock::now()));
       cpu.push_back(cpuMilliseconds() - c0);
       stats = rvd.statistics();
+      energy = rvd.energy();
     }
-    row(n, threads, "scratch", median(times), median(cpu), stats);
+    if (wanted("scratch"))
+    {
+      row(n, threads, "scratch", median(times), median(cpu), stats, energy);
+    }
 
     cvt::RestrictedVoronoi3D rvd(cube, cvt::Density());
     rvd.compute(x);
     times.clear();
     cpu.clear();
-    for (int k = 0; k < r; ++k)
+    for (int k = 0; k < r && wanted("same"); ++k)
     {
       const double c0 = cpuMilliseconds();
       const auto t0 = Clock::now();
@@ -142,13 +157,16 @@ int main(int argc, char** argv)
       times.push_back(milliseconds(t0, Clock::now()));
       cpu.push_back(cpuMilliseconds() - c0);
     }
-    row(n, threads, "same", median(times), median(cpu), rvd.statistics());
+    if (wanted("same"))
+    {
+      row(n, threads, "same", median(times), median(cpu), rvd.statistics(), rvd.energy());
+    }
 
     // Moves towards the centroids by a small fraction (stays inside).
     times.clear();
     cpu.clear();
     Eigen::VectorXd y = x;
-    for (int k = 0; k < r; ++k)
+    for (int k = 0; k < r && wanted("moved"); ++k)
     {
       const Eigen::VectorXd c = rvd.centroids();
       y += 1e-3 * (c - y);
@@ -159,9 +177,12 @@ int main(int argc, char** argv)
       times.push_back(milliseconds(t0, Clock::now()));
       cpu.push_back(cpuMilliseconds() - c0);
     }
-    row(n, threads, "moved", median(times), median(cpu), rvd.statistics());
+    if (wanted("moved"))
+    {
+      row(n, threads, "moved", median(times), median(cpu), rvd.statistics(), rvd.energy());
+    }
 
-    if (n <= 20000)
+    if (n <= 20000 && wanted("lbfgs"))
     {
       cvt::VolumeCVTObjective objective(cube, cvt::Density(), n);
       cvt::LBFGSOptimizer lbfgs(7);
@@ -173,7 +194,7 @@ int main(int argc, char** argv)
       const double total = milliseconds(t0, Clock::now()), totalCpu = cpuMilliseconds() - c0;
       const double evaluations = static_cast<double>(result.final().Evaluations);
       row(n, threads, "lbfgs", total / evaluations, totalCpu / evaluations,
-        objective.diagram().statistics());
+        objective.diagram().statistics(), result.final().Energy);
     }
   }
   return 0;
