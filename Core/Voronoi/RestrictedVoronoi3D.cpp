@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 
 namespace cvt
@@ -53,7 +54,11 @@ struct PieceSink
 struct Scratch
 {
   ConvexPolytope Cell, Piece;
-  std::vector<std::pair<int, int>> LocalVertex; // (Delaunay cell, polytope vertex)
+  // buildCell(): the polytope vertex of each Delaunay cell (circumcentre),
+  // valid where LocalStamp equals Stamp (no clearing per cell).
+  std::vector<int> LocalVertex;
+  std::vector<unsigned> LocalStamp;
+  unsigned Stamp = 0;
   std::vector<int> Face, Tetrahedra;
   std::vector<CellPiece3D> Pieces; // one cell's pieces, for output
   std::vector<Eigen::Vector4d> Bisectors; // (n, h): the cell is n . x <= h for all
@@ -196,7 +201,11 @@ struct RestrictedVoronoi3D::Impl
   Eigen::VectorXd Sites, Masses, Centroids, Energies, FirstMoments;
   double Energy = 0.0;
   std::vector<Eigen::Vector3d> Circumcentres;
-  std::vector<char> CircumcentreInside, Interior;
+  // Convex mode, per circumcentre: bit p set unless it lies inside face
+  // plane p by a margin (all bits when there are more than 64 planes or
+  // it is not finite); 0: inside the domain.
+  std::vector<std::uint64_t> CircumcentreBeyond;
+  std::vector<char> Interior;
   Eigen::SparseMatrix<double> Hessian;
   std::vector<std::vector<Triplet>> SiteTriplets;
   tbb::enumerable_thread_specific<Scratch> Scratches;
@@ -406,19 +415,20 @@ struct RestrictedVoronoi3D::Impl
     if (bounded)
     {
       cell.clear();
-      s.LocalVertex.clear();
+      if (s.LocalStamp.size() < Circumcentres.size() || ++s.Stamp == 0)
+      {
+        s.LocalStamp.assign(Circumcentres.size(), 0);
+        s.LocalVertex.resize(Circumcentres.size());
+        s.Stamp = 1;
+      }
       const auto local = [&](int c)
       {
-        for (const auto& lv : s.LocalVertex)
+        if (s.LocalStamp[c] != s.Stamp)
         {
-          if (lv.first == c)
-          {
-            return lv.second;
-          }
+          s.LocalStamp[c] = s.Stamp;
+          s.LocalVertex[c] = cell.addVertex(Circumcentres[c]);
         }
-        const int v = cell.addVertex(Circumcentres[c]);
-        s.LocalVertex.emplace_back(c, v);
-        return v;
+        return s.LocalVertex[c];
       };
       const Delaunay3D::SiteStar& star = dt.star(i);
       for (std::size_t e = 0; e < star.Neighbors.size(); ++e)
@@ -467,7 +477,7 @@ struct RestrictedVoronoi3D::Impl
     const Delaunay3D::SiteStar& star = dt.star(i);
     bool bounded = dt.dimension() == 3;
     Eigen::Vector3d lo = xi, hi = xi;
-    bool allInside = true;
+    std::uint64_t beyond = 0; // convex mode: the face planes the cell may cross
     for (std::size_t e = 0; e < star.Neighbors.size() && bounded; ++e)
     {
       if (star.RingOffsets[e + 1] - star.RingOffsets[e] < 3)
@@ -482,9 +492,15 @@ struct RestrictedVoronoi3D::Impl
           bounded = false;
           break;
         }
-        lo = lo.cwiseMin(Circumcentres[c]);
-        hi = hi.cwiseMax(Circumcentres[c]);
-        allInside = allInside && CircumcentreInside[c];
+        if (ConvexMode)
+        {
+          beyond |= CircumcentreBeyond[c];
+        }
+        else
+        {
+          lo = lo.cwiseMin(Circumcentres[c]);
+          hi = hi.cwiseMax(Circumcentres[c]);
+        }
       }
     }
     bool interior = false;
@@ -492,7 +508,7 @@ struct RestrictedVoronoi3D::Impl
     {
       if (ConvexMode)
       {
-        interior = allInside;
+        interior = beyond == 0;
       }
       else if (Rho.kind() != Density::Kind::PiecewiseLinear)
       {
@@ -515,17 +531,34 @@ struct RestrictedVoronoi3D::Impl
 
     if (interior && !sink)
     {
-      // Cone decomposition from the site over the dual faces.
+      // Cone decomposition from the site over the dual faces. For constant
+      // rho the fan's corners relative to x_i are formed once per corner
+      // (the same values addTetrahedron(x_i, a, b, c, x_i) forms per tet).
+      const bool constant = Rho.kind() == Density::Kind::Constant;
+      const double rho = constant ? Rho.constantValue() : 0.0;
+      const Eigen::Vector3d origin = Eigen::Vector3d::Zero();
       for (std::size_t e = 0; e < star.Neighbors.size(); ++e)
       {
         const int j = star.Neighbors[e];
         const int begin = star.RingOffsets[e], end = star.RingOffsets[e + 1];
         const Eigen::Vector3d& a = Circumcentres[star.RingCells[begin]];
+        const Eigen::Vector3d ua = a - xi;
+        Eigen::Vector3d ub = Circumcentres[star.RingCells[begin + 1]] - xi;
         for (int r = begin + 1; r + 1 < end; ++r)
         {
           const Eigen::Vector3d& b = Circumcentres[star.RingCells[r]];
           const Eigen::Vector3d& c = Circumcentres[star.RingCells[r + 1]];
-          addTetrahedron(xi, a, b, c, xi, -1, m);
+          if (constant)
+          {
+            const Eigen::Vector3d uc = c - xi;
+            addConstantDensityTetrahedron(
+              origin, ua, ub, uc, std::abs(ua.cross(ub).dot(uc) / 6.0), rho, m);
+            ub = uc;
+          }
+          else
+          {
+            addTetrahedron(xi, a, b, c, xi, -1, m);
+          }
           if (hessian)
           {
             addFaceTriangle(a, b, c, i, j, -1, hii, triplets);
@@ -544,9 +577,18 @@ struct RestrictedVoronoi3D::Impl
         }
         else if (ConvexMode)
         {
-          for (const auto& plane : Domain.facePlanes())
+          // Only the planes some vertex may cross: every vertex lies inside
+          // the others by 1e-10 of the domain's size, and so do the cut
+          // vertices (convex combinations, up to rounding), so clipping by
+          // them would change nothing.
+          const auto& facePlanes = Domain.facePlanes();
+          for (std::size_t p = 0; p < facePlanes.size(); ++p)
           {
-            if (!s.Cell.clip(plane.Normal, plane.Offset, -1))
+            if (p < 64 && !(beyond >> p & 1))
+            {
+              continue;
+            }
+            if (!s.Cell.clip(facePlanes[p].Normal, facePlanes[p].Offset, -1))
             {
               break;
             }
@@ -735,7 +777,8 @@ struct RestrictedVoronoi3D::Impl
     const int n = static_cast<int>(Sites.size() / 3);
     const auto& cells = Triangulation.cells();
     Circumcentres.resize(cells.size());
-    CircumcentreInside.assign(cells.size(), 0);
+    CircumcentreBeyond.assign(cells.size(), 0);
+    const std::size_t planes = Domain.facePlanes().size();
     const double margin = 1e-10 * Scale;
     const auto circumcentres = [&](std::size_t begin, std::size_t end)
     {
@@ -749,12 +792,16 @@ struct RestrictedVoronoi3D::Impl
         Circumcentres[c] = circumcentre(site(v[0]), site(v[1]), site(v[2]), site(v[3]));
         if (ConvexMode)
         {
-          bool inside = Circumcentres[c].allFinite();
-          for (const auto& plane : Domain.facePlanes())
+          const auto& facePlanes = Domain.facePlanes();
+          std::uint64_t beyond = Circumcentres[c].allFinite() ? 0 : ~std::uint64_t(0);
+          for (std::size_t p = 0; p < planes; ++p)
           {
-            inside = inside && plane.Normal.dot(Circumcentres[c]) <= plane.Offset - margin;
+            if (!(facePlanes[p].Normal.dot(Circumcentres[c]) <= facePlanes[p].Offset - margin))
+            {
+              beyond |= p < 64 ? std::uint64_t(1) << p : ~std::uint64_t(0);
+            }
           }
-          CircumcentreInside[c] = inside;
+          CircumcentreBeyond[c] = beyond;
         }
       }
     };
