@@ -327,13 +327,12 @@ struct Delaunay3D::Impl
   // The cells around edge (u, v), from `start`, in the canonical order:
   // from the cell with the smallest sorted sites, towards the smaller of
   // its two ring neighbours (infinite cells count as the largest), so that
-  // it depends neither on CGAL nor on the numbering: `ring` is the walk,
-  // `first` and `backwards` say how to read it (Ring::appendTo).
+  // it depends neither on CGAL nor on the numbering: `Cells` is the walk,
+  // `Ordered` the ring as exported (infinite cells as -1), written once
+  // for the stars of both ends.
   struct Ring
   {
-    std::vector<int> Cells;
-    int First = 0;
-    bool Backwards = false;
+    std::vector<int> Cells, Ordered;
   };
   void walkRing(int u, int v, int start, Ring& walk) const
   {
@@ -380,22 +379,21 @@ struct Delaunay3D::Impl
         first = k;
       }
     }
-    walk.First = first;
-    walk.Backwards = m > 2 && before(Keys[ring[(first + m - 1) % m]], Keys[ring[(first + 1) % m]]);
+    const bool backwards =
+      m > 2 && before(Keys[ring[(first + m - 1) % m]], Keys[ring[(first + 1) % m]]);
+    const int step = backwards ? m - 1 : 1;
+    walk.Ordered.resize(m);
+    for (int k = 0, r = first; k < m; ++k, r = r + step < m ? r + step : r + step - m)
+    {
+      walk.Ordered[k] = isFinite(Keys[ring[r]]) ? ring[r] : -1;
+    }
   }
 
-  // Appends the edge to `neighbor` with its ring in the canonical order,
-  // infinite cells as -1.
-  void appendEdge(Delaunay3D::SiteStar& star, int neighbor, const Ring& walk) const
+  // Appends the edge to `neighbor` with its ring in the canonical order.
+  static void appendEdge(Delaunay3D::SiteStar& star, int neighbor, const Ring& walk)
   {
     star.Neighbors.push_back(neighbor);
-    const int m = static_cast<int>(walk.Cells.size());
-    const int step = walk.Backwards ? m - 1 : 1;
-    for (int k = 0, r = walk.First; k < m; ++k, r = r + step < m ? r + step : r + step - m)
-    {
-      const int c = walk.Cells[r];
-      star.RingCells.push_back(isFinite(Keys[c]) ? c : -1);
-    }
+    star.RingCells.insert(star.RingCells.end(), walk.Ordered.begin(), walk.Ordered.end());
     star.RingOffsets.push_back(static_cast<int>(star.RingCells.size()));
   }
 
