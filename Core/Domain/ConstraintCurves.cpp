@@ -231,19 +231,38 @@ ConstraintCurves::ConstraintCurves(const SurfaceDomain& domain, double featureAn
   {
     throw InvalidArgumentError("the minimum feature line length must be finite and >= 0");
   }
-  // Lines shorter than minimumLength are dropped and the rest chained again
+  // Short lines that end in the open are dropped and the rest chained again
   // (a dropped line may have made a junction of two lines that now continue
   // each other), until none is short.
   std::vector<std::array<int, 2>> edges = featureEdges(domain, featureAngle);
+  std::vector<char> onBoundary(static_cast<std::size_t>(nv), 0);
+  for (const std::vector<int>& loop : loops)
+  {
+    for (int v : loop)
+    {
+      onBoundary[v] = 1;
+    }
+  }
   std::vector<char> fixed;
   std::vector<std::pair<std::vector<int>, bool>> lines;
   for (;;)
   {
     chainFeatureEdges(domain, edges, isCorner, fixed, lines);
+    std::vector<int> degree(static_cast<std::size_t>(nv), 0);
+    for (const std::array<int, 2>& e : edges)
+    {
+      ++degree[triangles[e[0]][e[1]]];
+      ++degree[triangles[e[0]][(e[1] + 1) % 3]];
+    }
+    // An end in the open: no other line, no corner, no boundary there.
+    const auto open = [&](int v) { return degree[v] == 1 && !isCorner[v] && !onBoundary[v]; };
     std::vector<std::pair<int, int>> dropped;
     for (const auto& [line, closed] : lines)
     {
-      if (polylineLength(domain.vertices(), line, closed) < minimumLength)
+      // A short line between junctions (or the boundary) is a small part of
+      // a crease network, such as a CAD chamfer; one that fades out is noise.
+      const bool fadesOut = closed || open(line.front()) || open(line.back());
+      if (fadesOut && polylineLength(domain.vertices(), line, closed) < minimumLength)
       {
         for (std::size_t k = 0; k + (closed ? 0 : 1) < line.size(); ++k)
         {

@@ -49,9 +49,11 @@ public:
   /// The boundary loops, then the feature lines of `featureAngle` radians
   /// (0: none; FeatureEdges.h) between the fixed vertices, which are
   /// `corners` (domain vertex indices) and the feature lines' junctions and
-  /// ends. Lines shorter than `minimumLength` are not kept (a sampling that
-  /// coarse cannot follow them, and on a coarsely triangulated smooth
-  /// surface they are a few sharp edges, not creases). Throws
+  /// ends. Lines shorter than `minimumLength` that are closed or end in the
+  /// open (no other line, corner or boundary there) are not kept (a sampling that coarse cannot
+  /// follow them, and on a coarsely triangulated smooth surface they are a
+  /// few sharp edges, not creases); short lines between junctions are part
+  /// of a crease network and stay. Throws
   /// InvalidArgumentError for a feature angle outside [0, pi], a corner that
   /// is not a vertex or a negative minimum length.
   ConstraintCurves(const SurfaceDomain& domain, double featureAngle,

@@ -1,7 +1,8 @@
 // ConstraintCurves and FeatureEdges: the feature lines of a cube (12 open
 // lines between 8 fixed corners), of a capped cylinder (2 closed rims, no
 // fixed vertex), none on smooth or flat surfaces, boundary loops first,
-// corners splitting a line, closest points and tangents, bad angles.
+// corners splitting a line, short lines left out only when they fade out,
+// closest points and tangents, bad angles.
 #include "Common/Errors.h"
 #include "Domain/ConstraintCurves.h"
 #include "Domain/FeatureEdges.h"
@@ -154,4 +155,37 @@ TEST(ConstraintCurves, SmoothSurfacesHaveNoFeatureLinesAndLoopsComeFirst)
   {
     EXPECT_EQ(fold.vertices()[v].x(), 0.5);
   }
+}
+
+TEST(ConstraintCurves, ShortLinesAreLeftOutOnlyWhenTheyEndInTheOpen)
+{
+  // The cube's edges (length 2) run between junctions: kept however short.
+  EXPECT_EQ(ConstraintCurves(domainOf(cube(4)), 30.0 * Degree, {}, 3.0).size(), 12);
+  // The capped cylinder's rims (length ~6.27) are closed: left out when short.
+  const SurfaceDomain can = domainOf(cappedCylinder(48, 12));
+  EXPECT_EQ(ConstraintCurves(can, 30.0 * Degree, {}, 6.0).size(), 2);
+  const ConstraintCurves none(can, 30.0 * Degree, {}, 7.0);
+  EXPECT_EQ(none.size(), 0);
+  EXPECT_EQ(none.numberOfFeatureEdges(), 0);
+  EXPECT_TRUE(none.fixedVertices().empty());
+  // A fold across a plate (length 1) ends on the boundary: kept.
+  TriangleSurface folded = plate(6);
+  for (Point3& p : folded.Points)
+  {
+    p.z() = p.x() > 0.5 ? p.x() - 0.5 : 0.0;
+  }
+  EXPECT_EQ(ConstraintCurves(domainOf(folded), 30.0 * Degree, {}, 2.0).numberOfFeatureLines(), 1);
+  // A crease that fades out: the plate folded along half of the line x = 0.5
+  // (z rises with x - 0.5 only where y < 0.5), so the fold ends inside.
+  TriangleSurface half = plate(6);
+  for (Point3& p : half.Points)
+  {
+    p.z() = p.x() > 0.5 && p.y() < 0.5 ? (p.x() - 0.5) * (0.5 - p.y()) * 8.0 : 0.0;
+  }
+  const SurfaceDomain halfFold = domainOf(half);
+  const ConstraintCurves all(halfFold, 20.0 * Degree, {});
+  ASSERT_GT(all.numberOfFeatureLines(), 0);
+  const ConstraintCurves kept(halfFold, 20.0 * Degree, {}, 5.0);
+  EXPECT_LT(kept.numberOfFeatureEdges(), all.numberOfFeatureEdges());
+  EXPECT_THROW(ConstraintCurves(can, 30.0 * Degree, {}, -1.0), InvalidArgumentError);
 }
