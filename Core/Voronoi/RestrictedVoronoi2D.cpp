@@ -397,6 +397,22 @@ void RestrictedVoronoi2D::Impl::forEachPiece(int i, Scratch& s, Visit&& visit) c
     lo = lo.cwiseMin(v);
     hi = hi.cwiseMax(v);
   }
+  // A cell in grid cells known to be inside the domain is one piece, not
+  // clipped: in a non-convex domain it would otherwise be clipped by every
+  // convex part its box meets (a polygon with many vertices, such as a
+  // coastline, has thousands of long thin parts). Not for a piecewise-linear
+  // density, whose parts are triangles of their own affine density.
+  if (!TrianglesOnly && Domain.containsBox(lo, hi))
+  {
+    s.Piece.Vertices.assign(s.CellVertices.begin(), s.CellVertices.end());
+    s.Piece.Labels.assign(s.CellNeighbours.begin(), s.CellNeighbours.end());
+    for (int& label : s.Piece.Labels)
+    {
+      label = label < 0 ? EdgeLabel::Frame : label;
+    }
+    visit(0, s.Piece); // every part has the same density here
+    return;
+  }
   Domain.partsOverlapping(lo, hi, s.Candidates, TrianglesOnly);
   for (int p : s.Candidates)
   {
