@@ -1581,4 +1581,59 @@ Point2 PolygonDomain::closestPoint(const Point2& p) const
   return (p - a).squaredNorm() <= (p - b).squaredNorm() ? a : b;
 }
 
+void PolygonDomain::wallsNear(const Point2& p, double radius, std::vector<NearbyWall>& walls) const
+{
+  walls.clear();
+  const Impl& d = *Internals;
+  const TriangleGrid& g = d.Locator;
+  const int x0 = g.Frame.cellX(p.x() - radius), x1 = g.Frame.cellX(p.x() + radius);
+  const int y0 = g.Frame.cellY(p.y() - radius), y1 = g.Frame.cellY(p.y() + radius);
+  const double squaredRadius = radius * radius;
+  for (int iy = y0; iy <= y1; ++iy)
+  {
+    for (int ix = x0; ix <= x1; ++ix)
+    {
+      const std::size_t cell = g.Frame.index(ix, iy);
+      if (g.CellState[cell] != TriangleGrid::Mixed)
+      {
+        continue; // no boundary edge crosses a cell wholly inside or outside
+      }
+      for (int k = g.CellStart[cell]; k < g.CellStart[cell + 1]; ++k)
+      {
+        const int t = g.CellTriangles[k];
+        for (int e = 0; e < 3; ++e)
+        {
+          if (d.Neighbors[t][e] >= 0)
+          {
+            continue;
+          }
+          const Point2& a = d.Vertices[d.Triangles[t][e]];
+          const Point2& b = d.Vertices[d.Triangles[t][(e + 1) % 3]];
+          const Point2 ab = b - a;
+          const double s = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+          const double squaredDistance = (p - (a + s * ab)).squaredNorm();
+          if (squaredDistance > squaredRadius)
+          {
+            continue;
+          }
+          // Triangles are counter-clockwise: the domain is on the left of
+          // a -> b, the outward normal on the right.
+          const Point2 outward = Point2(ab.y(), -ab.x()).normalized();
+          const double distance = std::sqrt(squaredDistance);
+          auto same = std::find_if(walls.begin(), walls.end(),
+            [&](const NearbyWall& w) { return (w.OutwardNormal - outward).squaredNorm() < 1e-24; });
+          if (same == walls.end())
+          {
+            walls.push_back({ outward, distance });
+          }
+          else
+          {
+            same->Distance = std::min(same->Distance, distance);
+          }
+        }
+      }
+    }
+  }
+}
+
 } // namespace cvt

@@ -148,6 +148,18 @@ public:
   /// for points outside.
   Point2 closestPoint(const Point2& p) const;
 
+  /// A boundary edge near a point: its outward unit normal and its distance.
+  struct NearbyWall
+  {
+    Point2 OutwardNormal;
+    double Distance;
+  };
+
+  /// The boundary edges within `radius` of p (none when p is farther from
+  /// the boundary; collinear edges once, at the smaller distance). O(edges
+  /// near p): the grid of triangles is searched, not the whole boundary.
+  void wallsNear(const Point2& p, double radius, std::vector<NearbyWall>& walls) const;
+
 private:
   PolygonDomain();
   struct Impl;

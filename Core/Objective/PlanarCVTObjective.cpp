@@ -2,6 +2,7 @@
 
 #include "Common/Errors.h"
 
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -185,20 +186,117 @@ double PlanarCVTObjective::admissibleStep(
   return step;
 }
 
+Point2 PlanarCVTObjective::tangentialPart(
+  Point2 v, const std::vector<PolygonDomain::NearbyWall>& walls)
+{
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    for (const PolygonDomain::NearbyWall& w : walls)
+    {
+      const double outward = v.dot(w.OutwardNormal);
+      if (outward > 0.0)
+      {
+        v -= outward * w.OutwardNormal;
+      }
+    }
+  }
+  const double length = v.norm();
+  for (const PolygonDomain::NearbyWall& w : walls)
+  {
+    if (v.dot(w.OutwardNormal) > 1e-12 * length)
+    {
+      return Point2::Zero(); // a corner: every direction left leads out
+    }
+  }
+  return v;
+}
+
+double PlanarCVTObjective::onBoundaryDistance() const
+{
+  // Blocked sites come to rest on the boundary geometrically (SiteStepControl
+  // takes them half the way at each step); the error this admits in F is
+  // |g_i| times this length.
+  return 1e-6 * (Domain.upperCorner() - Domain.lowerCorner()).norm();
+}
+
+bool PlanarCVTObjective::lloydStepIsBlocked(const Eigen::VectorXd& x, const Eigen::VectorXd& c,
+  Eigen::Index i, std::vector<int>& candidates) const
+{
+  Eigen::VectorXd lloyd = Eigen::VectorXd::Zero(x.size());
+  lloyd.segment<2>(2 * i) = c.segment<2>(2 * i) - x.segment<2>(2 * i);
+  return siteStep(x, lloyd, i, 1.0, candidates) < 1.0;
+}
+
 int PlanarCVTObjective::freezeBlockedSites(
   const Eigen::VectorXd& x, Eigen::VectorXd& d, double t) const
 {
-  int frozen = 0;
+  int changed = 0;
   std::vector<int> candidates;
+  std::vector<PolygonDomain::NearbyWall> walls;
+  const double reach = onBoundaryDistance();
+  const Eigen::VectorXd& c = Diagram.centroids(); // of the last evaluation, near x
   for (Eigen::Index i = 0; i < Sites; ++i)
   {
-    if (siteStep(x, d, i, t, candidates) < BlockedStepFraction * t)
+    const double free = siteStep(x, d, i, t, candidates);
+    if (!(free < BlockedStepFraction * t))
+    {
+      continue;
+    }
+    ++changed;
+    const Point2 xi(x[2 * i], x[2 * i + 1]);
+    const Point2 di(d[2 * i], d[2 * i + 1]);
+    Domain.wallsNear(xi, reach, walls);
+    Point2 next = Point2::Zero();
+    if (!walls.empty())
+    {
+      // On the boundary: slide along it (its tangential gradient must
+      // vanish too), with a slight inward tilt so that rounding does not
+      // take the path out of the closed domain; in a corner, wait.
+      next = tangentialPart(di, walls);
+      const double length = next.norm();
+      for (const PolygonDomain::NearbyWall& w : walls)
+      {
+        next -= 1e-3 * length * w.OutwardNormal;
+      }
+    }
+    else if (c.size() == x.size() && lloydStepIsBlocked(x, c, i, candidates))
+    {
+      // Short of a boundary that the Lloyd step would cross too: half the
+      // way to it, so that the site comes to rest on it geometrically.
+      next = (0.5 * free / t) * di;
+    }
+    // Otherwise a long quasi-Newton step runs into a boundary the site has
+    // no reason to reach: it waits (LBFGSOptimizer falls back to the
+    // gradient when what remains does not descend).
+    d[2 * i] = next.x();
+    d[2 * i + 1] = next.y();
+    if (!next.isZero() && siteStep(x, d, i, t, candidates) < BlockedStepFraction * t)
     {
       d[2 * i] = d[2 * i + 1] = 0.0;
-      ++frozen;
     }
   }
-  return frozen;
+  return changed;
+}
+
+double PlanarCVTObjective::stationarity(const Eigen::VectorXd& x, const Eigen::VectorXd& g) const
+{
+  const double reach = onBoundaryDistance();
+  const Point2 margin(reach, reach);
+  std::vector<PolygonDomain::NearbyWall> walls;
+  double sum = 0.0;
+  for (Eigen::Index i = 0; i < Sites; ++i)
+  {
+    const Point2 xi(x[2 * i], x[2 * i + 1]);
+    const Point2 descent(-g[2 * i], -g[2 * i + 1]);
+    if (Domain.containsBox(xi - margin, xi + margin))
+    {
+      sum += descent.squaredNorm();
+      continue;
+    }
+    Domain.wallsNear(xi, reach, walls);
+    sum += tangentialPart(descent, walls).squaredNorm();
+  }
+  return std::sqrt(sum);
 }
 
 bool PlanarCVTObjective::isAdmissible(const Eigen::VectorXd& x, Eigen::Index site) const

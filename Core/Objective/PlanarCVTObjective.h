@@ -6,7 +6,9 @@
 // which the path of every site, x_i + s d_i for s in [0, t], stays in the
 // closed domain (the line search evaluates points anywhere on it), and a
 // site pressed against the boundary (in a non-convex domain its centroid can
-// lie outside) is frozen for the step rather than blocking all the others.
+// lie outside) slides along the boundary (or, in a corner, waits) rather
+// than blocking all the others; stationarity() discounts the part of its
+// gradient that points out, so such constrained CVTs converge.
 // The Lloyd map sends a
 // site to its centroid; in a non-convex domain the centroid can fall outside,
 // then the site moves to the nearest domain point instead.
@@ -40,6 +42,7 @@ public:
     const Eigen::VectorXd& x, const Eigen::VectorXd& d, double tMax) const override;
   int freezeBlockedSites(const Eigen::VectorXd& x, Eigen::VectorXd& d, double t) const override;
   bool isAdmissible(const Eigen::VectorXd& x, Eigen::Index site) const override;
+  double stationarity(const Eigen::VectorXd& x, const Eigen::VectorXd& g) const override;
   bool hasHessian() const override { return true; }
 
   const PolygonDomain& domain() const { return Domain; }
@@ -50,6 +53,18 @@ private:
   /// (x_i inside); `candidates` is scratch space.
   double siteStep(const Eigen::VectorXd& x, const Eigen::VectorXd& d, Eigen::Index i, double t,
     std::vector<int>& candidates) const;
+
+  /// Whether the path of site i to its centroid c_i leaves the domain.
+  bool lloydStepIsBlocked(const Eigen::VectorXd& x, const Eigen::VectorXd& c, Eigen::Index i,
+    std::vector<int>& candidates) const;
+
+  /// How close to the boundary a site counts as on it.
+  double onBoundaryDistance() const;
+
+  /// v with the components along the outward normals it points into
+  /// removed (projection onto the tangent cone of a wall or a convex
+  /// corner); zero when that leaves none.
+  static Point2 tangentialPart(Point2 v, const std::vector<PolygonDomain::NearbyWall>& walls);
 
   const PolygonDomain Domain; // copies share the domain's data
   Eigen::Index Sites;

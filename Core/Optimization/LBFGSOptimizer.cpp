@@ -95,7 +95,7 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
   {
     throw NumericalError("L-BFGS: the objective is not finite at the start point");
   }
-  double gNorm = g.norm();
+  double gNorm = objective.stationarity(x, g);
   if (stopsAtStart(result, f, gNorm, evaluations))
   {
     return result;
@@ -183,7 +183,7 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
       if (rawGradient)
       {
         d = -g;
-        slope = -gNorm * gNorm;
+        slope = -g.squaredNorm();
       }
       return slope;
     };
@@ -252,7 +252,7 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
           (search.Status == MoreThuenteLineSearch::Status::Converged ||
             search.Status == MoreThuenteLineSearch::Status::MaximumStep);
         accepted = searchSucceeded || fTrial < f - noise ||
-          (fTrial <= f + noise && gTrial.norm() < gNorm);
+          (fTrial <= f + noise && gTrial.norm() < g.norm());
       }
       if (accepted || attempt == 1)
       {
@@ -267,7 +267,7 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
       else if (!rawGradient && H0->isScaled())
       {
         d = -g;
-        slope = -gNorm * gNorm;
+        slope = -g.squaredNorm();
         rawGradient = true;
       }
       else
@@ -316,7 +316,7 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
     x.swap(xTrial);
     g.swap(gTrial);
     f = fTrial;
-    gNorm = g.norm();
+    gNorm = objective.stationarity(x, g);
     objectiveAtX = true;
     hessianAtXValid = trialWithHessian;
 

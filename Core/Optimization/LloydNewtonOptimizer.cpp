@@ -93,7 +93,7 @@ OptimizationResult LloydNewtonOptimizer::minimize(Objective& objective, Eigen::V
       throw NumericalError(
         "Lloyd-Newton: the objective is not finite at iteration " + std::to_string(iteration));
     }
-    gNorm = g.norm();
+    gNorm = objective.stationarity(x, g);
     if (!record(result, iteration, f, gNorm, evaluations))
     {
       finish(result, StopReason::Aborted,

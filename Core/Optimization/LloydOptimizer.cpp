@@ -39,7 +39,7 @@ OptimizationResult LloydOptimizer::minimize(Objective& objective, Eigen::VectorX
       throw NumericalError(
         "Lloyd: the objective is not finite at iteration " + std::to_string(iteration));
     }
-    const double gNorm = g.norm();
+    const double gNorm = objective.stationarity(x, g);
     if (!record(result, iteration, f, gNorm, evaluations))
     {
       return finish(result, StopReason::Aborted,

@@ -52,7 +52,7 @@ OptimizationResult NewtonOptimizer::minimize(Objective& objective, Eigen::Vector
     throw NumericalError("Newton: the objective is not finite at the start point");
   }
   masses = objective.masses();
-  double gNorm = g.norm();
+  double gNorm = objective.stationarity(x, g);
   if (stopsAtStart(result, f, gNorm, evaluations))
   {
     return result;
@@ -164,7 +164,7 @@ OptimizationResult NewtonOptimizer::minimize(Objective& objective, Eigen::Vector
             (search.Status == MoreThuenteLineSearch::Status::Converged ||
               search.Status == MoreThuenteLineSearch::Status::MaximumStep);
           accepted = searchSucceeded || fTrial < f - noise ||
-            (fTrial <= f + noise && gTrial.norm() < gNorm);
+            (fTrial <= f + noise && gTrial.norm() < g.norm());
         }
       }
       if (accepted || attempt == 1 || lloyd)
@@ -206,7 +206,7 @@ OptimizationResult NewtonOptimizer::minimize(Objective& objective, Eigen::Vector
     g.swap(gTrial);
     h.swap(hTrial);
     f = fTrial;
-    gNorm = g.norm();
+    gNorm = objective.stationarity(x, g);
     masses = objective.masses();
     objectiveAtX = true;
 

@@ -58,15 +58,28 @@ public:
     return tMax;
   }
 
-  /// Active-set step control: zeroes the direction of every site that
-  /// admissibleStep() would stop before BlockedStepFraction of the trial
-  /// step t — a site pressed against the domain boundary — so that it does
-  /// not block the others; returns how many were frozen. Default: none.
+  /// Active-set step control: for every site that admissibleStep() would
+  /// stop before BlockedStepFraction of the trial step t — a site pressed
+  /// against the domain boundary — the direction is made to slide along the
+  /// boundary where the domain allows, else zeroed, so that the site does
+  /// not block the others; returns how many were changed. Default: none.
   static constexpr double BlockedStepFraction = 0.01;
   virtual int freezeBlockedSites(
     const Eigen::VectorXd& /*x*/, Eigen::VectorXd& /*d*/, double /*t*/) const
   {
     return 0;
+  }
+
+  /// The first-order (KKT) stationarity measure the optimizers stop on and
+  /// report as |grad F|: the norm of the steepest feasible descent, i.e. of
+  /// -g projected onto the cone of directions that keep each site in the
+  /// domain. It is |g| for sites away from the boundary; in a non-convex
+  /// domain the centroid of a site's cell can lie outside, and the
+  /// constrained CVT holds that site on the boundary with g_i pointing out,
+  /// where only the tangential part of g_i counts. Default: |g|.
+  virtual double stationarity(const Eigen::VectorXd& /*x*/, const Eigen::VectorXd& g) const
+  {
+    return g.norm();
   }
 
   /// Whether site `site` of X is admissible (inside the closed domain);

@@ -27,7 +27,8 @@ struct IterationRecord
 {
   int Iteration = 0;
   double Energy = 0.0;
-  double GradientNorm = 0.0;   ///< Euclidean norm of the full gradient vector.
+  double GradientNorm = 0.0;   ///< |grad F|: Objective::stationarity(), the norm of the gradient
+                               ///< less what would push sites on the boundary out.
   long long Evaluations = 0;   ///< cumulative energy evaluations so far.
   double Seconds = 0.0;        ///< wall time since minimize() started.
 };

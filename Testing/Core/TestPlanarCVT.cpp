@@ -159,3 +159,57 @@ TEST(PlanarCVT, DensityConcentratesTheSites)
   // The peak disk holds ~2% of the area but far more of the sites.
   EXPECT_GT(nearPeak, 50);
 }
+
+namespace
+{
+// [-1,1]^2 without the notch [-0.5,1] x [-0.5,0.5]: a "C" whose centroid
+// (-0.15, 0) lies in the notch, outside. With one site F(x) = F(c) +
+// m |x - c|^2, so the constrained CVT is the domain point nearest to c:
+// (-0.5, 0), on the notch's inner wall, where grad F = 2 m (x - c) points
+// out of the domain and is not zero.
+PolygonDomain notchedSquare()
+{
+  return PolygonDomain({ { { -1.0, -1.0 }, { 1.0, -1.0 }, { 1.0, -0.5 }, { -0.5, -0.5 },
+    { -0.5, 0.5 }, { 1.0, 0.5 }, { 1.0, 1.0 }, { -1.0, 1.0 } } });
+}
+} // namespace
+
+TEST(PlanarCVT, ASiteWhoseCentroidIsOutsideConvergesOnTheBoundary)
+{
+  const PolygonDomain domain = notchedSquare();
+  for (const Method method : { Method::LBFGS, Method::Lloyd })
+  {
+    // From the upper arm the site meets the wall x = -0.5 above the
+    // optimum and must slide down along it.
+    Eigen::VectorXd x(2);
+    x << -0.8, 0.7;
+    const OptimizationResult result = solve(method, domain, Density(), x, 200, 1e-10);
+    EXPECT_EQ(result.Reason, StopReason::GradientTolerance) << result.Message;
+    EXPECT_NEAR(x[0], -0.5, 1e-9);
+    EXPECT_NEAR(x[1], 0.0, 1e-7);
+    // The full gradient stays 2 m |x - c| = 2 * 2.5 * 0.35.
+    PlanarCVTObjective objective(domain, Density(), 1);
+    Eigen::VectorXd g;
+    objective.evaluate(x, g);
+    EXPECT_NEAR(g.norm(), 1.75, 1e-6);
+    EXPECT_LT(objective.stationarity(x, g), 1e-10);
+  }
+}
+
+TEST(PlanarCVT, StationarityDiscountsOnlyTheOutwardPartOnTheBoundary)
+{
+  const PolygonDomain domain = notchedSquare();
+  PlanarCVTObjective objective(domain, Density(), 1);
+  Eigen::VectorXd g;
+  Eigen::VectorXd x(2);
+  x << -0.7, 0.2; // inside: all of g counts
+  objective.evaluate(x, g);
+  EXPECT_DOUBLE_EQ(objective.stationarity(x, g), g.norm());
+  x << -0.5, 0.2; // on the wall x = -0.5 (outward normal +x): g_y counts
+  objective.evaluate(x, g);
+  EXPECT_GT(-g[0], 0.0); // descent points out, into the notch
+  EXPECT_NEAR(objective.stationarity(x, g), std::abs(g[1]), 1e-12);
+  x << -0.5, 0.5; // the notch's corner: descent towards c leads out of both walls
+  objective.evaluate(x, g);
+  EXPECT_EQ(objective.stationarity(x, g), 0.0);
+}
