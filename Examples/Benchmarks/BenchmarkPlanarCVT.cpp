@@ -2,7 +2,11 @@
 //  - one energy + gradient evaluation, the way optimizers call it: the sites
 //    moved a little since the previous call, so the triangulation is
 //    repaired, not rebuilt (Evaluate), and from scratch (EvaluateRebuild);
-//  - the paper's Example 3 solved by L-BFGS(7) to |grad F| <= 1e-7.
+//  - the paper's Example 3 solved by L-BFGS(7) to |grad F| <= 1e-7;
+//  - a non-convex domain with a long boundary, as maps have: a Koch
+//    snowflake of level 6 (12,288 vertices) with two elliptic lakes; its
+//    evaluation, and L-BFGS(7) to |grad F| <= 1e-7, where sites whose
+//    centroids fall outside must come to rest on the coast.
 // Thread count is the second argument of each benchmark (1 or 2).
 //
 //   cvt_benchmark_planarcvt [--benchmark_filter=...]
@@ -16,6 +20,7 @@
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace
@@ -28,6 +33,43 @@ cvt::PolygonDomain octagon()
     loop.emplace_back(2.0 * std::cos(M_PI * i / 4), 2.0 * std::sin(M_PI * i / 4));
   }
   return cvt::PolygonDomain({ loop });
+}
+
+// Koch snowflake of the given level in the unit circle, counter-clockwise,
+// with two elliptic holes.
+cvt::PolygonDomain kochSnowflake(int level)
+{
+  cvt::PolygonLoop coast;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double a = M_PI / 2 - 2 * M_PI * k / 3; // clockwise corners ...
+    coast.emplace_back(std::cos(a), std::sin(a));
+  }
+  for (int l = 0; l < level; ++l)
+  {
+    cvt::PolygonLoop next;
+    for (std::size_t i = 0; i < coast.size(); ++i)
+    {
+      const cvt::Point2 a = coast[i], third = (coast[(i + 1) % coast.size()] - a) / 3.0;
+      // ... so that the bump, a third turned by +60 degrees, points out.
+      const cvt::Point2 bump(0.5 * third.x() - 0.5 * std::sqrt(3.0) * third.y(),
+        0.5 * std::sqrt(3.0) * third.x() + 0.5 * third.y());
+      next.insert(next.end(), { a, a + third, a + third + bump, a + 2.0 * third });
+    }
+    coast.swap(next);
+  }
+  std::reverse(coast.begin(), coast.end());
+  std::vector<cvt::PolygonLoop> loops{ coast };
+  for (const double y : { 0.3, -0.3 })
+  {
+    cvt::PolygonLoop lake;
+    for (int k = 49; k >= 0; --k)
+    {
+      lake.emplace_back(0.3 * std::cos(2 * M_PI * k / 50), y + 0.1 * std::sin(2 * M_PI * k / 50));
+    }
+    loops.push_back(lake);
+  }
+  return cvt::PolygonDomain(loops);
 }
 
 void Evaluate(benchmark::State& state)
@@ -102,6 +144,40 @@ void ExampleThreeLBFGS(benchmark::State& state)
   state.counters["grad_norm"] = gradientNorm;
 }
 BENCHMARK(ExampleThreeLBFGS)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void KochSnowflakeEvaluate(benchmark::State& state)
+{
+  const cvt::PolygonDomain domain = kochSnowflake(6);
+  const Eigen::VectorXd x = cvt::randomSites(domain, cvt::Density(), 2000, 1);
+  cvt::PlanarCVTObjective objective(domain, cvt::Density(), 2000);
+  Eigen::VectorXd gradient;
+  for (auto _ : state)
+  {
+    benchmark::DoNotOptimize(objective.evaluate(x, gradient));
+  }
+  state.counters["parts"] = static_cast<double>(domain.convexParts().size());
+}
+BENCHMARK(KochSnowflakeEvaluate)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void KochSnowflakeLBFGS(benchmark::State& state)
+{
+  const cvt::PolygonDomain domain = kochSnowflake(6);
+  const Eigen::VectorXd start = cvt::randomSites(domain, cvt::Density(), 2000, 1);
+  cvt::MethodParameters parameters;
+  int iterations = 0;
+  double gradientNorm = 0.0;
+  for (auto _ : state)
+  {
+    cvt::PlanarCVTObjective objective(domain, cvt::Density(), 2000);
+    Eigen::VectorXd x = start;
+    const auto result = cvt::makeOptimizer(cvt::Method::LBFGS, parameters)->minimize(objective, x);
+    iterations = result.final().Iteration;
+    gradientNorm = result.final().GradientNorm;
+  }
+  state.counters["iterations"] = iterations;
+  state.counters["grad_norm"] = gradientNorm;
+}
+BENCHMARK(KochSnowflakeLBFGS)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 } // namespace
 
 BENCHMARK_MAIN();
