@@ -142,51 +142,46 @@ void chainFeatureEdges(const SurfaceDomain& domain, const std::vector<std::array
   const auto otherEdge = [&](int v, int e) {
     return incident[v][0].Edge == e ? incident[v][1] : incident[v][0];
   };
+  // A walk from v along `start` to the next fixed vertex (an open line) or
+  // back to v (a closed one: no fixed vertex on it).
+  const auto walk = [&](int v, const Incidence& start, bool closed) {
+    std::vector<int> chain{ v };
+    Incidence step = start;
+    for (;;)
+    {
+      walked[step.Edge] = 1;
+      if (closed && step.Other == v)
+      {
+        break;
+      }
+      chain.push_back(step.Other);
+      if (!closed && fixed[step.Other])
+      {
+        break;
+      }
+      step = otherEdge(step.Other, step.Edge);
+    }
+    lines.emplace_back(std::move(chain), closed);
+  };
   lines.clear();
   for (int v : fixedList)
   {
     for (const Incidence& start : incident[v])
     {
-      if (walked[start.Edge])
+      if (!walked[start.Edge])
       {
-        continue;
+        walk(v, start, false);
       }
-      std::vector<int> chain{ v };
-      Incidence step = start;
-      for (;;)
-      {
-        walked[step.Edge] = 1;
-        chain.push_back(step.Other);
-        if (fixed[step.Other])
-        {
-          break;
-        }
-        step = otherEdge(step.Other, step.Edge);
-      }
-      lines.emplace_back(std::move(chain), false);
     }
   }
   for (int v = 0; v < nv; ++v)
   {
     for (const Incidence& start : incident[v])
     {
-      if (walked[start.Edge])
+      if (!walked[start.Edge])
       {
-        continue;
+        walk(v, start, true);
       }
-      std::vector<int> chain{ v };
-      Incidence step = start;
-      for (;;)
-      {
-        walked[step.Edge] = 1;
-        if (step.Other == v)
-        {
-          break;
-        }
-        chain.push_back(step.Other);
-        step = otherEdge(step.Other, step.Edge);
-      }
-      lines.emplace_back(std::move(chain), true);
     }
   }
 }

@@ -123,18 +123,16 @@ BENCHMARK(EvaluateRebuild)
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
 
-void ExampleThreeLBFGS(benchmark::State& state)
+// L-BFGS(7) to |grad F| <= 1e-7 (at most 1000 iterations) from `start`, once
+// per benchmark iteration, each in a fresh objective.
+void runLBFGS(benchmark::State& state, const cvt::PolygonDomain& domain, const Eigen::VectorXd& start)
 {
-  tbb::global_control threads(
-    tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(0)));
-  const cvt::PolygonDomain domain = octagon();
-  const Eigen::VectorXd start = cvt::randomSites(domain, cvt::Density(), 2000, 1);
-  cvt::MethodParameters parameters; // L-BFGS(7), |grad F| <= 1e-7, 1000 iterations
+  cvt::MethodParameters parameters;
   int iterations = 0;
   double gradientNorm = 0.0;
   for (auto _ : state)
   {
-    cvt::PlanarCVTObjective objective(domain, cvt::Density(), 2000);
+    cvt::PlanarCVTObjective objective(domain, cvt::Density(), start.size() / 2);
     Eigen::VectorXd x = start;
     const auto result = cvt::makeOptimizer(cvt::Method::LBFGS, parameters)->minimize(objective, x);
     iterations = result.final().Iteration;
@@ -142,6 +140,14 @@ void ExampleThreeLBFGS(benchmark::State& state)
   }
   state.counters["iterations"] = iterations;
   state.counters["grad_norm"] = gradientNorm;
+}
+
+void ExampleThreeLBFGS(benchmark::State& state)
+{
+  tbb::global_control threads(
+    tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(0)));
+  const cvt::PolygonDomain domain = octagon();
+  runLBFGS(state, domain, cvt::randomSites(domain, cvt::Density(), 2000, 1));
 }
 BENCHMARK(ExampleThreeLBFGS)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -162,20 +168,7 @@ BENCHMARK(KochSnowflakeEvaluate)->Unit(benchmark::kMillisecond)->UseRealTime();
 void KochSnowflakeLBFGS(benchmark::State& state)
 {
   const cvt::PolygonDomain domain = kochSnowflake(6);
-  const Eigen::VectorXd start = cvt::randomSites(domain, cvt::Density(), 2000, 1);
-  cvt::MethodParameters parameters;
-  int iterations = 0;
-  double gradientNorm = 0.0;
-  for (auto _ : state)
-  {
-    cvt::PlanarCVTObjective objective(domain, cvt::Density(), 2000);
-    Eigen::VectorXd x = start;
-    const auto result = cvt::makeOptimizer(cvt::Method::LBFGS, parameters)->minimize(objective, x);
-    iterations = result.final().Iteration;
-    gradientNorm = result.final().GradientNorm;
-  }
-  state.counters["iterations"] = iterations;
-  state.counters["grad_norm"] = gradientNorm;
+  runLBFGS(state, domain, cvt::randomSites(domain, cvt::Density(), 2000, 1));
 }
 BENCHMARK(KochSnowflakeLBFGS)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 } // namespace
