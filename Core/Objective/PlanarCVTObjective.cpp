@@ -141,13 +141,17 @@ double PlanarCVTObjective::siteStep(
   const Eigen::VectorXd& x, const Eigen::VectorXd& d, Eigen::Index i, double t,
   std::vector<int>& candidates) const
 {
+  return pathStep(Point2(x[2 * i], x[2 * i + 1]), Point2(d[2 * i], d[2 * i + 1]), t, candidates);
+}
+
+double PlanarCVTObjective::pathStep(
+  const Point2& xi, const Point2& di, double t, std::vector<int>& candidates) const
+{
   // The largest t' <= t keeping the whole path x_i + s d_i, s in [0, t'], in
   // the domain: the line search evaluates points anywhere on it. In a convex
   // domain the far end decides; otherwise the ray is walked through the
   // convex parts (segmentStep). The result is made to satisfy contains() at
   // its end (rounding), by bisection from the inside point x_i when needed.
-  const Point2 xi(x[2 * i], x[2 * i + 1]);
-  const Point2 di(d[2 * i], d[2 * i + 1]);
   if (di.isZero())
   {
     return t;
@@ -219,14 +223,6 @@ double PlanarCVTObjective::onBoundaryDistance() const
   return 1e-6 * (Domain.upperCorner() - Domain.lowerCorner()).norm();
 }
 
-bool PlanarCVTObjective::lloydStepIsBlocked(const Eigen::VectorXd& x, const Eigen::VectorXd& c,
-  Eigen::Index i, std::vector<int>& candidates) const
-{
-  Eigen::VectorXd lloyd = Eigen::VectorXd::Zero(x.size());
-  lloyd.segment<2>(2 * i) = c.segment<2>(2 * i) - x.segment<2>(2 * i);
-  return siteStep(x, lloyd, i, 1.0, candidates) < 1.0;
-}
-
 int PlanarCVTObjective::freezeBlockedSites(
   const Eigen::VectorXd& x, Eigen::VectorXd& d, double t) const
 {
@@ -259,7 +255,8 @@ int PlanarCVTObjective::freezeBlockedSites(
         next -= 1e-3 * length * w.OutwardNormal;
       }
     }
-    else if (c.size() == x.size() && lloydStepIsBlocked(x, c, i, candidates))
+    else if (c.size() == x.size() &&
+      pathStep(xi, Point2(c[2 * i], c[2 * i + 1]) - xi, 1.0, candidates) < 1.0)
     {
       // Short of a boundary that the Lloyd step would cross too: half the
       // way to it, so that the site comes to rest on it geometrically.
@@ -268,12 +265,12 @@ int PlanarCVTObjective::freezeBlockedSites(
     // Otherwise a long quasi-Newton step runs into a boundary the site has
     // no reason to reach: it waits (LBFGSOptimizer falls back to the
     // gradient when what remains does not descend).
+    if (!next.isZero() && pathStep(xi, next, t, candidates) < BlockedStepFraction * t)
+    {
+      next.setZero();
+    }
     d[2 * i] = next.x();
     d[2 * i + 1] = next.y();
-    if (!next.isZero() && siteStep(x, d, i, t, candidates) < BlockedStepFraction * t)
-    {
-      d[2 * i] = d[2 * i + 1] = 0.0;
-    }
   }
   return changed;
 }

@@ -53,10 +53,8 @@ private:
   /// (x_i inside); `candidates` is scratch space.
   double siteStep(const Eigen::VectorXd& x, const Eigen::VectorXd& d, Eigen::Index i, double t,
     std::vector<int>& candidates) const;
-
-  /// Whether the path of site i to its centroid c_i leaves the domain.
-  bool lloydStepIsBlocked(const Eigen::VectorXd& x, const Eigen::VectorXd& c, Eigen::Index i,
-    std::vector<int>& candidates) const;
+  /// The same for the path xi + s di of one point.
+  double pathStep(const Point2& xi, const Point2& di, double t, std::vector<int>& candidates) const;
 
   /// How close to the boundary a site counts as on it.
   double onBoundaryDistance() const;
