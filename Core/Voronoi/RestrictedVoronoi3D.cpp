@@ -209,6 +209,8 @@ struct RestrictedVoronoi3D::Impl
   Eigen::SparseMatrix<double> Hessian;
   std::vector<std::vector<Triplet>> SiteTriplets;
   tbb::enumerable_thread_specific<Scratch> Scratches;
+  std::vector<int> SiteOrder; // orderSites()
+  long long OrderedAtBuild = -1;
 
   Impl(const PolyhedronDomain& domain, const Density& density) : Domain(domain), Rho(density)
   {
@@ -832,15 +834,65 @@ struct RestrictedVoronoi3D::Impl
     }
     else
     {
+      orderSites();
       tbb::parallel_for(tbb::blocked_range<int>(0, n, 16),
         [&](const tbb::blocked_range<int>& range)
         {
           Scratch& s = Scratches.local();
-          for (int i = range.begin(); i < range.end(); ++i)
+          for (int k = range.begin(); k < range.end(); ++k)
           {
-            computeSite(i, s, hessian, nullptr);
+            computeSite(SiteOrder[k], s, hessian, nullptr);
           }
         });
+    }
+  }
+
+  // The order in which the cells are computed: the sites sorted along a
+  // Morton (Z-order) curve of a 1024^3 grid over the domain's box, so that
+  // cells computed one after the other share most of their Voronoi
+  // vertices and find them in cache (a circumcentre is read by the 4 cells
+  // of its Delaunay cell; in index order those come at random times, and
+  // at 10^5 sites the circumcentres, 16 MB, fit in no cache). Results do
+  // not depend on the order (each cell writes its own slot; sums run in
+  // site order). Renewed after a rebuild: in between, sites move little.
+  void orderSites()
+  {
+    const int n = static_cast<int>(Sites.size() / 3);
+    const long long builds = Triangulation.statistics().Builds;
+    if (static_cast<int>(SiteOrder.size()) == n && OrderedAtBuild == builds)
+    {
+      return;
+    }
+    OrderedAtBuild = builds;
+    // Spreads the 10 low bits of v to every third bit.
+    const auto spread = [](std::uint64_t v)
+    {
+      v &= 0x3ff;
+      v = (v | v << 16) & 0x30000ff;
+      v = (v | v << 8) & 0x300f00f;
+      v = (v | v << 4) & 0x30c30c3;
+      v = (v | v << 2) & 0x9249249;
+      return v;
+    };
+    const Eigen::Vector3d lo = Domain.lowerCorner();
+    const Eigen::Vector3d scale =
+      (1023.0 / (Domain.upperCorner() - lo).array().max(1e-300)).matrix();
+    std::vector<std::uint64_t> keys(n);
+    for (int i = 0; i < n; ++i)
+    {
+      std::uint64_t code = 0;
+      for (int k = 0; k < 3; ++k)
+      {
+        const double g = std::clamp((Sites[3 * i + k] - lo[k]) * scale[k], 0.0, 1023.0);
+        code |= spread(static_cast<std::uint64_t>(g)) << k;
+      }
+      keys[i] = code << 32 | static_cast<std::uint32_t>(i);
+    }
+    std::sort(keys.begin(), keys.end());
+    SiteOrder.resize(n);
+    for (int i = 0; i < n; ++i)
+    {
+      SiteOrder[i] = static_cast<int>(keys[i] & 0xffffffffu);
     }
   }
 };
