@@ -26,9 +26,11 @@ namespace
 class SiteGrid
 {
 public:
-  // Buckets of about `size` (grown while there would be more than about
-  // 4 per site).
-  SiteGrid(const std::vector<Eigen::Vector3d>& x, double size)
+  // Bins `x` in buckets of about `size` (grown while there would be more
+  // than about 4 per site). The storage is kept from one binning to the
+  // next: a rebuild bins every site, and allocating the arrays each time
+  // was a tenth of the serial work of a bunny remesh.
+  void bin(const std::vector<Eigen::Vector3d>& x, double size)
   {
     const int n = static_cast<int>(x.size());
     Eigen::Vector3d low = x.front(), high = x.front();
@@ -56,26 +58,28 @@ public:
       h *= 1.25;
     }
     Size = h;
+    InverseSize = 1.0 / h;
     for (int a = 0; a < 3; ++a)
     {
       Dims[a] = static_cast<int>(std::floor(extent[a] / h)) + 1;
     }
     const std::size_t buckets = static_cast<std::size_t>(Dims[0]) * Dims[1] * Dims[2];
     Start.assign(buckets + 1, 0);
-    std::vector<std::size_t> home(static_cast<std::size_t>(n));
+    Home.resize(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i)
     {
-      home[i] = index(coordinate(x[i], 0), coordinate(x[i], 1), coordinate(x[i], 2));
-      ++Start[home[i] + 1];
+      Home[i] = index(coordinate(x[i], 0), coordinate(x[i], 1), coordinate(x[i], 2));
+      ++Start[Home[i] + 1];
     }
     std::partial_sum(Start.begin(), Start.end(), Start.begin());
     Members.resize(static_cast<std::size_t>(n));
     Positions.resize(static_cast<std::size_t>(n));
-    std::vector<int> fill(Start.begin(), Start.end() - 1);
+    Fill.assign(Start.begin(), Start.end() - 1);
     for (int i = 0; i < n; ++i)
     {
-      Positions[fill[home[i]]] = x[i];
-      Members[fill[home[i]]++] = i;
+      const int e = Fill[Home[i]]++;
+      Positions[e] = x[i];
+      Members[e] = i;
     }
   }
 
@@ -127,10 +131,14 @@ public:
 
 private:
   int coordinate(const Eigen::Vector3d& p, int a) const { return coordinate(p[a], a); }
+  // floor((v - origin) / size) clamped to the grid. By the inverse size:
+  // a division and a libm floor per call were a fifth of the queries'
+  // work. Any monotone map of v serves, if sites and query boxes use the
+  // same one: a site within the box of a ball is binned inside it.
   int coordinate(double v, int a) const
   {
-    const double c = std::floor((v - Origin[a]) / Size);
-    return c <= 0.0 ? 0 : (c >= Dims[a] - 1 ? Dims[a] - 1 : static_cast<int>(c));
+    const double c = (v - Origin[a]) * InverseSize;
+    return c < 1.0 ? 0 : (c >= Dims[a] - 1 ? Dims[a] - 1 : static_cast<int>(c));
   }
   std::size_t index(int a, int b, int c) const
   {
@@ -138,9 +146,11 @@ private:
   }
 
   Eigen::Vector3d Origin;
-  double Size = 1.0;
+  double Size = 1.0, InverseSize = 1.0;
   std::array<int, 3> Dims{ { 1, 1, 1 } };
   std::vector<int> Start, Members; // bucket b holds Members[Start[b] .. Start[b + 1])
+  std::vector<std::size_t> Home;   // per site: its bucket (binning only)
+  std::vector<int> Fill;           // binning only
   // The members' positions in the same order: a query reads them in a row
   // instead of one cache line per site.
   std::vector<Eigen::Vector3d> Positions;
@@ -156,7 +166,34 @@ private:
 
 } // namespace
 
-SiteNeighborhoods::SiteNeighborhoods() = default;
+// Working storage kept from one list renewal to the next: a renewal
+// (about one evaluation in one of a bunny remesh renews ~1000 of 5000
+// lists) allocated and freed each list and the flat arrays, serial work
+// that cost as much as a tenth of the renewal.
+struct SiteNeighborhoods::Workspace
+{
+  SiteGrid Grid;
+  // The lists query() made: list m (of sites[m]) is Chunks[m / ChunkSize]
+  // [Begin[m], Begin[m] + Size[m]), its radius Radius[m]. A chunk of sites
+  // is one unit of parallel work and owns its entries.
+  static constexpr int ChunkSize = 64;
+  std::vector<std::vector<Entry>> Chunks;
+  std::vector<int> Begin, Size;
+  std::vector<double> Radius;
+  const Entry* list(int m) const { return Chunks[m / ChunkSize].data() + Begin[m]; }
+  // rebuild(): per site its place among the renewed or -1 (all -1 between
+  // calls), the hints, and the flat arrays being filled.
+  std::vector<int> Slot;
+  std::vector<double> Hint2;
+  std::vector<int> Offsets, Sites;
+  std::vector<double> Distances2;
+  std::vector<char> Coincident; // update()
+};
+
+SiteNeighborhoods::SiteNeighborhoods()
+  : Work(std::make_unique<Workspace>())
+{
+}
 SiteNeighborhoods::~SiteNeighborhoods() = default;
 
 bool SiteNeighborhoods::built(Eigen::Index n) const
@@ -165,8 +202,7 @@ bool SiteNeighborhoods::built(Eigen::Index n) const
 }
 
 void SiteNeighborhoods::query(const std::vector<Eigen::Vector3d>& x, const std::vector<int>& sites,
-  const std::vector<double>& radius2, const std::vector<double>& hint2, int minimum,
-  std::vector<std::vector<Entry>>& lists, std::vector<double>& radius) const
+  const std::vector<double>& radius2, const std::vector<double>& hint2, int minimum)
 {
   const int n = static_cast<int>(x.size());
   const int k = std::min(n, minimum + 1); // + 1: the site itself
@@ -188,100 +224,92 @@ void SiteNeighborhoods::query(const std::vector<Eigen::Vector3d>& x, const std::
     std::nth_element(radii.begin(), median, radii.end());
     size = std::sqrt(*median);
   }
-  const SiteGrid grid(x, size);
-  lists.assign(static_cast<std::size_t>(count), {});
-  radius.assign(static_cast<std::size_t>(count), 0.0);
+  Workspace& w = *Work;
+  w.Grid.bin(x, size);
+  const SiteGrid& grid = w.Grid;
+  const int chunks = (count + Workspace::ChunkSize - 1) / Workspace::ChunkSize;
+  if (w.Chunks.size() < static_cast<std::size_t>(chunks))
+  {
+    w.Chunks.resize(static_cast<std::size_t>(chunks));
+  }
+  w.Begin.resize(static_cast<std::size_t>(count));
+  w.Size.resize(static_cast<std::size_t>(count));
+  w.Radius.resize(static_cast<std::size_t>(count));
   const auto byDistance = [](const Entry& a, const Entry& b) { return a < b; };
-  tbb::parallel_for(tbb::blocked_range<int>(0, count, 64), [&](const tbb::blocked_range<int>& r) {
+  tbb::parallel_for(tbb::blocked_range<int>(0, chunks), [&](const tbb::blocked_range<int>& r) {
     std::vector<Entry> found; // reused by the range's queries
     found.reserve(128);
-    for (int m = r.begin(); m != r.end(); ++m)
+    for (int c = r.begin(); c != r.end(); ++c)
     {
-      const int i = sites[m];
-      found.clear();
-      double r2 = radius2[i];
-      // One scan of the larger of the radius asked for and the hint (the
-      // reach of the site's last list, which the k nearest may need): the
-      // sites within r2 are among those found, and so are the k nearest if
-      // k were found. The list is the same as from scanning r2 first.
-      // (A hint far beyond the radius, from a list grown for a larger
-      // cell, would only cost a larger scan.)
-      const double scan2 = r2 > 0.0 ? std::max(r2, std::min(hint2.empty() ? 0.0 : hint2[i], 4.0 * r2)) : 0.0;
-      if (scan2 > 0.0)
+      std::vector<Entry>& out = w.Chunks[c];
+      out.clear();
+      const int last = std::min(count, (c + 1) * Workspace::ChunkSize);
+      for (int m = c * Workspace::ChunkSize; m < last; ++m)
       {
-        grid.within(x[i], scan2, false, found);
-      }
-      const auto inside = std::partition(
-        found.begin(), found.end(), [r2](const Entry& e) { return e.first < r2; });
-      std::vector<Entry>& list = lists[m];
-      if (r2 > 0.0 && inside - found.begin() >= k)
-      {
-        std::sort(found.begin(), inside, byDistance);
-        list.assign(found.begin(), inside);
-      }
-      else
-      {
-        // Too few within the radius: the k nearest, whose farthest sets
-        // it. They lie within any radius that holds k sites; the first
-        // guess scales the radius by the density of the sites found.
-        if (found.size() < static_cast<std::size_t>(k))
+        const int i = sites[m];
+        found.clear();
+        double r2 = radius2[i];
+        // One scan of the larger of the radius asked for and the hint (the
+        // reach of the site's last list, which the k nearest may need): the
+        // sites within r2 are among those found, and so are the k nearest if
+        // k were found. The list is the same as from scanning r2 first.
+        // (A hint far beyond the radius, from a list grown for a larger
+        // cell, would only cost a larger scan.)
+        const double scan2 = r2 > 0.0 ? std::max(r2, std::min(hint2.empty() ? 0.0 : hint2[i], 4.0 * r2)) : 0.0;
+        if (scan2 > 0.0)
         {
-          const double within = static_cast<double>(std::max<std::ptrdiff_t>(inside - found.begin(), 1));
-          double reach = r2 > 0.0 ? std::sqrt(r2) * std::max(1.25, 1.1 * std::sqrt((k + 1.0) / within))
-                                  : grid.bucketSize();
-          reach = std::max(reach, std::sqrt(scan2));
-          for (;;)
-          {
-            found.clear();
-            const bool all = grid.covers(x[i], reach);
-            grid.within(x[i], reach * reach, all, found);
-            if (found.size() >= static_cast<std::size_t>(k))
-            {
-              break;
-            }
-            reach *= 2.0;
-          }
+          grid.within(x[i], scan2, false, found);
         }
-        std::nth_element(found.begin(), found.begin() + (k - 1), found.end(), byDistance);
-        std::sort(found.begin(), found.begin() + k, byDistance);
-        list.assign(found.begin(), found.begin() + k);
-        r2 = k > 0 ? list.back().first : 0.0;
+        const auto inside = std::partition(
+          found.begin(), found.end(), [r2](const Entry& e) { return e.first < r2; });
+        const std::size_t first = out.size();
+        if (r2 > 0.0 && inside - found.begin() >= k)
+        {
+          std::sort(found.begin(), inside, byDistance);
+          out.insert(out.end(), found.begin(), inside);
+        }
+        else
+        {
+          // Too few within the radius: the k nearest, whose farthest sets
+          // it. They lie within any radius that holds k sites; the first
+          // guess scales the radius by the density of the sites found.
+          if (found.size() < static_cast<std::size_t>(k))
+          {
+            const double within = static_cast<double>(std::max<std::ptrdiff_t>(inside - found.begin(), 1));
+            double reach = r2 > 0.0 ? std::sqrt(r2) * std::max(1.25, 1.1 * std::sqrt((k + 1.0) / within))
+                                    : grid.bucketSize();
+            reach = std::max(reach, std::sqrt(scan2));
+            for (;;)
+            {
+              found.clear();
+              const bool all = grid.covers(x[i], reach);
+              grid.within(x[i], reach * reach, all, found);
+              if (found.size() >= static_cast<std::size_t>(k))
+              {
+                break;
+              }
+              reach *= 2.0;
+            }
+          }
+          std::nth_element(found.begin(), found.begin() + (k - 1), found.end(), byDistance);
+          std::sort(found.begin(), found.begin() + k, byDistance);
+          out.insert(out.end(), found.begin(), found.begin() + k);
+          r2 = k > 0 ? out.back().first : 0.0;
+        }
+        // Drop the site itself (another site at distance 0 is a coincidence,
+        // reported by the caller); the rest stays sorted.
+        const auto self = std::find_if(
+          out.begin() + static_cast<std::ptrdiff_t>(first), out.end(), [i](const Entry& e) { return e.second == i; });
+        if (self != out.end())
+        {
+          out.erase(self);
+        }
+        w.Begin[m] = static_cast<int>(first);
+        w.Size[m] = static_cast<int>(out.size() - first);
+        w.Radius[m] = std::sqrt(r2);
       }
-      // Drop the site itself (another site at distance 0 is a coincidence,
-      // reported by store()); the rest stays sorted.
-      const auto self = std::find_if(list.begin(), list.end(), [i](const Entry& e) { return e.second == i; });
-      if (self != list.end())
-      {
-        list.erase(self);
-      }
-      radius[m] = std::sqrt(r2);
     }
   });
-}
-
-// The lists of every site as the flat arrays.
-void SiteNeighborhoods::store(const std::vector<std::vector<Entry>>& lists)
-{
-  const int n = static_cast<int>(lists.size());
-  std::vector<int> offsets(static_cast<std::size_t>(n) + 1, 0);
-  for (int i = 0; i < n; ++i)
-  {
-    offsets[i + 1] = offsets[i] + static_cast<int>(lists[i].size());
-  }
-  std::vector<int> sites(static_cast<std::size_t>(offsets[n]));
-  std::vector<double> distances(sites.size());
-  for (int i = 0; i < n; ++i)
-  {
-    int e = offsets[i];
-    for (const Entry& entry : lists[i])
-    {
-      distances[e] = entry.first;
-      sites[e++] = entry.second;
-    }
-  }
-  Offsets.swap(offsets);
-  Sites.swap(sites);
-  Distances2.swap(distances);
 }
 
 void SiteNeighborhoods::refreshGuarantees(int i)
@@ -302,20 +330,34 @@ void SiteNeighborhoods::build(
   const int n = static_cast<int>(x.size());
   std::vector<int> all(static_cast<std::size_t>(n));
   std::iota(all.begin(), all.end(), 0);
-  std::vector<std::vector<Entry>> lists;
-  std::vector<double> radius;
-  query(x, all, radius2, {}, minimum, lists, radius);
+  query(x, all, radius2, {}, minimum);
+  const Workspace& w = *Work;
   for (int i = 0; i < n; ++i)
   {
-    if (!lists[i].empty() && lists[i].front().first == 0.0)
+    if (w.Size[i] > 0 && w.list(i)->first == 0.0)
     {
-      throwCoincident(i, lists[i].front().second, x[i]);
+      throwCoincident(i, w.list(i)->second, x[i]);
     }
   }
-  store(lists);
+  Offsets.assign(static_cast<std::size_t>(n) + 1, 0);
+  for (int i = 0; i < n; ++i)
+  {
+    Offsets[i + 1] = Offsets[i] + w.Size[i];
+  }
+  Sites.resize(static_cast<std::size_t>(Offsets[n]));
+  Distances2.resize(Sites.size());
+  for (int i = 0; i < n; ++i)
+  {
+    const Entry* list = w.list(i);
+    for (int e = Offsets[i], m = 0; m < w.Size[i]; ++e, ++m)
+    {
+      Distances2[e] = list[m].first;
+      Sites[e] = list[m].second;
+    }
+  }
   Current = x;
   BuildPositions = x;
-  BuildRadius = radius;
+  BuildRadius = w.Radius;
   Drift = 0.0;
   BuildDrift.assign(static_cast<std::size_t>(n), 0.0);
   Guaranteed2.assign(static_cast<std::size_t>(n), 0.0);
@@ -334,37 +376,48 @@ void SiteNeighborhoods::rebuild(const std::vector<Eigen::Vector3d>& x, const std
     return;
   }
   const int n = static_cast<int>(x.size());
-  std::vector<std::vector<Entry>> fresh;
-  std::vector<double> radius;
+  Workspace& w = *Work;
   // The k nearest usually lie about where they did: their last reach
-  // spares a second scan.
-  std::vector<double> hint2(static_cast<std::size_t>(n), 0.0);
+  // spares a second scan (query reads the hints of `sites` only).
+  w.Hint2.resize(static_cast<std::size_t>(n));
   for (int i : sites)
   {
-    hint2[i] = BuildRadius[i] * BuildRadius[i];
+    w.Hint2[i] = BuildRadius[i] * BuildRadius[i];
   }
-  query(x, sites, radius2, hint2, minimum, fresh, radius);
-  // Splice the new lists into the flat arrays.
-  std::vector<int> slot(static_cast<std::size_t>(n), -1);
+  query(x, sites, radius2, w.Hint2, minimum);
+  for (std::size_t m = 0; m < sites.size(); ++m)
+  {
+    if (w.Size[m] > 0 && w.list(static_cast<int>(m))->first == 0.0)
+    {
+      throwCoincident(sites[m], w.list(static_cast<int>(m))->second, x[sites[m]]);
+    }
+  }
+  // Splice the new lists into the flat arrays (filled in the spare ones,
+  // then swapped in).
+  if (w.Slot.size() != static_cast<std::size_t>(n))
+  {
+    w.Slot.assign(static_cast<std::size_t>(n), -1);
+  }
+  std::vector<int>& slot = w.Slot;
   for (std::size_t m = 0; m < sites.size(); ++m)
   {
     const int i = sites[m];
-    if (!fresh[m].empty() && fresh[m].front().first == 0.0)
-    {
-      throwCoincident(i, fresh[m].front().second, x[i]);
-    }
     slot[i] = static_cast<int>(m);
     BuildPositions[i] = x[i];
-    BuildRadius[i] = radius[m];
+    BuildRadius[i] = w.Radius[m];
     BuildDrift[i] = Drift;
   }
-  std::vector<int> offsets(static_cast<std::size_t>(n) + 1, 0);
+  std::vector<int>& offsets = w.Offsets;
+  offsets.resize(static_cast<std::size_t>(n) + 1);
+  offsets[0] = 0;
   for (int i = 0; i < n; ++i)
   {
-    offsets[i + 1] = offsets[i] + (slot[i] >= 0 ? static_cast<int>(fresh[slot[i]].size()) : end(i) - begin(i));
+    offsets[i + 1] = offsets[i] + (slot[i] >= 0 ? w.Size[slot[i]] : end(i) - begin(i));
   }
-  std::vector<int> flatSites(static_cast<std::size_t>(offsets[n]));
-  std::vector<double> flatDistances(flatSites.size());
+  std::vector<int>& flatSites = w.Sites;
+  std::vector<double>& flatDistances = w.Distances2;
+  flatSites.resize(static_cast<std::size_t>(offsets[n]));
+  flatDistances.resize(flatSites.size());
   // The copy of every list (most unchanged) in parallel: serial, it was
   // 2% of a bunny remesh on one thread, all of it on the main thread.
   tbb::parallel_for(tbb::blocked_range<int>(0, n, 512), [&](const tbb::blocked_range<int>& r) {
@@ -373,10 +426,11 @@ void SiteNeighborhoods::rebuild(const std::vector<Eigen::Vector3d>& x, const std
       int e = offsets[i];
       if (slot[i] >= 0)
       {
-        for (const Entry& entry : fresh[slot[i]])
+        const Entry* list = w.list(slot[i]);
+        for (int m = 0; m < w.Size[slot[i]]; ++m)
         {
-          flatDistances[e] = entry.first;
-          flatSites[e++] = entry.second;
+          flatDistances[e] = list[m].first;
+          flatSites[e++] = list[m].second;
         }
       }
       else
@@ -391,6 +445,7 @@ void SiteNeighborhoods::rebuild(const std::vector<Eigen::Vector3d>& x, const std
   Distances2.swap(flatDistances);
   for (int i : sites)
   {
+    slot[i] = -1;
     refreshGuarantees(i);
   }
   ListsBuilt += static_cast<long long>(sites.size());
@@ -399,14 +454,17 @@ void SiteNeighborhoods::rebuild(const std::vector<Eigen::Vector3d>& x, const std
 void SiteNeighborhoods::update(const std::vector<Eigen::Vector3d>& x)
 {
   const int n = static_cast<int>(x.size());
-  double largest = 0.0;
+  // The largest move, by the squared norms (sqrt is monotone and exactly
+  // rounded: the same value as the largest norm).
+  double largest2 = 0.0;
   for (int i = 0; i < n; ++i)
   {
-    largest = std::max(largest, (x[i] - Current[i]).norm());
+    largest2 = std::max(largest2, (x[i] - Current[i]).squaredNorm());
   }
-  Drift += largest;
+  Drift += std::sqrt(largest2);
   Current = x;
-  std::vector<char> coincident(static_cast<std::size_t>(n), 0);
+  std::vector<char>& coincident = Work->Coincident;
+  coincident.resize(static_cast<std::size_t>(n));
   tbb::parallel_for(tbb::blocked_range<int>(0, n, 256), [&](const tbb::blocked_range<int>& r) {
     for (int i = r.begin(); i != r.end(); ++i)
     {

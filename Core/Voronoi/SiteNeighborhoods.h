@@ -78,11 +78,13 @@ public:
 
 private:
   using Entry = std::pair<double, int>; // (squared distance, site)
+  struct Workspace;
+  // New lists for `sites` into the workspace.
   void query(const std::vector<Eigen::Vector3d>& x, const std::vector<int>& sites,
-    const std::vector<double>& radius2, const std::vector<double>& hint2, int minimum,
-    std::vector<std::vector<Entry>>& lists, std::vector<double>& radius) const;
-  void store(const std::vector<std::vector<Entry>>& lists);
+    const std::vector<double>& radius2, const std::vector<double>& hint2, int minimum);
   void refreshGuarantees(int site);
+
+  std::unique_ptr<Workspace> Work;
 
   std::vector<int> Offsets, Sites;
   std::vector<double> Distances2, Guaranteed2;
