@@ -5,6 +5,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <cmath>
@@ -74,33 +75,61 @@ double SurfaceCVTObjective::evaluate(
     throw InvalidSitesError("expected " + std::to_string(size()) + " site coordinates, got " +
       std::to_string(x.size()));
   }
+  // The same sites again (the remesher's first evaluation, then the
+  // optimizer's at its start point; the cells at the returned sites, where
+  // the line search's last trial already was): the diagram's results stand,
+  // if it computed at least what is asked and nobody computed it since.
+  const RestrictedVoronoiSurface::Request& last = LastRequest;
+  if (LastValid && Diagram.statistics().Evaluations == LastEvaluations &&
+    (!TheRequest.Pieces || last.Pieces) && (!TheRequest.DualTriangles || last.DualTriangles) &&
+    x.size() == LastX.size() && (x.array() == LastX.array()).all())
+  {
+    gradient = LastGradient;
+    return Diagram.energy();
+  }
+  LastValid = false;
   Diagram.compute(x, TheRequest);
-  Diagram.gradient(SpatialGradient);
-  gradient = SpatialGradient;
+  const Eigen::Index n = numberOfSites();
+  SpatialGradient.resize(3 * n);
+  gradient.resize(3 * n);
+  const Eigen::VectorXd& masses = Diagram.masses();
+  const Eigen::VectorXd& centroids = Diagram.centroids();
   const std::vector<int>& faces = Diagram.siteFaces();
   const std::vector<Eigen::Vector3d>& normals = Domain.normals();
-  const Eigen::Index n = numberOfSites();
-  for (Eigen::Index i = 0; i < n; ++i)
-  {
-    Eigen::Ref<Eigen::Vector3d> g = gradient.segment<3>(3 * i);
-    if (Constraints[i] == FixedSite)
-    {
-      g.setZero();
-    }
-    else if (Constraints[i] >= 0)
-    {
-      // Along the curve: the tangent of the segment the site is on.
-      const CurvePoint b = Curves.closestPoint(x.segment<3>(3 * i), Constraints[i], CurveSegments[i]);
-      CurveSegments[i] = b.Segment;
-      const Eigen::Vector3d u = Curves.tangent(b.Curve, b.Segment);
-      g = g.dot(u) * u;
-    }
-    else if (faces[i] >= 0)
-    {
-      const Eigen::Vector3d& normal = normals[faces[i]];
-      g -= g.dot(normal) * normal; // paper eq. 7
-    }
-  }
+  // Per site, in parallel (one site's result depends on nothing else).
+  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 512),
+    [&](const tbb::blocked_range<Eigen::Index>& r) {
+      for (Eigen::Index i = r.begin(); i != r.end(); ++i)
+      {
+        // dF/dx_i = 2 m_i (x_i - c_i), as RestrictedVoronoiSurface::gradient.
+        SpatialGradient.segment<3>(3 * i) =
+          2.0 * masses[i] * (x.segment<3>(3 * i) - centroids.segment<3>(3 * i));
+        Eigen::Ref<Eigen::Vector3d> g = gradient.segment<3>(3 * i);
+        g = SpatialGradient.segment<3>(3 * i);
+        if (Constraints[i] == FixedSite)
+        {
+          g.setZero();
+        }
+        else if (Constraints[i] >= 0)
+        {
+          // Along the curve: the tangent of the segment the site is on.
+          const CurvePoint b = Curves.closestPoint(x.segment<3>(3 * i), Constraints[i], CurveSegments[i]);
+          CurveSegments[i] = b.Segment;
+          const Eigen::Vector3d u = Curves.tangent(b.Curve, b.Segment);
+          g = g.dot(u) * u;
+        }
+        else if (faces[i] >= 0)
+        {
+          const Eigen::Vector3d& normal = normals[faces[i]];
+          g -= g.dot(normal) * normal; // paper eq. 7
+        }
+      }
+    });
+  LastX = x;
+  LastGradient = gradient;
+  LastRequest = TheRequest;
+  LastEvaluations = Diagram.statistics().Evaluations;
+  LastValid = true;
   return Diagram.energy();
 }
 
@@ -154,8 +183,12 @@ double SurfaceCVTObjective::lineEndStep(
   const Eigen::VectorXd& x, const Eigen::VectorXd& d, Eigen::Index i) const
 {
   const int curve = Constraints[i];
+  if (curve < 0 || Curves.isClosed(curve))
+  {
+    return std::numeric_limits<double>::infinity(); // (before the norm: most sites are free)
+  }
   const double move = d.segment<3>(3 * i).norm();
-  if (curve < 0 || Curves.isClosed(curve) || move == 0.0)
+  if (move == 0.0)
   {
     return std::numeric_limits<double>::infinity();
   }
@@ -192,18 +225,24 @@ double SurfaceCVTObjective::admissibleStep(
   }
   // Sites with (nearly) empty cells may still move a fraction of a typical cell.
   const double floorArea = 0.25 * Domain.area() / static_cast<double>(n);
-  double t = tMax;
-  for (Eigen::Index i = 0; i < n; ++i)
-  {
-    const double move = d.segment<3>(3 * i).norm();
-    if (move > 0.0)
-    {
-      const double reach = StepLimit * std::sqrt(std::max(areas[i], floorArea));
-      t = std::min(t, reach / move);
-      t = std::min(t, lineEndStep(x, d, i));
-    }
-  }
-  return t;
+  // The smallest over the sites, in parallel: a minimum does not depend on
+  // the order it is taken in.
+  return tbb::parallel_reduce(
+    tbb::blocked_range<Eigen::Index>(0, n, 1024), tMax,
+    [&](const tbb::blocked_range<Eigen::Index>& r, double t) {
+      for (Eigen::Index i = r.begin(); i != r.end(); ++i)
+      {
+        const double move = d.segment<3>(3 * i).norm();
+        if (move > 0.0)
+        {
+          const double reach = StepLimit * std::sqrt(std::max(areas[i], floorArea));
+          t = std::min(t, reach / move);
+          t = std::min(t, lineEndStep(x, d, i));
+        }
+      }
+      return t;
+    },
+    [](double a, double b) { return std::min(a, b); });
 }
 
 } // namespace cvt

@@ -109,6 +109,13 @@ private:
   std::vector<int> CurveSegments; // per site: its curve segment at the last evaluation
   RestrictedVoronoiSurface::Request TheRequest;
   double StepLimit = 1.0;
+  // The last evaluation: its sites, projected gradient and request, and the
+  // diagram's evaluation count after it (an evaluation at the same sites
+  // returns these instead of computing the diagram again).
+  Eigen::VectorXd LastX, LastGradient;
+  RestrictedVoronoiSurface::Request LastRequest;
+  long long LastEvaluations = -1;
+  bool LastValid = false;
 };
 
 } // namespace cvt

@@ -7,6 +7,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
@@ -320,6 +321,8 @@ struct RestrictedVoronoiSurface::Impl
 
   std::vector<Block> Blocks;
   tbb::enumerable_thread_specific<Scratch> Scratches;
+  std::vector<std::vector<double>> GatherDistances;       // per range of gather()
+  std::vector<std::vector<Eigen::Vector3d>> GatherMoments; // per range of gather()
 
   Eigen::VectorXd Masses, Centroids, Energies, Areas;
   std::vector<int> SiteFaces;
@@ -452,11 +455,25 @@ void RestrictedVoronoiSurface::Impl::validateSites(const Eigen::VectorXd& sites)
   {
     throw InvalidSitesError("too many sites: " + std::to_string(n));
   }
-  for (Eigen::Index i = 0; i < n; ++i)
+  // Checked and copied in parallel; the error names the first bad site.
+  const bool finite = tbb::parallel_reduce(
+    tbb::blocked_range<Eigen::Index>(0, n, 2048), true,
+    [&](const tbb::blocked_range<Eigen::Index>& r, bool ok) {
+      for (Eigen::Index i = r.begin(); i != r.end(); ++i)
+      {
+        ok = ok && sites.segment<3>(3 * i).allFinite();
+      }
+      return ok;
+    },
+    [](bool a, bool b) { return a && b; });
+  if (!finite)
   {
-    if (!sites.segment<3>(3 * i).allFinite())
+    for (Eigen::Index i = 0; i < n; ++i)
     {
-      throw InvalidSitesError("site " + std::to_string(i) + " has a non-finite coordinate");
+      if (!sites.segment<3>(3 * i).allFinite())
+      {
+        throw InvalidSitesError("site " + std::to_string(i) + " has a non-finite coordinate");
+      }
     }
   }
   if (n != N)
@@ -466,10 +483,12 @@ void RestrictedVoronoiSurface::Impl::validateSites(const Eigen::VectorXd& sites)
     Needed2.assign(static_cast<std::size_t>(n), 0.0);
   }
   X.resize(static_cast<std::size_t>(n));
-  for (Eigen::Index i = 0; i < n; ++i)
-  {
-    X[i] = sites.segment<3>(3 * i);
-  }
+  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 2048), [&](const tbb::blocked_range<Eigen::Index>& r) {
+    for (Eigen::Index i = r.begin(); i != r.end(); ++i)
+    {
+      X[i] = sites.segment<3>(3 * i);
+    }
+  });
 }
 
 // New neighbour lists for `sites` (all sites when none are built yet),
@@ -535,6 +554,7 @@ void RestrictedVoronoiSurface::Impl::locateVertices()
 {
   const std::vector<Point3>& v = Domain.vertices();
   const int nv = static_cast<int>(v.size());
+  const bool walked = SeedsValid; // else the seeds are found here, serially
   if (!SeedsValid)
   {
     VertexSeeds.assign(nv, 0);
@@ -545,21 +565,20 @@ void RestrictedVoronoiSurface::Impl::locateVertices()
     }
     SeedsValid = true;
   }
-  else
-  {
-    tbb::parallel_for(tbb::blocked_range<int>(0, nv, 1024), [&](const tbb::blocked_range<int>& r) {
-      for (int vertex = r.begin(); vertex != r.end(); ++vertex)
-      {
-        VertexSeeds[vertex] = nearestSite(v[vertex], VertexSeeds[vertex]);
-      }
-    });
-  }
   SeedCertain.resize(static_cast<std::size_t>(nv));
+  const auto certain = [&](int vertex) {
+    const int site = VertexSeeds[vertex];
+    SeedCertain[vertex] = 4.0 * (v[vertex] - X[site]).squaredNorm() <= Lists.guaranteed2(site);
+  };
+  // One parallel pass: the walk from the last answer, then its certainty.
   tbb::parallel_for(tbb::blocked_range<int>(0, nv, 1024), [&](const tbb::blocked_range<int>& r) {
     for (int vertex = r.begin(); vertex != r.end(); ++vertex)
     {
-      const int site = VertexSeeds[vertex];
-      SeedCertain[vertex] = 4.0 * (v[vertex] - X[site]).squaredNorm() <= Lists.guaranteed2(site);
+      if (walked)
+      {
+        VertexSeeds[vertex] = nearestSite(v[vertex], VertexSeeds[vertex]);
+      }
+      certain(vertex);
     }
   });
 }
@@ -852,11 +871,19 @@ void RestrictedVoronoiSurface::Impl::gather(const Request& request)
   // thread), and the ranges run in parallel.
   const int ranges = static_cast<int>(std::max<Eigen::Index>(
     1, std::min<Eigen::Index>(tbb::this_task_arena::max_concurrency(), n / 256)));
+  if (GatherDistances.size() < static_cast<std::size_t>(ranges))
+  {
+    GatherDistances.resize(static_cast<std::size_t>(ranges));
+    GatherMoments.resize(static_cast<std::size_t>(ranges));
+  }
   tbb::parallel_for(0, ranges, [&](int q) {
     const int low = static_cast<int>(n * q / ranges), high = static_cast<int>(n * (q + 1) / ranges);
-    std::vector<double> faceDistance(
-      static_cast<std::size_t>(high - low), std::numeric_limits<double>::infinity());
-    std::vector<Eigen::Vector3d> moments(static_cast<std::size_t>(high - low), Eigen::Vector3d::Zero());
+    // Per-range storage kept between evaluations (allocated each time, it
+    // was paged in again and again).
+    std::vector<double>& faceDistance = GatherDistances[q];
+    std::vector<Eigen::Vector3d>& moments = GatherMoments[q];
+    faceDistance.assign(static_cast<std::size_t>(high - low), std::numeric_limits<double>::infinity());
+    moments.assign(static_cast<std::size_t>(high - low), Eigen::Vector3d::Zero());
     for (int i = low; i < high; ++i)
     {
       Masses[i] = Energies[i] = Areas[i] = Needed2[i] = 0.0;
