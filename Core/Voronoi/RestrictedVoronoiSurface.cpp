@@ -309,7 +309,14 @@ struct RestrictedVoronoiSurface::Impl
   std::vector<int> VertexOrder, VertexParent; // breadth-first over mesh edges
 
   Eigen::Index N = 0;
-  std::vector<Eigen::Vector3d> X;
+  // Inside, sites are numbered by place (a Morton order of the sites at
+  // the first evaluation): the sites a triangle's flood visits, their lists
+  // and positions, then lie close in memory. In the caller's order, the
+  // first read of each list and position was a cache miss, a fifth of the
+  // flood's time on the bunny. Order[k] is the caller's index of site k,
+  // Rank its inverse; the results are the caller's order again.
+  std::vector<int> Order, Rank;
+  std::vector<Eigen::Vector3d> X; // by inside number
   SiteNeighborhoods Lists;
   std::vector<double> Needed2; // per site: (2R)^2 of its largest piece, last evaluation
   std::vector<int> VertexSeeds;
@@ -335,6 +342,7 @@ struct RestrictedVoronoiSurface::Impl
   void prepareDensity();
   void prepareTopology();
   void validateSites(const Eigen::VectorXd& sites);
+  void numberByPlace(const Eigen::VectorXd& sites);
   double listReach2(Eigen::Index i) const;
   void rebuildLists(const std::vector<int>& sites);
   void locateVertices();
@@ -476,19 +484,65 @@ void RestrictedVoronoiSurface::Impl::validateSites(const Eigen::VectorXd& sites)
       }
     }
   }
-  if (n != N)
+  if (n != N || !Lists.built(n))
   {
     N = n;
     SeedsValid = false;
     Needed2.assign(static_cast<std::size_t>(n), 0.0);
+    numberByPlace(sites);
   }
   X.resize(static_cast<std::size_t>(n));
   tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 2048), [&](const tbb::blocked_range<Eigen::Index>& r) {
-    for (Eigen::Index i = r.begin(); i != r.end(); ++i)
+    for (Eigen::Index k = r.begin(); k != r.end(); ++k)
     {
-      X[i] = sites.segment<3>(3 * i);
+      X[k] = sites.segment<3>(3 * static_cast<Eigen::Index>(Order[k]));
     }
   });
+}
+
+// Order and Rank: the sites sorted by the Morton code (bits of x, y, z
+// interleaved) of their position on a 2^20 grid over their box, ties by
+// index.
+void RestrictedVoronoiSurface::Impl::numberByPlace(const Eigen::VectorXd& sites)
+{
+  const Eigen::Index n = sites.size() / 3;
+  Eigen::Vector3d low = sites.segment<3>(0), high = low;
+  for (Eigen::Index i = 1; i < n; ++i)
+  {
+    low = low.cwiseMin(sites.segment<3>(3 * i));
+    high = high.cwiseMax(sites.segment<3>(3 * i));
+  }
+  const Eigen::Vector3d extent = (high - low).cwiseMax(Eigen::Vector3d::Constant(1e-300));
+  const auto spread = [](std::uint64_t v) {
+    // v's 21 bits to every third bit.
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffULL;
+    v = (v | v << 16) & 0x1f0000ff0000ffULL;
+    v = (v | v << 8) & 0x100f00f00f00f00fULL;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+    v = (v | v << 2) & 0x1249249249249249ULL;
+    return v;
+  };
+  std::vector<std::pair<std::uint64_t, int>> keys(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
+    std::uint64_t code = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double u = (sites[3 * i + a] - low[a]) / extent[a] * 1048575.0;
+      code |= spread(static_cast<std::uint64_t>(std::min(std::max(u, 0.0), 1048575.0))) << a;
+    }
+    keys[i] = { code, static_cast<int>(i) };
+  }
+  std::sort(keys.begin(), keys.end());
+  Order.resize(static_cast<std::size_t>(n));
+  Rank.resize(static_cast<std::size_t>(n));
+  for (Eigen::Index k = 0; k < n; ++k)
+  {
+    Order[k] = keys[k].second;
+    Rank[keys[k].second] = static_cast<int>(k);
+  }
+  Lists.setSiteNames(Order);
 }
 
 // New neighbour lists for `sites` (all sites when none are built yet),
@@ -497,7 +551,7 @@ void RestrictedVoronoiSurface::Impl::validateSites(const Eigen::VectorXd& sites)
 // ListSkin cell sizes.
 double RestrictedVoronoiSurface::Impl::listReach2(Eigen::Index i) const
 {
-  const double cellArea = Areas.size() == N && Areas[i] > 0.0 ? Areas[i] : Domain.area() / static_cast<double>(N);
+  const double cellArea = Areas.size() == N && Areas[Order[i]] > 0.0 ? Areas[Order[i]] : Domain.area() / static_cast<double>(N);
   const double r = ListMargin * std::sqrt(Needed2[i]) + ListSkin * std::sqrt(cellArea);
   return r * r;
 }
@@ -737,7 +791,7 @@ void RestrictedVoronoiSurface::Impl::recordPiece(
       const int out = polygon[k].Label;
       if (in >= 0 && out >= 0 && in != out)
       {
-        std::array<int, 3> dual = { i, in, out };
+        std::array<int, 3> dual = { Order[i], Order[in], Order[out] }; // the caller's numbers
         std::rotate(dual.begin(), std::min_element(dual.begin(), dual.end()), dual.end());
         block.Duals.push_back(dual);
       }
@@ -884,10 +938,12 @@ void RestrictedVoronoiSurface::Impl::gather(const Request& request)
     std::vector<Eigen::Vector3d>& moments = GatherMoments[q];
     faceDistance.assign(static_cast<std::size_t>(high - low), std::numeric_limits<double>::infinity());
     moments.assign(static_cast<std::size_t>(high - low), Eigen::Vector3d::Zero());
+    // Sums over inside numbers [low, high), stored at the caller's.
     for (int i = low; i < high; ++i)
     {
-      Masses[i] = Energies[i] = Areas[i] = Needed2[i] = 0.0;
-      SiteFaces[i] = Contacts[i] = -1;
+      const int e = Order[i];
+      Masses[e] = Energies[e] = Areas[e] = Needed2[i] = 0.0;
+      SiteFaces[e] = Contacts[e] = -1;
     }
     for (const Block& block : Blocks)
     {
@@ -899,25 +955,27 @@ void RestrictedVoronoiSurface::Impl::gather(const Request& request)
           continue;
         }
         const PieceRecord& r = block.Pieces[k];
-        Masses[site] += r.Moments.Mass;
+        const int e = Order[site];
+        Masses[e] += r.Moments.Mass;
         moments[site - low] += r.Moments.Moment;
-        Energies[site] += r.Moments.Energy;
-        Areas[site] += r.Area;
+        Energies[e] += r.Moments.Energy;
+        Areas[e] += r.Area;
         Needed2[site] = std::max(Needed2[site], r.Needed2);
-        if (r.Loop >= 0 && (Contacts[site] < 0 || r.Loop < Contacts[site]))
+        if (r.Loop >= 0 && (Contacts[e] < 0 || r.Loop < Contacts[e]))
         {
-          Contacts[site] = r.Loop;
+          Contacts[e] = r.Loop;
         }
         if (r.FaceDistance2 < faceDistance[site - low])
         {
           faceDistance[site - low] = r.FaceDistance2;
-          SiteFaces[site] = r.Face;
+          SiteFaces[e] = r.Face;
         }
       }
     }
     for (int i = low; i < high; ++i)
     {
-      Centroids.segment<3>(3 * i) = Masses[i] > 0.0 ? Eigen::Vector3d(moments[i - low] / Masses[i]) : X[i];
+      const int e = Order[i];
+      Centroids.segment<3>(3 * e) = Masses[e] > 0.0 ? Eigen::Vector3d(moments[i - low] / Masses[e]) : X[i];
     }
   });
   Pieces.clear();
@@ -934,7 +992,7 @@ void RestrictedVoronoiSurface::Impl::gather(const Request& request)
       {
         const PieceRecord& r = block.Pieces[k];
         CellPiece piece;
-        piece.Site = r.Site;
+        piece.Site = Order[r.Site];
         piece.Face = r.Face;
         piece.Vertices = block.Polygons[k];
         piece.Mass = r.Moments.Mass;
@@ -1151,7 +1209,7 @@ void RestrictedVoronoiSurface::gradient(Eigen::VectorXd& g) const
   g.resize(3 * d.N);
   for (Eigen::Index i = 0; i < d.N; ++i)
   {
-    g.segment<3>(3 * i) = 2.0 * d.Masses[i] * (d.X[i] - d.Centroids.segment<3>(3 * i));
+    g.segment<3>(3 * i) = 2.0 * d.Masses[i] * (d.X[d.Rank[i]] - d.Centroids.segment<3>(3 * i));
   }
 }
 

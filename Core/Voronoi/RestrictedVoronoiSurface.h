@@ -38,7 +38,10 @@
 //
 // Triangles are processed in parallel (TBB) in fixed blocks whose results
 // are summed in triangle order: the results do not depend on the number of
-// threads.
+// threads. Inside, the sites are numbered by place (a Morton order taken at
+// the first evaluation), so that the lists and positions one triangle's
+// flood reads lie together in memory; every result is in the caller's
+// numbering.
 //
 // On request, the pieces themselves (output polygons) and the RVD vertices
 // where three cells meet inside a triangle — each gives one triangle

@@ -156,8 +156,13 @@ private:
   std::vector<Eigen::Vector3d> Positions;
 };
 
-[[noreturn]] void throwCoincident(int i, int j, const Eigen::Vector3d& p)
+[[noreturn]] void throwCoincident(int i, int j, const Eigen::Vector3d& p, const std::vector<int>& names)
 {
+  if (!names.empty())
+  {
+    i = names[i];
+    j = names[j];
+  }
   std::ostringstream msg;
   msg << "sites " << std::min(i, j) << " and " << std::max(i, j) << " coincide at (" << p.transpose()
       << ")";
@@ -336,7 +341,7 @@ void SiteNeighborhoods::build(
   {
     if (w.Size[i] > 0 && w.list(i)->first == 0.0)
     {
-      throwCoincident(i, w.list(i)->second, x[i]);
+      throwCoincident(i, w.list(i)->second, x[i], Names);
     }
   }
   Offsets.assign(static_cast<std::size_t>(n) + 1, 0);
@@ -389,7 +394,7 @@ void SiteNeighborhoods::rebuild(const std::vector<Eigen::Vector3d>& x, const std
   {
     if (w.Size[m] > 0 && w.list(static_cast<int>(m))->first == 0.0)
     {
-      throwCoincident(sites[m], w.list(static_cast<int>(m))->second, x[sites[m]]);
+      throwCoincident(sites[m], w.list(static_cast<int>(m))->second, x[sites[m]], Names);
     }
   }
   // Splice the new lists into the flat arrays (filled in the spare ones,
@@ -497,7 +502,7 @@ void SiteNeighborhoods::update(const std::vector<Eigen::Vector3d>& x)
   {
     if (coincident[i])
     {
-      throwCoincident(i, Sites[begin(i)], x[i]);
+      throwCoincident(i, Sites[begin(i)], x[i], Names);
     }
   }
 }

@@ -73,6 +73,9 @@ public:
   /// holds every other site).
   double guaranteed2(Eigen::Index i) const { return Guaranteed2[i]; }
 
+  /// The index an error message gives site i: names[i] (none: i).
+  void setSiteNames(std::vector<int> names) { Names = std::move(names); }
+
   /// Lists built so far (by build() and rebuild(), all sites counted).
   long long listsBuilt() const { return ListsBuilt; }
 
@@ -92,6 +95,7 @@ private:
   std::vector<double> BuildRadius, BuildDrift;
   std::vector<Eigen::Vector3d> BuildPositions, Current;
   double Drift = 0.0; // M: sum over updates of the largest move
+  std::vector<int> Names;
   long long ListsBuilt = 0;
 };
 
