@@ -102,6 +102,12 @@ constexpr double ListSkin = 0.5;
 constexpr double ListMargin = 1.1;
 // ... and with at least this many sites.
 constexpr int MinimumListSize = 12;
+// Before the first evaluation no cell is known: lists reach as if each
+// cell needed FirstReach cell sizes sqrt(area / n) (twice the radius of a
+// regular hexagon is 1.24; random sites make larger cells: from 0, the
+// first evaluation of 5000 random sites on the bunny found 2716 lists
+// short and computed the diagram twice).
+constexpr double FirstReach = 2.5;
 // A list guaranteeing more than this factor times the squared reach its
 // cell needs is renewed too: a list grown for a larger cell (the first
 // evaluation on a coarse mesh, a site that moved out of a gap) is re-sorted
@@ -488,7 +494,7 @@ void RestrictedVoronoiSurface::Impl::validateSites(const Eigen::VectorXd& sites)
   {
     N = n;
     SeedsValid = false;
-    Needed2.assign(static_cast<std::size_t>(n), 0.0);
+    Needed2.assign(static_cast<std::size_t>(n), FirstReach * FirstReach * Domain.area() / static_cast<double>(n));
     numberByPlace(sites);
   }
   X.resize(static_cast<std::size_t>(n));
