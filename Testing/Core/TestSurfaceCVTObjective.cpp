@@ -228,6 +228,47 @@ TEST(SurfaceCVTObjective, FeatureLineSitesStayOnTheirLinesAndShortOfTheirEnds)
   EXPECT_GT(objective.freezeBlockedSites(beyond, pressed, 1.0), 0);
 }
 
+TEST(SurfaceCVTObjective, AnEvaluationAtTheSameSitesReusesTheDiagramUnlessItChanged)
+{
+  const SurfaceDomain sphere = domainOf(icosphere(3));
+  const SurfaceSites sites = randomSurfaceSites(sphere, Density(), 300, 5);
+  SurfaceCVTObjective objective(sphere, Density(), sites.Constraints);
+  const Eigen::VectorXd& x = sites.Positions;
+  Eigen::VectorXd g1, g2;
+  const double f1 = objective.evaluate(x, g1);
+  const Eigen::VectorXd m1 = objective.masses();
+  const long long computed = objective.diagram().statistics().Evaluations;
+  // The same sites: the same results, without computing the diagram again.
+  EXPECT_EQ(objective.evaluate(x, g2), f1);
+  EXPECT_TRUE((g2.array() == g1.array()).all());
+  EXPECT_EQ(objective.diagram().statistics().Evaluations, computed);
+  // The diagram computed elsewhere in between: computed again, and equal
+  // bit for bit (the cells are exact whatever the neighbour lists hold).
+  Eigen::VectorXd y = x;
+  RandomGenerator random(3);
+  for (Eigen::Index k = 0; k < y.size(); ++k)
+  {
+    y[k] += random.uniform(-0.02, 0.02);
+  }
+  objective.retract(y);
+  objective.diagram().compute(y);
+  EXPECT_EQ(objective.evaluate(x, g2), f1);
+  EXPECT_EQ(objective.diagram().statistics().Evaluations, computed + 2);
+  EXPECT_TRUE((g2.array() == g1.array()).all());
+  EXPECT_TRUE((objective.masses().array() == m1.array()).all());
+  // More asked for (the pieces): computed again.
+  RestrictedVoronoiSurface::Request pieces;
+  pieces.Pieces = true;
+  objective.setRequest(pieces);
+  EXPECT_EQ(objective.evaluate(x, g2), f1);
+  EXPECT_EQ(objective.diagram().statistics().Evaluations, computed + 3);
+  EXPECT_FALSE(objective.diagram().cellPieces().empty());
+  // A fresh objective agrees.
+  SurfaceCVTObjective fresh(sphere, Density(), sites.Constraints);
+  EXPECT_EQ(fresh.evaluate(x, g2), f1);
+  EXPECT_TRUE((g2.array() == g1.array()).all());
+}
+
 TEST(SurfaceCVTObjective, RetractAndLloydMapStayOnTheConstraints)
 {
   const SurfaceDomain cylinder = domainOf(openCylinder(32, 8, 1.0, 2.0));
