@@ -9,6 +9,7 @@ add_executable(cvt
   cvt.cxx
   CommandLine.cxx
   DomainReader.cxx
+  PLYHeader.cxx
   ProgressBar.cxx
   VTKMessages.cxx
   vtkCVTOFFReader.cxx)

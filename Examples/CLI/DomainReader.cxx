@@ -1,5 +1,6 @@
 #include "DomainReader.h"
 
+#include "PLYHeader.h"
 #include "VTKMessages.h"
 #include "vtkCVTOFFReader.h"
 
@@ -155,6 +156,14 @@ vtkSmartPointer<vtkPointSet> readPointSet(const std::string& path)
   {
     throw InputError("cannot read '" + path + "': unknown file kind '" + extension +
       "' (cvt reads .vtp .vtu .vtk .stl .obj .ply .off)");
+  }
+  if (extension == ".ply")
+  {
+    const std::string problem = checkPLYFile(path);
+    if (!problem.empty())
+    {
+      throw InputError("cannot read '" + path + "': " + problem);
+    }
   }
   std::string message;
   if (!updateCapturingErrors(reader, message))

@@ -19,6 +19,32 @@ std::string& errorSlot()
   return first;
 }
 
+std::string& warningSlot()
+{
+  static std::string last;
+  return last;
+}
+
+/// The executive's "Algorithm vtkX(0x...) returned failure for request:
+/// vtkInformation (0x...)" and a dump of the request -> "vtkX failed", with
+/// the algorithm's last warning (often its only word on what went wrong).
+std::string plainPipelineFailure(const std::string& text)
+{
+  const std::string prefix = "Algorithm ";
+  if (text.compare(0, prefix.size(), prefix) != 0 ||
+    text.find(" returned failure for request") == std::string::npos)
+  {
+    return text;
+  }
+  const std::size_t end = text.find('(', prefix.size());
+  std::string plain = text.substr(prefix.size(), end - prefix.size()) + " failed";
+  if (!warningSlot().empty())
+  {
+    plain += " (" + warningSlot() + ")";
+  }
+  return plain;
+}
+
 /// "ERROR: In file, line N\nvtkClass (0x...): text\n\n" -> "text".
 std::string plainMessage(const char* formatted)
 {
@@ -45,12 +71,13 @@ public:
   {
     if (errorSlot().empty())
     {
-      errorSlot() = plainMessage(text);
+      errorSlot() = plainPipelineFailure(plainMessage(text));
     }
   }
   void DisplayWarningText(const char* text) override
   {
-    std::fprintf(stderr, "cvt: warning: %s\n", plainMessage(text).c_str());
+    warningSlot() = plainMessage(text);
+    std::fprintf(stderr, "cvt: warning: %s\n", warningSlot().c_str());
   }
   void DisplayGenericWarningText(const char* text) override { this->DisplayWarningText(text); }
   void DisplayText(const char* text) override { std::fprintf(stderr, "%s", text); }
@@ -76,6 +103,7 @@ std::string firstError()
 void clearErrors()
 {
   errorSlot().clear();
+  warningSlot().clear();
 }
 
 } // namespace cvtcli

@@ -379,6 +379,34 @@ class BadInput(unittest.TestCase):
                     "property list uchar int vertex_indices\nend_header\n"
                     "0 0 0\n1 0 0\n0 1 0\n")
         self.assertFails(run("surface", cloud), 2, "3 points and no cells", "point cloud")
+        # PLY files that contradict their header: VTK's parser crashes on
+        # these unless cvt checks them first.
+        ply_header = ("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                      "property float y\nproperty float z\n")
+        no_face_element = path("no_face_element.ply")  # like assimp's issue623.ply
+        with open(no_face_element, "w") as f:
+            f.write(ply_header + "property list uchar uint vertex_indices\nend_header\n"
+                    "0 0 0\n1 0 0\n0 1 0\n")
+        self.assertFails(run("surface", no_face_element), 2, "list property 'vertex_indices'",
+                         "element face")
+        short_line = path("short_line.ply")
+        with open(short_line, "w") as f:
+            f.write(ply_header + "element face 1\nproperty list uchar int vertex_indices\n"
+                    "end_header\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n")
+        self.assertFails(run("surface", short_line), 2, "line 11", "fewer values")
+        short_list = path("short_list.ply")
+        with open(short_list, "w") as f:
+            f.write(ply_header + "element face 1\nproperty list uchar int vertex_indices\n"
+                    "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n")
+        self.assertFails(run("volume", short_list), 2, "line 13", "fewer values")
+        truncated = path("truncated.ply")
+        with open(truncated, "wb") as f:
+            f.write((ply_header.replace("ascii", "binary_little_endian") +
+                     "end_header\n").encode() + bytes(30))
+        self.assertFails(run("surface", truncated), 2, "ends inside item 2", "element 'vertex'")
+        empty_ply = path("empty.ply")
+        open(empty_ply, "w").close()
+        self.assertFails(run("polygon", empty_ply), 2, "the file is empty")
         if os.path.exists(path("missing.xyz")):
             os.remove(path("missing.xyz"))
         self.assertFails(run("polygon", path("missing.xyz")), 2, "cannot open")  # before the kind
