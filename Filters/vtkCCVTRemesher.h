@@ -27,8 +27,9 @@
  * triangle strips split; vertices and lines are ignored (an input with no
  * polygons is an error). Identical points are merged, degenerate and
  * duplicate triangles skipped, orientation made consistent (each component
- * keeps its majority orientation); non-manifold edges or vertices, zero-area
- * triangles and non-finite coordinates are errors.
+ * keeps its majority orientation), non-manifold vertices (pinch points) split
+ * into one vertex per fan, all said in a warning; non-manifold edges,
+ * zero-area triangles and non-finite coordinates are errors.
  * Input 1 (optional): initial sites, any vtkPointSet; its points are
  * projected on the surface. Without it, NumberOfSites sites are drawn with
  * probability proportional to area x rho from RandomSeed, or the input's

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numeric>
 #include <sstream>
+#include <unordered_map>
 
 namespace cvt
 {
@@ -98,6 +99,7 @@ struct SurfaceDomain::Impl
   std::vector<double> LoopLengths;
   std::vector<int> VertexOfInput;
   std::vector<int> InputMultiplicity; // input vertices merged into each domain vertex
+  std::vector<int> SplitSource;       // vertex -> the pinched vertex it copies, or -1
   std::unique_ptr<SurfaceProjection> Projection;
 };
 
@@ -120,6 +122,11 @@ std::string SurfaceDomain::Report::describe() const
   if (DuplicateTriangles > 0)
   {
     parts.push_back("skipped " + plural(DuplicateTriangles, "duplicate triangle"));
+  }
+  if (SplitVertices > 0)
+  {
+    parts.push_back("split " + plural(SplitVertices, "non-manifold vertex", "non-manifold vertices") +
+      " (one copy per fan of triangles)");
   }
   if (ReorientedTriangles > 0)
   {
@@ -526,10 +533,14 @@ SurfaceDomain SurfaceDomain::fromTriangles(
         }
       }
     }
-    std::vector<int> fan(d->Vertices.size(), -1);
-    std::vector<char> pinched(d->Vertices.size(), 0);
-    long long nonManifold = 0;
-    int first = -1;
+    // The first fan met keeps the vertex; every other fan gets a copy.
+    // Splitting is safe: the triangles and the point set stay as they
+    // are, only the pinch point no longer joins fans that share no edge.
+    const std::size_t nv = d->Vertices.size();
+    std::vector<int> fan(nv, -1);
+    std::unordered_map<int, int> copyOfFan; // fan root -> its copy, for the extra fans
+    std::vector<char> pinched(nv, 0);
+    d->SplitSource.assign(nv, -1);
     for (int t = 0; t < nt; ++t)
     {
       for (int k = 0; k < 3; ++k)
@@ -540,23 +551,26 @@ SurfaceDomain SurfaceDomain::fromTriangles(
         {
           fan[v] = root;
         }
-        else if (fan[v] != root && !pinched[v])
+        if (fan[v] == root)
+        {
+          continue;
+        }
+        if (!pinched[v])
         {
           pinched[v] = 1;
-          if (nonManifold++ == 0)
-          {
-            first = v;
-          }
+          ++report.SplitVertices;
         }
+        const auto found = copyOfFan.emplace(root, static_cast<int>(d->Vertices.size()));
+        if (found.second)
+        {
+          // Copied by value first: push_back may reallocate.
+          const Point3 position = d->Vertices[v];
+          d->Vertices.push_back(position);
+          d->InputMultiplicity.push_back(0);
+          d->SplitSource.push_back(v);
+        }
+        d->Triangles[t][k] = found.first->second;
       }
-    }
-    if (nonManifold > 0)
-    {
-      std::ostringstream msg;
-      msg << "the surface has " << plural(nonManifold, "non-manifold vertex", "non-manifold vertices")
-          << " (triangles around it form several fans), the first at ("
-          << d->Vertices[first].transpose() << ")";
-      throw InvalidDomainError(msg.str());
     }
   }
 
@@ -715,6 +729,10 @@ const std::vector<int>& SurfaceDomain::vertexOfInput() const
 {
   return Internals->VertexOfInput;
 }
+const std::vector<int>& SurfaceDomain::splitSource() const
+{
+  return Internals->SplitSource;
+}
 
 std::vector<double> SurfaceDomain::valuesFromInput(const std::vector<double>& inputValues) const
 {
@@ -735,7 +753,17 @@ std::vector<double> SurfaceDomain::valuesFromInput(const std::vector<double>& in
   }
   for (std::size_t v = 0; v < values.size(); ++v)
   {
-    values[v] /= d.InputMultiplicity[v];
+    if (d.SplitSource[v] < 0)
+    {
+      values[v] /= d.InputMultiplicity[v];
+    }
+  }
+  for (std::size_t v = 0; v < values.size(); ++v)
+  {
+    if (d.SplitSource[v] >= 0)
+    {
+      values[v] = values[static_cast<std::size_t>(d.SplitSource[v])];
+    }
   }
   return values;
 }

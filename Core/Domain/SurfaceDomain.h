@@ -11,11 +11,15 @@
 //    is skipped too (its area would count twice);
 //  - inconsistently oriented triangles are flipped to agree with the
 //    majority of their component (the output follows the input's orientation);
+//  - a vertex whose triangles form several fans (a non-manifold vertex, a
+//    pinch point: two cones touching, a boundary loop that touches itself)
+//    is split into one vertex per fan, all at its position (safe: the
+//    triangles and the point set stay; only fans that share no edge are
+//    no longer joined);
 // and rejects, with InvalidDomainError giving counts and the first offender:
 // no triangles, indices out of range, non-finite coordinates, zero-area
 // triangles with three distinct vertices (exact collinearity, CGAL), edges
-// shared by more than two triangles, vertices whose triangles form more than
-// one fan (non-manifold vertices), and non-orientable components.
+// shared by more than two triangles, and non-orientable components.
 //
 // Boundary edges (one incident triangle) form the boundary loops, polylines
 // that follow the triangles' orientation. Closest-point queries on the
@@ -69,6 +73,7 @@ public:
     long long CollapsedTriangles = 0;  ///< a repeated vertex: skipped
     long long DuplicateTriangles = 0;  ///< same vertices as an earlier one: skipped
     long long ReorientedTriangles = 0; ///< flipped to agree with their component
+    long long SplitVertices = 0;       ///< non-manifold vertices split, one copy per fan
     long long Components = 0;          ///< edge-connected components
     long long BoundaryLoops = 0;
 
@@ -132,8 +137,13 @@ public:
   /// Length of each boundary loop.
   double boundaryLength(int loop) const;
 
-  /// Input vertex -> domain vertex (-1 when unused).
+  /// Input vertex -> domain vertex (-1 when unused). A split non-manifold
+  /// vertex's input vertices map to the first copy.
   const std::vector<int>& vertexOfInput() const;
+
+  /// Domain vertex -> the non-manifold vertex it is a copy of (at the same
+  /// position), or -1. Copies come after every other vertex.
+  const std::vector<int>& splitSource() const;
 
   /// Values given per input vertex mapped to the domain's vertices; merged
   /// vertices take the mean of their values. Throws InvalidArgumentError

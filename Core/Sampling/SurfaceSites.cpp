@@ -101,6 +101,23 @@ std::pair<int, int> firstCoincidence(const Eigen::VectorXd& x)
   }
   return { -1, -1 };
 }
+/// The fixed vertices of `curves`, each split non-manifold vertex's copies
+/// (SurfaceDomain::splitSource, at one position) counted once, as the
+/// original: one fixed site serves them all.
+std::vector<int> distinctFixedVertices(const SurfaceDomain& domain, const ConstraintCurves& curves)
+{
+  const std::vector<int>& source = domain.splitSource();
+  std::vector<int> fixed;
+  fixed.reserve(curves.fixedVertices().size());
+  for (int vertex : curves.fixedVertices())
+  {
+    fixed.push_back(source[vertex] >= 0 ? source[vertex] : vertex);
+  }
+  std::sort(fixed.begin(), fixed.end());
+  fixed.erase(std::unique(fixed.begin(), fixed.end()), fixed.end());
+  return fixed;
+}
+
 } // namespace
 
 std::vector<int> surfaceCorners(const SurfaceDomain& domain, double cornerDefect)
@@ -188,7 +205,7 @@ SurfaceSites randomSurfaceSites(const SurfaceDomain& domain, const ConstraintCur
       measure[c][k + 1] = measure[c][k] + w * (v[b] - v[a]).norm();
     }
   }
-  const std::vector<int>& fixedVertices = curves.fixedVertices();
+  const std::vector<int> fixedVertices = distinctFixedVertices(domain, curves);
   const long long fixedSites = static_cast<long long>(fixedVertices.size());
   std::vector<long long> perCurve(static_cast<std::size_t>(nc), 0);
   long long boundarySites = 0, curveSites = 0;
@@ -229,6 +246,9 @@ SurfaceSites randomSurfaceSites(const SurfaceDomain& domain, const ConstraintCur
   {
     sites.Positions.segment<3>(3 * next) = v[corner];
     sites.Constraints[next++] = FixedSite;
+  }
+  for (int corner : curves.fixedVertices())
+  {
     isFixed[corner] = 1;
   }
   for (int c = 0; c < nc; ++c)
@@ -325,23 +345,34 @@ SurfaceSites vertexSurfaceSites(const SurfaceDomain& domain, double cornerDefect
 SurfaceSites vertexSurfaceSites(const SurfaceDomain& domain, const ConstraintCurves& curves)
 {
   const std::vector<Point3>& v = domain.vertices();
+  const std::vector<int>& source = domain.splitSource();
+  // Copies of a split non-manifold vertex come last and share its position:
+  // one site (the original's) for them all.
+  std::size_t originals = v.size();
+  while (originals > 0 && source[originals - 1] >= 0)
+  {
+    --originals;
+  }
+  const auto siteOf = [&source](int vertex) { return source[vertex] >= 0 ? source[vertex] : vertex; };
   SurfaceSites sites;
-  sites.Positions.resize(3 * static_cast<Eigen::Index>(v.size()));
-  for (std::size_t i = 0; i < v.size(); ++i)
+  sites.Positions.resize(3 * static_cast<Eigen::Index>(originals));
+  for (std::size_t i = 0; i < originals; ++i)
   {
     sites.Positions.segment<3>(3 * static_cast<Eigen::Index>(i)) = v[i];
   }
-  sites.Constraints.assign(v.size(), FreeSite);
+  sites.Constraints.assign(originals, FreeSite);
   for (int c = 0; c < curves.size(); ++c)
   {
     for (int vertex : curves.vertices(c))
     {
-      sites.Constraints[vertex] = c;
+      int& constraint = sites.Constraints[siteOf(vertex)];
+      // A site on two curves (through two copies) can follow neither.
+      constraint = constraint == FreeSite || constraint == c ? c : FixedSite;
     }
   }
   for (int vertex : curves.fixedVertices())
   {
-    sites.Constraints[vertex] = FixedSite;
+    sites.Constraints[siteOf(vertex)] = FixedSite;
   }
   return sites;
 }

@@ -200,21 +200,6 @@ TEST(SurfaceDomain, BadInputsAreReported)
   fin.Triangles = { { 0, 1, 2 }, { 1, 0, 3 }, { 0, 1, 4 } };
   EXPECT_NE(errorOf(fin).find("1 non-manifold edge"), std::string::npos) << errorOf(fin);
 
-  // Two spheres touching at one vertex: a pinch point.
-  TriangleSurface pinch = icosphere(0);
-  const TriangleSurface second = icosphere(0);
-  const int offset = static_cast<int>(pinch.Points.size());
-  const Point3 shift = 2.0 * pinch.Points[0];
-  for (const Point3& p : second.Points)
-  {
-    pinch.Points.push_back(-p + shift); // point reflection: its vertex 0 lands on ours
-  }
-  for (Triangle t : second.Triangles)
-  {
-    pinch.Triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
-  }
-  EXPECT_NE(errorOf(pinch).find("1 non-manifold vertex"), std::string::npos) << errorOf(pinch);
-
   // A Moebius strip.
   TriangleSurface moebius;
   const int n = 12;
@@ -240,6 +225,75 @@ TEST(SurfaceDomain, BadInputsAreReported)
     moebius.Triangles.push_back({ a, d, b });
   }
   EXPECT_NE(errorOf(moebius).find("not orientable"), std::string::npos) << errorOf(moebius);
+}
+
+// Non-manifold vertices (pinch points) are split into one vertex per fan.
+TEST(SurfaceDomain, PinchedVerticesAreSplit)
+{
+  // Two spheres touching at one vertex.
+  TriangleSurface pinch = icosphere(0);
+  const TriangleSurface second = icosphere(0);
+  const int offset = static_cast<int>(pinch.Points.size());
+  const Point3 shift = 2.0 * pinch.Points[0];
+  for (const Point3& p : second.Points)
+  {
+    pinch.Points.push_back(-p + shift); // point reflection: its vertex 0 lands on ours
+  }
+  for (Triangle t : second.Triangles)
+  {
+    pinch.Triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
+  }
+  const SurfaceDomain spheres = domainOf(pinch);
+  EXPECT_EQ(spheres.report().MergedVertices, 1);
+  EXPECT_EQ(spheres.report().SplitVertices, 1);
+  EXPECT_EQ(spheres.numberOfVertices(), 24); // merged, then split again
+  EXPECT_EQ(spheres.report().Components, 2);
+  EXPECT_TRUE(spheres.isClosed());
+  EXPECT_NEAR(spheres.area(), 2.0 * domainOf(second).area(), 1e-12);
+  EXPECT_NE(spheres.report().describe().find("split 1 non-manifold vertex"), std::string::npos)
+    << spheres.report().describe();
+  // Every vertex's triangles form one fan: each vertex has as many
+  // incident triangles as a manifold icosahedron's (5).
+  std::vector<int> incident(24, 0);
+  for (const Triangle& t : spheres.triangles())
+  {
+    for (int v : t)
+    {
+      ++incident[v];
+    }
+  }
+  for (int count : incident)
+  {
+    EXPECT_EQ(count, 5);
+  }
+  // Per-vertex input values: the copy takes the value of the vertex it copies.
+  std::vector<double> values(pinch.Points.size());
+  for (std::size_t v = 0; v < values.size(); ++v)
+  {
+    values[v] = pinch.Points[v].x() + 2.0 * pinch.Points[v].y();
+  }
+  const std::vector<double> mapped = spheres.valuesFromInput(values);
+  for (std::size_t v = 0; v < mapped.size(); ++v)
+  {
+    const Point3& p = spheres.vertices()[v];
+    EXPECT_NEAR(mapped[v], p.x() + 2.0 * p.y(), 1e-15) << v;
+  }
+
+  // A plate with two square holes touching at one corner: each of the
+  // pinch's two fans holds one edge of each hole, so the holes' boundary is
+  // one loop of 8 segments that passes the pinch point twice, once per copy.
+  const SurfaceDomain holes = domainOf(plate(6, { 14, 21 }));
+  EXPECT_EQ(holes.report().SplitVertices, 1);
+  ASSERT_EQ(holes.boundaryLoops().size(), 2u);
+  const std::vector<int>& inner = holes.boundaryLoops()[1];
+  ASSERT_EQ(inner.size(), 8u);
+  EXPECT_NEAR(holes.boundaryLength(1), 8.0 / 6.0, 1e-14);
+  int atPinch = 0;
+  for (int v : inner)
+  {
+    atPinch += (holes.vertices()[v] - Point3(0.5, 0.5, 0.0)).norm() < 1e-15;
+  }
+  EXPECT_EQ(atPinch, 2);
 }
 
 TEST(SurfaceDomain, BoundaryLoops)

@@ -211,6 +211,29 @@ TEST(SurfaceRemesher, OpenSurfacesKeepTheirBoundaryLoops)
   }
 }
 
+// Two square holes touching at one corner: the pinch point is split in the
+// domain (one copy per fan), and its two copies, both boundary corners,
+// get one fixed site, not two that coincide.
+TEST(SurfaceRemesher, PinchedBoundaryCornerGetsOneSite)
+{
+  const SurfaceDomain pinched = domainOf(plate(10, { 44, 55 }));
+  ASSERT_EQ(pinched.report().SplitVertices, 1);
+  ASSERT_EQ(pinched.numberOfVertices(), 122);
+  SurfaceRemeshParameters parameters;
+  parameters.NumberOfSites = 600;
+  parameters.MaximumIterations = 30;
+  parameters.CornerDefect = M_PI / 4;
+  const SurfaceRemeshResult random = remeshSurface(pinched, Density(), parameters);
+  // 4 outer corners, 4 + 4 hole corners, one of them shared.
+  EXPECT_EQ(random.FixedSites, 11);
+  EXPECT_EQ(random.Sites.size(), 600);
+
+  parameters.Initial = SurfaceRemeshParameters::InitialSites::MeshVertices;
+  const SurfaceRemeshResult vertices = remeshSurface(pinched, Density(), parameters);
+  EXPECT_EQ(vertices.Sites.size(), 121); // one site per distinct vertex position
+  EXPECT_EQ(vertices.FixedSites, 11);
+}
+
 TEST(SurfaceRemesher, CubeKeepsItsTwelveEdgesAndEightCorners)
 {
   const SurfaceDomain box = domainOf(cube(4));
