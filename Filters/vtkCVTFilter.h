@@ -29,7 +29,9 @@
  *  - polygons and/or closed polyline loops (a polyline is closed when its
  *    first and last points coincide; loose line segments are chained into
  *    loops). Loops may be convex or not; a loop inside another is a hole, a
- *    loop inside a hole an island; or
+ *    loop inside a hole an island; a loop through one point twice is split
+ *    there (this undoes the "keyhole" encoding of a polygon with a hole as
+ *    one loop; zero-area bridges and spikes are dropped); or
  *  - a triangle mesh (polygons sharing edges, e.g. from vtkDelaunay2D or
  *    vtkTriangleFilter): the domain is the area it covers. With
  *    DensityArrayName such a mesh carries a piecewise-linear density.

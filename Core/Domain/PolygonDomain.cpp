@@ -156,7 +156,7 @@ bool edgesConflict(const IndexedLoops& in, int la, int ka, int lb, int kb)
   const IndexedLoops& in, int la, int ka, int lb, int kb, const char* verb)
 {
   std::ostringstream out;
-  if (la == lb)
+  if (in.NameLoop(la) == in.NameLoop(lb)) // also two pieces of one given loop
   {
     out << in.NameLoop(la) << " intersects itself: ";
   }
@@ -166,6 +166,69 @@ bool edgesConflict(const IndexedLoops& in, int la, int ka, int lb, int kb)
   }
   out << nameEdge(in, la, ka) << " " << verb << " " << nameEdge(in, lb, kb);
   throw InvalidDomainError(out.str());
+}
+
+/// A loop that passes one point twice, split there into two loops, until
+/// no piece repeats a point; pieces of two vertices are dropped. This
+/// undoes the "keyhole" encoding of a polygon with holes as one loop (the
+/// outer boundary, a bridge edge to the hole, the hole, the bridge back),
+/// which OBJ and GIS exports use: the bridge has no area, so the region is
+/// unchanged (pieces cut off by a split with all their vertices on one line
+/// are dropped too). `kept` indexes `loop` (no consecutive duplicates); the
+/// pieces index it too. A loop that touches itself at a point (a figure eight) is
+/// split as well, and the validation then reports its two pieces touching.
+std::vector<std::vector<int>> splitAtRepeatedPoints(const PolygonLoop& loop, const std::vector<int>& kept)
+{
+  // Distinct points (a piece repeats none), so the first two span a line.
+  const auto collinearLoop = [&loop](const std::vector<int>& piece) {
+    for (std::size_t k = 2; k < piece.size(); ++k)
+    {
+      if (orient(loop[piece[0]], loop[piece[1]], loop[piece[k]]) != CGAL::COLLINEAR)
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  std::vector<std::vector<int>> pieces, pending{ kept };
+  while (!pending.empty())
+  {
+    std::vector<int> piece = std::move(pending.back());
+    pending.pop_back();
+    // The first repeated point: sort positions, compare neighbours.
+    std::vector<int> order(piece.size());
+    std::iota(order.begin(), order.end(), 0);
+    const auto position = [&](int i) -> const Point2& { return loop[piece[i]]; };
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      return std::make_tuple(position(a).x(), position(a).y(), a) <
+        std::make_tuple(position(b).x(), position(b).y(), b);
+    });
+    int first = -1, second = -1;
+    for (std::size_t k = 1; k < order.size(); ++k)
+    {
+      if (position(order[k]) == position(order[k - 1]) && (first < 0 || order[k - 1] < first))
+      {
+        first = order[k - 1];
+        second = order[k];
+      }
+    }
+    if (first < 0)
+    {
+      if (piece.size() >= 3 && (piece.size() == kept.size() || !collinearLoop(piece)))
+      {
+        pieces.push_back(std::move(piece));
+      }
+      continue;
+    }
+    // piece[first .. second) and piece[second ..] + piece[.. first).
+    std::vector<int> inner(piece.begin() + first, piece.begin() + second);
+    std::vector<int> outer(piece.begin() + second, piece.end());
+    outer.insert(outer.end(), piece.begin(), piece.begin() + first);
+    pending.push_back(std::move(outer));
+    pending.push_back(std::move(inner));
+  }
+  std::reverse(pieces.begin(), pieces.end());
+  return pieces;
 }
 
 LoopTriangulation triangulateLoopsUnguarded(const IndexedLoops& in);
@@ -240,7 +303,7 @@ LoopTriangulation triangulateLoopsUnguarded(const IndexedLoops& in)
       const auto [l0, k0] = all[i - 1];
       const auto [l1, k1] = all[i];
       std::ostringstream out;
-      if (l0 == l1)
+      if (in.NameLoop(l0) == in.NameLoop(l1))
       {
         out << in.NameLoop(l1) << " touches itself: ";
       }
@@ -350,7 +413,7 @@ LoopTriangulation triangulateLoopsUnguarded(const IndexedLoops& in)
         if (onSegment(pts[loop[k]], pts[loop[(k + 1) % n]], p))
         {
           std::ostringstream out;
-          if (l == lv)
+          if (in.NameLoop(l) == in.NameLoop(lv))
           {
             out << in.NameLoop(l) << " touches itself: ";
           }
@@ -1121,7 +1184,6 @@ PolygonDomain::PolygonDomain(const std::vector<PolygonLoop>& loops)
   auto impl = std::make_shared<Impl>();
   IndexedLoops in;
   in.Points = &impl->Vertices;
-  in.Loops.resize(loops.size());
   for (int l = 0; l < static_cast<int>(loops.size()); ++l)
   {
     const PolygonLoop& loop = loops[l];
@@ -1134,41 +1196,56 @@ PolygonDomain::PolygonDomain(const std::vector<PolygonLoop>& loops)
         throw InvalidDomainError(out.str());
       }
     }
-    const std::size_t first = impl->Vertices.size();
+    // The loop without consecutive and closing duplicates, by input index.
+    std::vector<int> kept;
     for (int k = 0; k < static_cast<int>(loop.size()); ++k)
     {
-      if (impl->Vertices.size() > first && impl->Vertices.back() == loop[k])
+      if (kept.empty() || loop[kept.back()] != loop[k])
       {
-        continue; // consecutive duplicate
+        kept.push_back(k);
       }
-      impl->Vertices.push_back(loop[k]);
-      impl->Sources.push_back({ l, k });
     }
-    while (impl->Vertices.size() > first + 1 && impl->Vertices.back() == impl->Vertices[first])
+    while (kept.size() > 1 && loop[kept.back()] == loop[kept.front()])
     {
-      impl->Vertices.pop_back(); // closing duplicate
-      impl->Sources.pop_back();
+      kept.pop_back();
     }
-    const std::size_t distinct = impl->Vertices.size() - first;
-    if (distinct < 3)
+    if (kept.size() < 3)
     {
       std::ostringstream out;
-      out << "loop " << l << " has " << distinct << " distinct vertices (" << loop.size()
+      out << "loop " << l << " has " << kept.size() << " distinct vertices (" << loop.size()
           << " given), at least 3 are needed";
       throw InvalidDomainError(out.str());
     }
-    in.Loops[l].resize(distinct);
-    std::iota(in.Loops[l].begin(), in.Loops[l].end(), static_cast<int>(first));
+    std::vector<std::vector<int>> pieces = splitAtRepeatedPoints(loop, kept);
+    if (pieces.empty())
+    {
+      throw InvalidDomainError("loop " + std::to_string(l) +
+        " has zero area: it only goes back and forth between its points");
+    }
+    for (std::vector<int>& piece : pieces)
+    {
+      const int first = static_cast<int>(impl->Vertices.size());
+      for (int k : piece)
+      {
+        impl->Vertices.push_back(loop[k]);
+        impl->Sources.push_back({ l, k });
+      }
+      in.Loops.emplace_back(piece.size());
+      std::iota(in.Loops.back().begin(), in.Loops.back().end(), first);
+    }
   }
   const Impl& self = *impl;
-  in.NameLoop = [](int l) { return "loop " + std::to_string(l); };
+  // Named as given: a split loop's pieces keep their input loop's number.
+  in.NameLoop = [&self, &in](int l) {
+    return "loop " + std::to_string(self.Sources[in.Loops[l][0]].Loop);
+  };
   in.NameVertex = [&self, &in](int l, int k) {
-    return "loop " + std::to_string(l) + " vertex " +
-      std::to_string(self.Sources[in.Loops[l][k]].Vertex);
+    const VertexSource& source = self.Sources[in.Loops[l][k]];
+    return "loop " + std::to_string(source.Loop) + " vertex " + std::to_string(source.Vertex);
   };
   LoopTriangulation lt = triangulateLoops(in);
 
-  for (std::size_t l = 0; l < loops.size(); ++l)
+  for (std::size_t l = 0; l < in.Loops.size(); ++l)
   {
     PolygonLoop loop;
     for (int idx : in.Loops[l])

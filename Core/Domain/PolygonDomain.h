@@ -4,10 +4,12 @@
 // an even number it bounds another component (an island in a lake). The
 // domain is the closed region of odd winding depth. Orientation is
 // normalised on construction (outer boundaries counter-clockwise, holes
-// clockwise) and validated: every loop has >= 3 distinct vertices and
-// positive area, no loop self-intersects or touches another (no shared
-// vertex, no vertex on another edge, no overlapping collinear edges),
-// coordinates are finite. Problems are reported by InvalidDomainError naming
+// clockwise) and validated: a loop through one point twice is first split
+// there into two loops (the "keyhole" encoding of a polygon with a hole as
+// one loop; split-off pieces without area, the bridge, are dropped); then
+// every loop has >= 3 distinct vertices and positive area, no loop
+// self-intersects or touches another (no shared vertex, no vertex on
+// another edge, no overlapping collinear edges), coordinates are finite. Problems are reported by InvalidDomainError naming
 // the loop and vertex.
 //
 // The domain keeps a constrained Delaunay triangulation of its loops (CGAL,

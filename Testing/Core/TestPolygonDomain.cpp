@@ -442,6 +442,37 @@ TEST(PolygonDomain, OrientationIsNormalised)
   EXPECT_EQ(two.convexParts().size(), 2u);
 }
 
+// A polygon with a hole written as one "keyhole" loop (outer boundary,
+// bridge to the hole, the hole, the bridge back), as OBJ and GIS exports
+// do: the outer loop and the hole, the bridge gone.
+TEST(PolygonDomain, KeyholeLoopBecomesOuterBoundaryAndHole)
+{
+  const PolygonLoop keyhole = { { 0, 0 }, { 4, 0 }, { 4, 4 }, { 0, 4 }, { 0, 2 }, { 1, 2 }, { 1, 3 },
+    { 3, 3 }, { 3, 1 }, { 1, 1 }, { 1, 2 }, { 0, 2 } };
+  const PolygonDomain domain({ keyhole });
+  EXPECT_DOUBLE_EQ(domain.area(), 16.0 - 4.0);
+  ASSERT_EQ(domain.loops().size(), 2u);
+  EXPECT_EQ(domain.loops()[0].size(), 5u); // the square, through the bridge's end (0, 2)
+  EXPECT_EQ(domain.loops()[1].size(), 5u); // the hole, through the bridge's end (1, 2)
+  EXPECT_GT(signedArea(domain.loops()[0]), 0.0);
+  EXPECT_LT(signedArea(domain.loops()[1]), 0.0);
+  EXPECT_TRUE(domain.contains({ 0.5, 2.0 }));  // where the bridge was
+  EXPECT_FALSE(domain.contains({ 2.0, 2.0 })); // in the hole
+  // Sources still name the given loop's vertices.
+  for (const PolygonDomain::VertexSource& source : domain.triangulationVertexSources())
+  {
+    EXPECT_EQ(source.Loop, 0);
+    EXPECT_EQ(keyhole[source.Vertex], domain.triangulationVertices()[&source - &domain.triangulationVertexSources()[0]]);
+  }
+  // A spike (there and back along one line) adds nothing.
+  const PolygonDomain spiked({ { { 0, 0 }, { 2, 0 }, { 3, 0 }, { 2, 0 }, { 2, 2 }, { 0, 2 } } });
+  EXPECT_DOUBLE_EQ(spiked.area(), 4.0);
+  EXPECT_EQ(spiked.loops().size(), 1u);
+  // A figure eight stays an error: its two halves touch.
+  expectInvalid({ { { 0, 0 }, { 2, 1 }, { 4, 0 }, { 4, 2 }, { 2, 1 }, { 0, 2 } } },
+    { "loop 0 touches itself" });
+}
+
 TEST(PolygonDomain, DuplicateVerticesAreDroppedAndSourcesKept)
 {
   PolygonDomain d({ { { 0, 0 }, { 0, 0 }, { 2, 0 }, { 2, 2 }, { 2, 2 }, { 2, 2 }, { 0, 2 }, { 0, 0 } } });
@@ -961,11 +992,73 @@ bool segmentsMeetInt(const Point2& a, const Point2& b, const Point2& c, const Po
   return onSegmentInt(a, b, c) || onSegmentInt(a, b, d) || onSegmentInt(c, d, a) || onSegmentInt(c, d, b);
 }
 
-/// Brute force, O(n^2): loops (after dropping consecutive and closing
-/// duplicates) have >= 3 vertices, are not flat, and no two edges meet
-/// except consecutive edges at their shared vertex without folding back.
-bool validByBruteForce(std::vector<PolygonLoop> loops)
+/// A loop through a point twice is two loops (PolygonDomain undoes keyhole
+/// bridges so): split at the repeated point with the smallest first index,
+/// recursively; split-off pieces with fewer than 3 points or all on one
+/// line (a bridge, a spike) have no area and are dropped.
+void splitLoop(const PolygonLoop& loop, bool whole, std::vector<PolygonLoop>& out)
 {
+  for (std::size_t i = 0; i < loop.size(); ++i)
+  {
+    for (std::size_t j = i + 1; j < loop.size(); ++j)
+    {
+      if (loop[i] == loop[j])
+      {
+        splitLoop(PolygonLoop(loop.begin() + i, loop.begin() + j), false, out);
+        PolygonLoop rest(loop.begin() + j, loop.end());
+        rest.insert(rest.end(), loop.begin(), loop.begin() + i);
+        splitLoop(rest, false, out);
+        return;
+      }
+    }
+  }
+  bool flat = loop.size() < 3;
+  if (!flat && !whole)
+  {
+    flat = true;
+    for (std::size_t k = 2; k < loop.size() && flat; ++k)
+    {
+      flat = orientInt(loop[0], loop[1], loop[k]) == 0;
+    }
+  }
+  if (whole || !flat)
+  {
+    out.push_back(loop);
+  }
+}
+
+/// Brute force, O(n^2): loops (after dropping consecutive and closing
+/// duplicates, and splitting at repeated points) have >= 3 vertices, are
+/// not flat, and no two edges meet except consecutive edges at their shared
+/// vertex without folding back.
+bool validByBruteForce(std::vector<PolygonLoop> given)
+{
+  std::vector<PolygonLoop> loops;
+  for (PolygonLoop& loop : given)
+  {
+    PolygonLoop clean;
+    for (const Point2& v : loop)
+    {
+      if (clean.empty() || clean.back() != v)
+      {
+        clean.push_back(v);
+      }
+    }
+    while (clean.size() > 1 && clean.back() == clean.front())
+    {
+      clean.pop_back();
+    }
+    if (clean.size() < 3)
+    {
+      return false;
+    }
+    const std::size_t before = loops.size();
+    splitLoop(clean, true, loops);
+    if (loops.size() == before)
+    {
+      return false; // only bridges
+    }
+  }
   for (PolygonLoop& loop : loops)
   {
     PolygonLoop clean;
