@@ -28,8 +28,9 @@
  * polygons is an error). Identical points are merged, degenerate and
  * duplicate triangles skipped, orientation made consistent (each component
  * keeps its majority orientation), non-manifold vertices (pinch points) split
- * into one vertex per fan, all said in a warning; non-manifold edges,
- * zero-area triangles and non-finite coordinates are errors.
+ * into one vertex per fan, zero-area triangles with three collinear vertices
+ * absorbed by their neighbour, all said in a warning; non-manifold edges and
+ * non-finite coordinates are errors.
  * Input 1 (optional): initial sites, any vtkPointSet; its points are
  * projected on the surface. Without it, NumberOfSites sites are drawn with
  * probability proportional to area x rho from RandomSeed, or the input's

@@ -1,9 +1,8 @@
 #include "Domain/SurfaceDomain.h"
 
 #include "Common/Errors.h"
+#include "Domain/DegenerateTriangleRepair.h"
 #include "Domain/SurfaceProjection.h"
-
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +14,6 @@ namespace cvt
 {
 namespace
 {
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 // "1 triangle", "2 triangles"; `many` overrides the regular plural.
 std::string plural(long long count, const char* one, const char* many = nullptr)
@@ -122,6 +120,11 @@ std::string SurfaceDomain::Report::describe() const
   if (DuplicateTriangles > 0)
   {
     parts.push_back("skipped " + plural(DuplicateTriangles, "duplicate triangle"));
+  }
+  if (RepairedDegenerateTriangles > 0)
+  {
+    parts.push_back("removed " + plural(RepairedDegenerateTriangles, "zero-area triangle") +
+      " with three collinear vertices (its neighbour split at the middle vertex)");
   }
   if (SplitVertices > 0)
   {
@@ -294,7 +297,12 @@ SurfaceDomain SurfaceDomain::fromTriangles(
     throw InvalidDomainError("the surface is empty: all " +
       plural(report.InputTriangles, "triangle") + " have a repeated vertex");
   }
-  // Vertices only collapsed triangles used are unused now: drop them too.
+  // Zero-area triangles with three distinct, collinear vertices: merged
+  // into their neighbour where that keeps the surface (Domain/
+  // DegenerateTriangleRepair.h); the rest are reported below.
+  report.RepairedDegenerateTriangles = removeDegenerateTriangles(d->Vertices, d->Triangles, inputIndex);
+  // Vertices only collapsed (or removed degenerate) triangles used are
+  // unused now: drop them too.
   {
     std::vector<int> newIndex(d->Vertices.size(), -1);
     std::vector<Point3> kept;
@@ -344,11 +352,7 @@ SurfaceDomain SurfaceDomain::fromTriangles(
     for (std::size_t t = 0; t < d->Triangles.size(); ++t)
     {
       const Triangle& tri = d->Triangles[t];
-      const Point3 &a = d->Vertices[tri[0]], &b = d->Vertices[tri[1]], &c = d->Vertices[tri[2]];
-      const bool collinear = CGAL::collinear(Kernel::Point_3(a.x(), a.y(), a.z()),
-        Kernel::Point_3(b.x(), b.y(), b.z()), Kernel::Point_3(c.x(), c.y(), c.z()));
-      // A cross product that underflows to zero gives no normal either.
-      if (collinear || (b - a).cross(c - a).squaredNorm() == 0.0)
+      if (isDegenerateTriangle(d->Vertices[tri[0]], d->Vertices[tri[1]], d->Vertices[tri[2]]))
       {
         if (degenerate++ == 0)
         {
@@ -359,7 +363,8 @@ SurfaceDomain SurfaceDomain::fromTriangles(
     if (degenerate > 0)
     {
       throw InvalidDomainError("the surface has " + plural(degenerate, "degenerate triangle") +
-        " (zero area, three distinct collinear vertices), the first is input triangle " +
+        " (zero area, three distinct collinear vertices) that no neighbour can absorb (on a "
+        "non-manifold edge, or in a chain of them), the first is input triangle " +
         std::to_string(first));
     }
   }

@@ -11,14 +11,17 @@
 //    is skipped too (its area would count twice);
 //  - inconsistently oriented triangles are flipped to agree with the
 //    majority of their component (the output follows the input's orientation);
+//  - a zero-area triangle with three distinct, collinear vertices is
+//    removed and its neighbour across the long edge split at the middle
+//    vertex (safe: the same points are covered; DegenerateTriangleRepair.h);
 //  - a vertex whose triangles form several fans (a non-manifold vertex, a
 //    pinch point: two cones touching, a boundary loop that touches itself)
 //    is split into one vertex per fan, all at its position (safe: the
 //    triangles and the point set stay; only fans that share no edge are
 //    no longer joined);
 // and rejects, with InvalidDomainError giving counts and the first offender:
-// no triangles, indices out of range, non-finite coordinates, zero-area
-// triangles with three distinct vertices (exact collinearity, CGAL), edges
+// no triangles, indices out of range, non-finite coordinates, degenerate
+// triangles that could not be removed so (on a non-manifold edge), edges
 // shared by more than two triangles, and non-orientable components.
 //
 // Boundary edges (one incident triangle) form the boundary loops, polylines
@@ -74,6 +77,7 @@ public:
     long long DuplicateTriangles = 0;  ///< same vertices as an earlier one: skipped
     long long ReorientedTriangles = 0; ///< flipped to agree with their component
     long long SplitVertices = 0;       ///< non-manifold vertices split, one copy per fan
+    long long RepairedDegenerateTriangles = 0; ///< zero-area, collinear: absorbed by a neighbour
     long long Components = 0;          ///< edge-connected components
     long long BoundaryLoops = 0;
 

@@ -184,9 +184,11 @@ TEST(SurfaceDomain, BadInputsAreReported)
   nan.Points[4].y() = std::nan("");
   EXPECT_NE(errorOf(nan).find("vertex 4 has a non-finite coordinate"), std::string::npos);
 
+  // A collinear triangle whose long edge three triangles share: no
+  // neighbour can absorb it.
   TriangleSurface collinear;
-  collinear.Points = { { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 0, 1, 0 } };
-  collinear.Triangles = { { 0, 1, 3 }, { 0, 2, 1 } };
+  collinear.Points = { { 0, 0, 0 }, { 2, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 1, -1, 1 } };
+  collinear.Triangles = { { 2, 0, 1 }, { 1, 0, 3 }, { 0, 1, 4 } };
   EXPECT_NE(errorOf(collinear).find("1 degenerate triangle"), std::string::npos) << errorOf(collinear);
 
   TriangleSurface allCollapsed;
@@ -225,6 +227,46 @@ TEST(SurfaceDomain, BadInputsAreReported)
     moebius.Triangles.push_back({ a, d, b });
   }
   EXPECT_NE(errorOf(moebius).find("not orientable"), std::string::npos) << errorOf(moebius);
+}
+
+// A zero-area sliver (three collinear vertices, as T-junction repairs in
+// CAD exports leave them) is removed: the triangle across its long edge is
+// split at the middle vertex, and the surface stays closed with its area.
+TEST(SurfaceDomain, CollinearSliverIsAbsorbedByItsNeighbour)
+{
+  const SurfaceDomain clean = domainOf(cube(2));
+  TriangleSurface s{ clean.vertices(), clean.triangles() };
+  // Triangle 0 = (p, q, r) split at the midpoint m of p-q (exact: the cube's
+  // coordinates are -1, 0, 1), and the sliver (p, q, m) between its two
+  // halves and the neighbour across p-q.
+  const Triangle t = s.Triangles[0];
+  const int p = t[0], q = t[1], r = t[2];
+  const int m = static_cast<int>(s.Points.size());
+  s.Points.push_back(0.5 * (s.Points[p] + s.Points[q]));
+  s.Triangles[0] = { p, m, r };
+  s.Triangles.push_back({ m, q, r });
+  s.Triangles.push_back({ p, q, m });
+  const SurfaceDomain repaired = domainOf(s);
+  EXPECT_EQ(repaired.report().RepairedDegenerateTriangles, 1);
+  EXPECT_NE(repaired.report().describe().find("removed 1 zero-area triangle"), std::string::npos)
+    << repaired.report().describe();
+  EXPECT_EQ(repaired.numberOfTriangles(), static_cast<Eigen::Index>(s.Triangles.size()));
+  EXPECT_TRUE(repaired.isClosed());
+  EXPECT_EQ(repaired.report().Components, 1);
+  EXPECT_EQ(repaired.report().ReorientedTriangles, 0);
+  EXPECT_NEAR(repaired.area(), 24.0, 1e-12);
+  for (double a : repaired.areas())
+  {
+    EXPECT_GT(a, 0.0);
+  }
+  // The same sliver on the boundary of an open surface is just dropped.
+  TriangleSurface open = s;
+  open.Triangles.erase(open.Triangles.begin() + 1, open.Triangles.end() - 2); // the two halves, the sliver
+  const SurfaceDomain boundary = domainOf(open);
+  EXPECT_EQ(boundary.report().RepairedDegenerateTriangles, 1);
+  EXPECT_EQ(boundary.numberOfTriangles(), 2);
+  ASSERT_EQ(boundary.boundaryLoops().size(), 1u);
+  EXPECT_EQ(boundary.boundaryLoops()[0].size(), 4u); // p, m, q, r
 }
 
 // Non-manifold vertices (pinch points) are split into one vertex per fan.
