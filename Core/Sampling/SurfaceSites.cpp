@@ -233,6 +233,14 @@ SurfaceSites randomSurfaceSites(const SurfaceDomain& domain, const ConstraintCur
         << curves.numberOfFeatureLines() << " feature line(s) take " << fixedSites + curveSites
         << " of the " << count
         << " sites (one per fixed vertex, at least 3 per closed curve) and leave none for the interior";
+    if (curves.numberOfFeatureLines() > 0)
+    {
+      msg << ": use more sites, or fewer feature lines (a larger feature angle; 0 keeps none)";
+    }
+    else
+    {
+      msg << ": use more sites";
+    }
     throw InvalidSitesError(msg.str());
   }
 

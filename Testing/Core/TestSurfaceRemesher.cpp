@@ -385,6 +385,26 @@ TEST(SurfaceRemesher, BadParameters)
   crowded.NumberOfSites = 8;
   crowded.CornerDefect = M_PI / 4;
   EXPECT_THROW(remeshSurface(domainOf(cube(4)), Density(), crowded), InvalidSitesError);
+  // The message says what to change: more sites, and with feature lines
+  // also the feature angle.
+  const auto messageOf = [](const SurfaceDomain& domain, const SurfaceRemeshParameters& p) {
+    try
+    {
+      remeshSurface(domain, Density(), p);
+    }
+    catch (const InvalidSitesError& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string crowdedMessage = messageOf(domainOf(cube(4)), crowded);
+  EXPECT_NE(crowdedMessage.find("too few sites"), std::string::npos) << crowdedMessage;
+  EXPECT_NE(crowdedMessage.find("use more sites, or fewer feature lines (a larger feature angle"),
+    std::string::npos) << crowdedMessage;
+  const std::string fewMessage = messageOf(holes, few);
+  EXPECT_NE(fewMessage.find(": use more sites"), std::string::npos) << fewMessage;
+  EXPECT_EQ(fewMessage.find("feature angle"), std::string::npos) << fewMessage;
   // A density with the wrong number of vertex values.
   EXPECT_THROW(remeshSurface(sphere, Density::piecewiseLinear({ 1.0, 2.0 }), SurfaceRemeshParameters()),
     InvalidDensityError);
