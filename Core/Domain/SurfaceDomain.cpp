@@ -301,6 +301,11 @@ SurfaceDomain SurfaceDomain::fromTriangles(
   // into their neighbour where that keeps the surface (Domain/
   // DegenerateTriangleRepair.h); the rest are reported below.
   report.RepairedDegenerateTriangles = removeDegenerateTriangles(d->Vertices, d->Triangles, inputIndex);
+  if (d->Triangles.empty())
+  {
+    throw InvalidDomainError("the surface has no area: all its " +
+      plural(report.InputTriangles, "triangle") + " are degenerate (three collinear vertices)");
+  }
   // Vertices only collapsed (or removed degenerate) triangles used are
   // unused now: drop them too.
   {

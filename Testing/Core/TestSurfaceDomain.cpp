@@ -191,6 +191,12 @@ TEST(SurfaceDomain, BadInputsAreReported)
   collinear.Triangles = { { 2, 0, 1 }, { 1, 0, 3 }, { 0, 1, 4 } };
   EXPECT_NE(errorOf(collinear).find("1 degenerate triangle"), std::string::npos) << errorOf(collinear);
 
+  // One collinear triangle, alone: nothing is left once it is removed.
+  TriangleSurface line;
+  line.Points = { { 0, 0, 0 }, { 1, 2, 3 }, { -1, -2, -3 } };
+  line.Triangles = { { 0, 1, 2 } };
+  EXPECT_NE(errorOf(line).find("no area"), std::string::npos) << errorOf(line);
+
   TriangleSurface allCollapsed;
   allCollapsed.Points = { { 0, 0, 0 }, { 1, 0, 0 } };
   allCollapsed.Triangles = { { 0, 1, 1 } };
