@@ -303,8 +303,10 @@ SurfaceDomain SurfaceDomain::fromTriangles(
   report.RepairedDegenerateTriangles = removeDegenerateTriangles(d->Vertices, d->Triangles, inputIndex);
   if (d->Triangles.empty())
   {
-    throw InvalidDomainError("the surface has no area: all its " +
-      plural(report.InputTriangles, "triangle") + " are degenerate (three collinear vertices)");
+    throw InvalidDomainError(std::string("the surface has no area: ") +
+      (report.InputTriangles == 1 ? "its one triangle has"
+                                  : "all its " + plural(report.InputTriangles, "triangle") + " have") +
+      " three collinear vertices (or a repeated one)");
   }
   // Vertices only collapsed (or removed degenerate) triangles used are
   // unused now: drop them too.
