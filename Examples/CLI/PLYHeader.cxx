@@ -28,36 +28,18 @@ struct Element
 /// Bytes of a PLY scalar type, 0 for an unknown name.
 int typeSize(const std::string& type)
 {
-  static const char* const one[] = { "char", "uchar", "int8", "uint8" };
-  static const char* const two[] = { "short", "ushort", "int16", "uint16" };
-  static const char* const four[] = { "int", "uint", "float", "int32", "uint32", "float32" };
-  static const char* const eight[] = { "double", "float64" };
-  for (const char* name : one)
+  static const struct
   {
-    if (type == name)
-    {
-      return 1;
-    }
-  }
-  for (const char* name : two)
+    const char* Name;
+    int Size;
+  } types[] = { { "char", 1 }, { "uchar", 1 }, { "int8", 1 }, { "uint8", 1 }, { "short", 2 },
+    { "ushort", 2 }, { "int16", 2 }, { "uint16", 2 }, { "int", 4 }, { "uint", 4 }, { "float", 4 },
+    { "int32", 4 }, { "uint32", 4 }, { "float32", 4 }, { "double", 8 }, { "float64", 8 } };
+  for (const auto& t : types)
   {
-    if (type == name)
+    if (type == t.Name)
     {
-      return 2;
-    }
-  }
-  for (const char* name : four)
-  {
-    if (type == name)
-    {
-      return 4;
-    }
-  }
-  for (const char* name : eight)
-  {
-    if (type == name)
-    {
-      return 8;
+      return t.Size;
     }
   }
   return 0;

@@ -1059,34 +1059,17 @@ bool validByBruteForce(std::vector<PolygonLoop> given)
       return false; // only bridges
     }
   }
-  for (PolygonLoop& loop : loops)
+  for (const PolygonLoop& loop : loops) // pieces of a clean loop are clean
   {
-    PolygonLoop clean;
-    for (const Point2& v : loop)
-    {
-      if (clean.empty() || clean.back() != v)
-      {
-        clean.push_back(v);
-      }
-    }
-    while (clean.size() > 1 && clean.back() == clean.front())
-    {
-      clean.pop_back();
-    }
-    if (clean.size() < 3)
-    {
-      return false;
-    }
     bool flat = true;
-    for (std::size_t k = 2; k < clean.size() && flat; ++k)
+    for (std::size_t k = 2; k < loop.size() && flat; ++k)
     {
-      flat = orientInt(clean[0], clean[1], clean[k]) == 0;
+      flat = orientInt(loop[0], loop[1], loop[k]) == 0;
     }
     if (flat)
     {
       return false;
     }
-    loop = clean;
   }
   struct Edge
   {
