@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <numeric>
 #include <queue>
@@ -97,6 +98,7 @@ struct LoopTriangulation
 {
   std::vector<bool> CounterClockwise; ///< orientation of each loop as given
   std::vector<bool> Hole;             ///< inside an odd number of other loops
+  std::vector<bool> DomainOnLeft;     ///< the domain lies left of the loop as given
   std::vector<Triangle> Triangles;    ///< counter-clockwise, odd nesting depth
 };
 
@@ -148,6 +150,17 @@ bool edgesConflict(const IndexedLoops& in, int la, int ka, int lb, int kb)
     {
       return foldsBack(b1, b0, a1);
     }
+  }
+  // Edges of loops touching at a shared vertex meet there, as consecutive
+  // edges do.
+  const int ia0 = A[ka], ia1 = A[(ka + 1) % na], ib0 = B[kb], ib1 = B[(kb + 1) % nb];
+  if ((ia0 == ib0 || ia0 == ib1) != (ia1 == ib0 || ia1 == ib1))
+  {
+    const bool firstShared = ia0 == ib0 || ia0 == ib1;
+    const Point2& shared = firstShared ? a0 : a1;
+    const Point2& u = firstShared ? a1 : a0;
+    const Point2& v = (ib0 == (firstShared ? ia0 : ia1)) ? b1 : b0;
+    return foldsBack(shared, u, v);
   }
   return CGAL::do_intersect(KSegment(toCgal(a0), toCgal(a1)), KSegment(toCgal(b0), toCgal(b1)));
 }
@@ -276,15 +289,23 @@ LoopTriangulation triangulateLoopsUnguarded(const IndexedLoops& in)
     }
   }
 
-  // Coincident vertices (a loop touching itself or another loop at a
-  // vertex): sort by position, report the first equal pair.
-  std::vector<std::pair<int, int>> owner(pts.size(), { -1, -1 }); // point -> (loop, position)
+  // Coincident vertices. Loops may share a vertex (the parts of a
+  // multipolygon touching at a point, a hole touching the outer boundary, a
+  // loop touching itself: the same point index at several loop positions);
+  // two distinct points at one position are refused (they would make two
+  // vertices of the triangulation at one place). Sort by position.
+  std::vector<std::pair<int, int>> owner(pts.size(), { -1, -1 }); // point -> first (loop, position)
+  std::vector<int> visits(pts.size(), 0);
   std::vector<std::pair<int, int>> all;
   for (int l = 0; l < numberOfLoops; ++l)
   {
     for (int k = 0; k < static_cast<int>(in.Loops[l].size()); ++k)
     {
-      owner[in.Loops[l][k]] = { l, k };
+      const int idx = in.Loops[l][k];
+      if (visits[idx]++ == 0)
+      {
+        owner[idx] = { l, k };
+      }
       all.emplace_back(l, k);
     }
   }
@@ -298,10 +319,10 @@ LoopTriangulation triangulateLoopsUnguarded(const IndexedLoops& in)
   });
   for (std::size_t i = 1; i < all.size(); ++i)
   {
-    if (position(all[i]) == position(all[i - 1]))
+    const auto [l0, k0] = all[i - 1];
+    const auto [l1, k1] = all[i];
+    if (position(all[i]) == position(all[i - 1]) && in.Loops[l0][k0] != in.Loops[l1][k1])
     {
-      const auto [l0, k0] = all[i - 1];
-      const auto [l1, k1] = all[i];
       std::ostringstream out;
       if (in.NameLoop(l0) == in.NameLoop(l1))
       {
@@ -317,6 +338,33 @@ LoopTriangulation triangulateLoopsUnguarded(const IndexedLoops& in)
     }
   }
 
+  // An edge used twice (two loops overlapping along it, or a loop running
+  // back along its own edge): the region would depend on how the overlap is
+  // read, so it is refused.
+  {
+    std::vector<std::tuple<int, int, int, int>> edges; // (low, high point, loop, edge)
+    for (int l = 0; l < numberOfLoops; ++l)
+    {
+      const std::vector<int>& loop = in.Loops[l];
+      const int n = static_cast<int>(loop.size());
+      for (int k = 0; k < n; ++k)
+      {
+        const int a = loop[k], b = loop[(k + 1) % n];
+        edges.emplace_back(std::min(a, b), std::max(a, b), l, k);
+      }
+    }
+    std::sort(edges.begin(), edges.end());
+    for (std::size_t i = 1; i < edges.size(); ++i)
+    {
+      const auto [a0, b0, l0, k0] = edges[i - 1];
+      const auto [a1, b1, l1, k1] = edges[i];
+      if (a0 == a1 && b0 == b1)
+      {
+        throwIntersection(in, l1, k1, l0, k0, "overlaps");
+      }
+    }
+  }
+
   // Vertices first (spatially sorted range insertion: O(n log n) even for
   // vertices given in order along a curve, the worst case of one-by-one
   // insertion), so that no vertex is ever inserted into a constrained edge.
@@ -326,9 +374,12 @@ LoopTriangulation triangulateLoopsUnguarded(const IndexedLoops& in)
     points.reserve(all.size());
     for (int l = 0; l < numberOfLoops; ++l)
     {
-      for (int idx : in.Loops[l])
+      for (int k = 0; k < static_cast<int>(in.Loops[l].size()); ++k)
       {
-        points.emplace_back(toCgal(pts[idx]), idx);
+        if (owner[in.Loops[l][k]] == std::make_pair(l, k)) // a shared point once
+        {
+          points.emplace_back(toCgal(pts[in.Loops[l][k]]), in.Loops[l][k]);
+        }
       }
     }
     cdt.insert(points.begin(), points.end());
@@ -381,8 +432,8 @@ LoopTriangulation triangulateLoopsUnguarded(const IndexedLoops& in)
   }
 
   // A constraint through another loop's vertex does not throw but splits at
-  // that vertex: every vertex of simple disjoint loops has exactly two
-  // constrained edges.
+  // that vertex: every vertex of loops that meet only at shared vertices has
+  // exactly two constrained edges per loop visit.
   for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
   {
     int constrained = 0;
@@ -394,7 +445,7 @@ LoopTriangulation triangulateLoopsUnguarded(const IndexedLoops& in)
         ++constrained;
       }
     } while (++e != end);
-    if (constrained == 2)
+    if (constrained == 2 * visits[v->info()])
     {
       continue;
     }
@@ -481,12 +532,23 @@ LoopTriangulation triangulateLoopsUnguarded(const IndexedLoops& in)
   LoopTriangulation result;
   result.CounterClockwise.resize(numberOfLoops);
   result.Hole.resize(numberOfLoops);
+  result.DomainOnLeft.resize(numberOfLoops);
+  // Whether the domain (odd depth) lies left of the constrained edge u -> v.
+  auto domainLeftOf = [&](Cdt::Vertex_handle u, Cdt::Vertex_handle v) {
+    Cdt::Face_handle f;
+    int i = 0;
+    cdt.is_edge(u, v, f, i);
+    Cdt::Face_handle left = f->vertex(Cdt::ccw(i)) == u ? f : f->neighbor(i);
+    return left->info() % 2 == 1;
+  };
   for (int l = 0; l < numberOfLoops; ++l)
   {
     const std::vector<int>& loop = in.Loops[l];
     const int n = static_cast<int>(loop.size());
     // The lexicographically smallest vertex of a simple polygon is convex
     // and never collinear with its neighbours: its turn is the orientation.
+    // A loop through that point twice (touching itself there) is oriented
+    // by the sign of its shoelace area instead.
     int m = 0;
     for (int k = 1; k < n; ++k)
     {
@@ -497,16 +559,49 @@ LoopTriangulation triangulateLoopsUnguarded(const IndexedLoops& in)
         m = k;
       }
     }
-    result.CounterClockwise[l] = orient(pts[loop[(m + n - 1) % n]], pts[loop[m]],
-                                   pts[loop[(m + 1) % n]]) == CGAL::LEFT_TURN;
-    // The face left of the first edge u -> v is inside a CCW loop.
-    Cdt::Face_handle f;
-    int i = 0;
-    cdt.is_edge(handles[l][0], handles[l][1 % n], f, i);
-    Cdt::Face_handle left = f->vertex(Cdt::ccw(i)) == handles[l][0] ? f : f->neighbor(i);
-    Cdt::Face_handle right = left == f ? f->neighbor(i) : f;
-    const int insideDepth = result.CounterClockwise[l] ? left->info() : right->info();
-    result.Hole[l] = insideDepth % 2 == 0;
+    if (std::count(loop.begin(), loop.end(), loop[m]) == 1)
+    {
+      result.CounterClockwise[l] = orient(pts[loop[(m + n - 1) % n]], pts[loop[m]],
+                                     pts[loop[(m + 1) % n]]) == CGAL::LEFT_TURN;
+    }
+    else
+    {
+      long double twiceArea = 0;
+      for (int k = 0; k < n; ++k)
+      {
+        const Point2& a = pts[loop[k]];
+        const Point2& b = pts[loop[(k + 1) % n]];
+        twiceArea += static_cast<long double>(a.x()) * b.y() - static_cast<long double>(a.y()) * b.x();
+      }
+      result.CounterClockwise[l] = twiceArea > 0;
+    }
+    // Loops that meet only where they touch have the domain on the same
+    // side all along each of them; a change of side happens where a loop
+    // crosses itself or another one at a shared vertex (crossings elsewhere
+    // were refused above): the vertex where it changes is named.
+    result.DomainOnLeft[l] = domainLeftOf(handles[l][0], handles[l][1 % n]);
+    for (int k = 1; k < n; ++k)
+    {
+      if (domainLeftOf(handles[l][k], handles[l][(k + 1) % n]) != result.DomainOnLeft[l])
+      {
+        const int idx = loop[k];
+        std::ostringstream out;
+        out << in.NameLoop(l) << " crosses ";
+        int other = -1;
+        for (int j = 0; j < numberOfLoops && other < 0; ++j)
+        {
+          if (j != l && std::find(in.Loops[j].begin(), in.Loops[j].end(), idx) != in.Loops[j].end())
+          {
+            other = j;
+          }
+        }
+        out << (other < 0 ? std::string("itself") : in.NameLoop(other)) << " at "
+            << in.NameVertex(l, k) << " " << str(pts[idx])
+            << " (loops may touch at a shared vertex, not cross there)";
+        throw InvalidDomainError(out.str());
+      }
+    }
+    result.Hole[l] = result.DomainOnLeft[l] != result.CounterClockwise[l];
   }
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
   {
@@ -1184,6 +1279,10 @@ PolygonDomain::PolygonDomain(const std::vector<PolygonLoop>& loops)
   auto impl = std::make_shared<Impl>();
   IndexedLoops in;
   in.Points = &impl->Vertices;
+  std::vector<int> inputLoop;                  // kept loop -> loop given
+  std::vector<std::vector<int>> inputVertex;   // kept loop, position -> vertex given
+  std::map<std::pair<double, double>, int> at; // position -> vertex index (shared points)
+  std::string firstDegenerate;
   for (int l = 0; l < static_cast<int>(loops.size()); ++l)
   {
     const PolygonLoop& loop = loops[l];
@@ -1196,52 +1295,88 @@ PolygonDomain::PolygonDomain(const std::vector<PolygonLoop>& loops)
         throw InvalidDomainError(out.str());
       }
     }
-    // The loop without consecutive and closing duplicates, by input index.
-    std::vector<int> kept;
+    std::vector<int> kept; // positions in `loop`
     for (int k = 0; k < static_cast<int>(loop.size()); ++k)
     {
-      if (kept.empty() || loop[kept.back()] != loop[k])
+      if (!kept.empty() && loop[kept.back()] == loop[k])
       {
-        kept.push_back(k);
+        continue; // consecutive duplicate
       }
+      kept.push_back(k);
     }
     while (kept.size() > 1 && loop[kept.back()] == loop[kept.front()])
     {
-      kept.pop_back();
+      kept.pop_back(); // closing duplicate
     }
+    // A loop of fewer than 3 distinct vertices or with all of them on one
+    // line encloses no area: it changes the region of odd winding depth
+    // nowhere but on a null set, so it is left out (real multipolygons
+    // have such rings where a small island collapsed when the coordinates
+    // were rounded). Only when every loop is so is the domain refused.
+    std::ostringstream degenerate;
+    std::vector<std::vector<int>> pieces;
     if (kept.size() < 3)
     {
-      std::ostringstream out;
-      out << "loop " << l << " has " << kept.size() << " distinct vertices (" << loop.size()
-          << " given), at least 3 are needed";
-      throw InvalidDomainError(out.str());
+      degenerate << "loop " << l << " has " << kept.size() << " distinct vertices ("
+                 << loop.size() << " given), at least 3 are needed";
     }
-    std::vector<std::vector<int>> pieces = splitAtRepeatedPoints(loop, kept);
-    if (pieces.empty())
+    else
     {
-      throw InvalidDomainError("loop " + std::to_string(l) +
-        " has zero area: it only goes back and forth between its points");
+      std::size_t j = 2;
+      while (j < kept.size() && orient(loop[kept[0]], loop[kept[1]], loop[kept[j]]) == CGAL::COLLINEAR)
+      {
+        ++j;
+      }
+      if (j == kept.size())
+      {
+        degenerate << "loop " << l << " has zero area: all its vertices are collinear";
+      }
+      else
+      {
+        pieces = splitAtRepeatedPoints(loop, kept);
+        if (pieces.empty())
+        {
+          degenerate << "loop " << l << " has zero area: it only goes back and forth between its points";
+        }
+      }
     }
+    if (!degenerate.str().empty())
+    {
+      if (firstDegenerate.empty())
+      {
+        firstDegenerate = degenerate.str();
+      }
+      continue;
+    }
+    // Equal positions become one vertex, so that loops sharing a vertex
+    // touch there (validated by triangulateLoops).
     for (std::vector<int>& piece : pieces)
     {
-      const int first = static_cast<int>(impl->Vertices.size());
+      std::vector<int> indices;
       for (int k : piece)
       {
-        impl->Vertices.push_back(loop[k]);
-        impl->Sources.push_back({ l, k });
+        const auto [it, added] =
+          at.emplace(std::make_pair(loop[k].x(), loop[k].y()), static_cast<int>(impl->Vertices.size()));
+        if (added)
+        {
+          impl->Vertices.push_back(loop[k]);
+          impl->Sources.push_back({ l, k });
+        }
+        indices.push_back(it->second);
       }
-      in.Loops.emplace_back(piece.size());
-      std::iota(in.Loops.back().begin(), in.Loops.back().end(), first);
+      in.Loops.push_back(std::move(indices));
+      inputLoop.push_back(l);
+      inputVertex.push_back(std::move(piece));
     }
   }
-  const Impl& self = *impl;
+  if (in.Loops.empty())
+  {
+    throw InvalidDomainError(firstDegenerate);
+  }
   // Named as given: a split loop's pieces keep their input loop's number.
-  in.NameLoop = [&self, &in](int l) {
-    return "loop " + std::to_string(self.Sources[in.Loops[l][0]].Loop);
-  };
-  in.NameVertex = [&self, &in](int l, int k) {
-    const VertexSource& source = self.Sources[in.Loops[l][k]];
-    return "loop " + std::to_string(source.Loop) + " vertex " + std::to_string(source.Vertex);
+  in.NameLoop = [&inputLoop](int l) { return "loop " + std::to_string(inputLoop[l]); };
+  in.NameVertex = [&inputLoop, &inputVertex](int l, int k) {
+    return "loop " + std::to_string(inputLoop[l]) + " vertex " + std::to_string(inputVertex[l][k]);
   };
   LoopTriangulation lt = triangulateLoops(in);
 
@@ -1252,8 +1387,9 @@ PolygonDomain::PolygonDomain(const std::vector<PolygonLoop>& loops)
     {
       loop.push_back(impl->Vertices[idx]);
     }
-    // Outer boundaries counter-clockwise, holes clockwise (first vertex kept).
-    if (lt.Hole[l] == lt.CounterClockwise[l])
+    // Outer boundaries counter-clockwise, holes clockwise: the domain on the
+    // left (first vertex kept).
+    if (!lt.DomainOnLeft[l])
     {
       std::reverse(loop.begin() + 1, loop.end());
     }
@@ -1375,7 +1511,7 @@ PolygonDomain PolygonDomain::fromTriangulation(
   }
   for (std::size_t l = 0; l < in.Loops.size(); ++l)
   {
-    if (lt.Hole[l] == lt.CounterClockwise[l])
+    if (!lt.DomainOnLeft[l])
     {
       throw InvalidDomainError("the triangles overlap: " + in.NameLoop(static_cast<int>(l)) +
         " runs the wrong way round for a " + (lt.Hole[l] ? "hole" : "outer boundary"));

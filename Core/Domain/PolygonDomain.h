@@ -1,4 +1,5 @@
-// A planar domain bounded by simple, pairwise disjoint polygonal loops.
+// A planar domain bounded by polygonal loops that meet at most at shared
+// vertices.
 //
 // Loops nest: a loop inside an odd number of other loops is a hole, inside
 // an even number it bounds another component (an island in a lake). The
@@ -7,10 +8,14 @@
 // clockwise) and validated: a loop through one point twice is first split
 // there into two loops (the "keyhole" encoding of a polygon with a hole as
 // one loop; split-off pieces without area, the bridge, are dropped); then
-// every loop has >= 3 distinct vertices and positive area, no loop
-// self-intersects or touches another (no shared vertex, no vertex on
-// another edge, no overlapping collinear edges), coordinates are finite. Problems are reported by InvalidDomainError naming
-// the loop and vertex.
+// no loop crosses itself or another, no two share an edge or overlap along
+// collinear edges, no vertex lies inside another's edge, coordinates are
+// finite. Loops may touch at a vertex they share (the parts of a
+// multipolygon meeting at a point, a hole touching the outer boundary, the
+// two halves of a figure eight), but not cross there. A loop of fewer than
+// 3 distinct vertices or of zero area (all vertices on one line) is left
+// out; when all are, the domain is refused. Problems are reported by
+// InvalidDomainError naming the loop and vertex.
 //
 // The domain keeps a constrained Delaunay triangulation of its loops (CGAL,
 // exact predicates, no Steiner points) and a partition into convex parts
@@ -43,7 +48,8 @@ public:
 
   /// Builds the domain bounded by `loops` (any orientation, any order).
   /// Consecutive duplicate vertices and a closing vertex equal to the first
-  /// are dropped. Throws InvalidDomainError.
+  /// are dropped, and so are loops without area (see above); vertices of
+  /// equal position are one vertex. Throws InvalidDomainError.
   explicit PolygonDomain(const std::vector<PolygonLoop>& loops);
 
   /// Builds the domain covered by a triangulation (e.g. to carry a
@@ -62,7 +68,8 @@ public:
   ~PolygonDomain();
 
   /// The normalised loops: outer boundaries counter-clockwise, holes
-  /// clockwise (for fromTriangulation: the boundary loops of the triangles).
+  /// clockwise, in the order given without the loops left out (for
+  /// fromTriangulation: the boundary loops of the triangles).
   const std::vector<PolygonLoop>& loops() const;
 
   /// Area of the domain.
@@ -78,7 +85,8 @@ public:
 
   /// Triangulation of the domain: vertices and counter-clockwise triangles.
   /// From loops: the distinct loop vertices in input order (loop by loop,
-  /// each loop in the order given, dropped duplicates left out; see
+  /// each loop in the order given, dropped duplicates and a vertex at the
+  /// position of an earlier one left out; see
   /// triangulationVertexSources()). From fromTriangulation: the given points.
   const std::vector<Point2>& triangulationVertices() const;
   const std::vector<std::array<int, 3>>& triangles() const;

@@ -468,9 +468,10 @@ TEST(PolygonDomain, KeyholeLoopBecomesOuterBoundaryAndHole)
   const PolygonDomain spiked({ { { 0, 0 }, { 2, 0 }, { 3, 0 }, { 2, 0 }, { 2, 2 }, { 0, 2 } } });
   EXPECT_DOUBLE_EQ(spiked.area(), 4.0);
   EXPECT_EQ(spiked.loops().size(), 1u);
-  // A figure eight stays an error: its two halves touch.
-  expectInvalid({ { { 0, 0 }, { 2, 1 }, { 4, 0 }, { 4, 2 }, { 2, 1 }, { 0, 2 } } },
-    { "loop 0 touches itself" });
+  // A figure eight: its two halves touch at (2, 1), which is allowed.
+  const PolygonDomain eight({ { { 0, 0 }, { 2, 1 }, { 4, 0 }, { 4, 2 }, { 2, 1 }, { 0, 2 } } });
+  EXPECT_DOUBLE_EQ(eight.area(), 4.0);
+  EXPECT_EQ(eight.loops().size(), 2u);
 }
 
 TEST(PolygonDomain, DuplicateVerticesAreDroppedAndSourcesKept)
@@ -505,7 +506,6 @@ TEST(PolygonDomain, BadInputsRaiseClearErrors)
   expectInvalid({ {} }, { "loop 0", "0 distinct" });
   expectInvalid({ { { 0, 0 }, { 1, 0 } } }, { "loop 0", "2 distinct" });
   expectInvalid({ { { 0, 0 }, { 1, 0 }, { 0, 0 } } }, { "loop 0", "2 distinct" });
-  expectInvalid({ box(0, 0, 4, 4), { { 1, 1 }, { 1, 1 }, { 2, 2 }, { 1, 1 } } }, { "loop 1", "2 distinct" });
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   expectInvalid({ { { 0, 0 }, { 1, 0 }, { nan, 1 } } }, { "loop 0 vertex 2", "non-finite" });
@@ -516,9 +516,9 @@ TEST(PolygonDomain, BadInputsRaiseClearErrors)
   // Bow tie: edge 1 crosses edge 3.
   expectInvalid({ { { 0, 0 }, { 2, 2 }, { 2, 0 }, { 0, 2 } } },
     { "loop 0 intersects itself", "crosses", "edge 0", "edge 2", "(0, 0)", "(2, 2)" });
-  // Figure eight through one vertex.
-  expectInvalid({ { { 0, 0 }, { 1, 1 }, { 2, 0 }, { 2, 2 }, { 1, 1 }, { 0, 2 } } },
-    { "loop 0 touches itself", "vertex 4", "vertex 1", "(1, 1)" });
+  // Two distinct points at one position (a triangulation's boundary).
+  expectInvalidTriangulation({ { 0, 0 }, { 1, 0 }, { 0, 1 }, { 1, 0 }, { 2, 0 }, { 1, 1 } },
+    { { 0, 1, 2 }, { 3, 4, 5 } }, "are both at (1, 0)");
   // A vertex of the loop on one of its own edges.
   expectInvalid({ { { 0, 0 }, { 4, 0 }, { 4, 4 }, { 2, 0 }, { 0, 4 } } }, { "loop 0", "touches itself", "lies on" });
   // A spike folding back onto the previous edge.
@@ -527,9 +527,6 @@ TEST(PolygonDomain, BadInputsRaiseClearErrors)
   expectInvalid({ box(0, 0, 2, 2), box(1, 1, 3, 3) }, { "loop 0 and loop 1 intersect", "crosses" });
   // A hole crossing the outer boundary.
   expectInvalid({ box(0, 0, 4, 4), box(3, 1, 5, 2) }, { "intersect", "loop 1 edge" });
-  // A hole touching the outer boundary at a vertex.
-  expectInvalid({ box(0, 0, 4, 4), { { 0, 0 }, { 2, 1 }, { 1, 2 } } },
-    { "loop 0 and loop 1 touch", "loop 1 vertex 0", "loop 0 vertex 0", "(0, 0)" });
   // A hole vertex on an outer edge.
   expectInvalid({ box(0, 0, 4, 4), { { 2, 0 }, { 3, 1 }, { 1, 1 } } },
     { "touch", "loop 1 vertex 0", "(2, 0)", "lies on loop 0 edge 0" });
@@ -538,10 +535,77 @@ TEST(PolygonDomain, BadInputsRaiseClearErrors)
   // Overlapping collinear edges whose vertices do not lie on each other's... (one contains the other).
   expectInvalid({ box(0, 0, 4, 4), { { 0, 4 }, { 4, 4 }, { 2, 6 } } }, { "loop 0", "loop 1" });
   expectInvalid({ { { 0, 0 }, { 3, 0 }, { 3, 3 }, { 0, 3 } }, { { 1, 0 }, { 2, 0 }, { 1.5, -1 } } }, { "loop 0", "loop 1" });
-  // The same loop twice.
-  expectInvalid({ box(0, 0, 1, 1), box(0, 0, 1, 1) }, { "touch" });
+  // The same loop twice; two squares sharing a whole edge.
+  expectInvalid({ box(0, 0, 1, 1), box(0, 0, 1, 1) }, { "loop 0 and loop 1", "overlaps" });
+  expectInvalid({ box(0, 0, 1, 1), box(1, 0, 2, 1) }, { "loop 0 and loop 1", "overlaps", "(1, 0)", "(1, 1)" });
+  // Only loops without area.
+  expectInvalid({ { { 0, 0 }, { 1, 1 }, { 2, 2 } }, { { 0, 0 }, { 1, 0 } } }, { "loop 0", "zero area" });
   // Overflowing area.
   expectInvalid({ box(-1e300, -1e300, 1e300, 1e300) }, { "area" });
+}
+
+TEST(PolygonDomain, LoopsTouchingAtSharedVerticesAndLoopsWithoutArea)
+{
+  // Natural Earth's countries (world-atlas 1:50m) have both: Brunei's two
+  // parts meet at one point, Canada has a lake touching its shore at a
+  // vertex, North Korea and Antarctica rings that collapsed to a point or a
+  // line when the coordinates were rounded. Each used to be refused.
+  // Two squares meeting at a corner (a multipolygon).
+  {
+    PolygonDomain d({ box(0, 0, 1, 1), box(1, 1, 2, 2) });
+    EXPECT_DOUBLE_EQ(d.area(), 2.0);
+    EXPECT_TRUE(d.contains({ 1, 1 }));
+    EXPECT_TRUE(d.contains({ 0.5, 0.5 }));
+    EXPECT_TRUE(d.contains({ 1.5, 1.5 }));
+    EXPECT_FALSE(d.contains({ 1.5, 0.5 }));
+    EXPECT_FALSE(d.contains({ 0.5, 1.5 }));
+    EXPECT_EQ(d.triangulationVertices().size(), 7u); // the shared corner once
+    checkPartition(d, false);
+    checkPartition(d, true);
+  }
+  // A hole touching the outer boundary at a vertex; the hole given
+  // counter-clockwise is normalised to clockwise.
+  {
+    PolygonDomain d({ box(0, 0, 4, 4), { { 0, 0 }, { 2, 1 }, { 1, 2 } } });
+    EXPECT_DOUBLE_EQ(d.area(), 16.0 - 1.5);
+    ASSERT_EQ(d.loops().size(), 2u);
+    EXPECT_LT(signedArea(d.loops()[1]), 0);
+    EXPECT_TRUE(d.contains({ 0, 0 }));
+    EXPECT_FALSE(d.contains({ 1, 1 }));
+    EXPECT_TRUE(d.contains({ 3, 1 }));
+    checkPartition(d, false);
+  }
+  // A figure eight: one loop touching itself at (1, 1), two triangles.
+  {
+    PolygonDomain d({ { { 0, 0 }, { 1, 1 }, { 2, 0 }, { 2, 2 }, { 1, 1 }, { 0, 2 } } });
+    EXPECT_DOUBLE_EQ(d.area(), 2.0);
+    EXPECT_EQ(d.triangles().size(), 2u);
+    EXPECT_FALSE(d.contains({ 1, 0.5 }));
+    EXPECT_TRUE(d.contains({ 1.5, 1 }));
+  }
+  // A square whose boundary runs into a lobe from a vertex and back (the
+  // lobe a hole, as in polygon files that draw holes that way).
+  {
+    PolygonDomain d({ { { 0, 0 }, { 2, 0 }, { 1, 1 }, { 2, 2 }, { 3, 1 }, { 2, 0 }, { 4, 0 }, { 4, 4 }, { 0, 4 } } });
+    EXPECT_DOUBLE_EQ(d.area(), 16.0 - 2.0);
+    EXPECT_FALSE(d.contains({ 2, 1 }));
+    EXPECT_TRUE(d.contains({ 2, 3 }));
+    checkPartition(d, false);
+  }
+  // Loops without area are left out: a point, a segment, a flat loop.
+  {
+    PolygonDomain d({ { { 5, 5 }, { 5, 5 }, { 5, 5 } }, box(0, 0, 4, 4), { { 1, 1 }, { 2, 2 }, { 1, 1 } },
+      { { 6, 0 }, { 7, 0 }, { 8, 0 } } });
+    EXPECT_DOUBLE_EQ(d.area(), 16.0);
+    ASSERT_EQ(d.loops().size(), 1u);
+    EXPECT_EQ(d.triangulationVertices().size(), 4u);
+    ASSERT_EQ(d.triangulationVertexSources().size(), 4u);
+    EXPECT_EQ(d.triangulationVertexSources()[0].Loop, 1);
+    EXPECT_FALSE(d.contains({ 5, 5 }));
+  }
+  // Names in messages are the loops as given, counting those left out.
+  expectInvalid({ { { 5, 5 }, { 5, 5 }, { 5, 5 } }, box(0, 0, 2, 2), box(1, 1, 3, 3) },
+    { "loop 1 and loop 2 intersect" });
 }
 
 TEST(PolygonDomain, ContainsOnBoundaryVerticesHolesAndFarAway)
@@ -1028,13 +1092,16 @@ void splitLoop(const PolygonLoop& loop, bool whole, std::vector<PolygonLoop>& ou
 }
 
 /// Brute force, O(n^2): loops (after dropping consecutive and closing
-/// duplicates, and splitting at repeated points) have >= 3 vertices, are
-/// not flat, and no two edges meet except consecutive edges at their shared
-/// vertex without folding back.
-bool validByBruteForce(std::vector<PolygonLoop> given)
+/// duplicates, dropping loops of < 3 vertices or flat ones, and splitting
+/// at repeated points; at least one must remain) meet only at shared
+/// vertices: two edges meet nowhere except at a common endpoint, without
+/// folding back onto each other, and are never the same edge; at a point
+/// several loop visits pass through, no two visits cross (their edge pairs
+/// do not interleave around the point).
+bool validByBruteForce(std::vector<PolygonLoop> input)
 {
   std::vector<PolygonLoop> loops;
-  for (PolygonLoop& loop : given)
+  for (PolygonLoop& loop : input)
   {
     PolygonLoop clean;
     for (const Point2& v : loop)
@@ -1050,38 +1117,32 @@ bool validByBruteForce(std::vector<PolygonLoop> given)
     }
     if (clean.size() < 3)
     {
-      return false;
+      continue;
     }
-    const std::size_t before = loops.size();
-    splitLoop(clean, true, loops);
-    if (loops.size() == before)
+    bool flat = true;
+    for (std::size_t k = 2; k < clean.size() && flat; ++k)
     {
-      return false; // only bridges
+      flat = orientInt(clean[0], clean[1], clean[k]) == 0;
+    }
+    if (!flat)
+    {
+      splitLoop(clean, true, loops);
     }
   }
-  for (const PolygonLoop& loop : loops) // pieces of a clean loop are clean
+  if (loops.empty())
   {
-    bool flat = true;
-    for (std::size_t k = 2; k < loop.size() && flat; ++k)
-    {
-      flat = orientInt(loop[0], loop[1], loop[k]) == 0;
-    }
-    if (flat)
-    {
-      return false;
-    }
+    return false;
   }
   struct Edge
   {
-    int Loop, Index;
     Point2 A, B;
   };
   std::vector<Edge> edges;
-  for (int l = 0; l < int(loops.size()); ++l)
+  for (const PolygonLoop& loop : loops)
   {
-    for (int k = 0; k < int(loops[l].size()); ++k)
+    for (std::size_t k = 0; k < loop.size(); ++k)
     {
-      edges.push_back({ l, k, loops[l][k], loops[l][(k + 1) % loops[l].size()] });
+      edges.push_back({ loop[k], loop[(k + 1) % loop.size()] });
     }
   }
   for (std::size_t i = 0; i < edges.size(); ++i)
@@ -1090,21 +1151,63 @@ bool validByBruteForce(std::vector<PolygonLoop> given)
     {
       const Edge& e = edges[i];
       const Edge& f = edges[j];
-      const int n = int(loops[e.Loop].size());
-      if (e.Loop == f.Loop && ((e.Index + 1) % n == f.Index || (f.Index + 1) % n == e.Index))
+      const bool a = e.A == f.A || e.A == f.B, b = e.B == f.A || e.B == f.B;
+      if (a && b)
       {
-        // Consecutive: shared vertex b, others a and c; folding back is invalid.
-        const bool eFirst = (e.Index + 1) % n == f.Index;
-        const Point2& a = eFirst ? e.A : f.A;
-        const Point2& b = eFirst ? e.B : f.B;
-        const Point2& c = eFirst ? f.B : e.B;
-        if (orientInt(a, b, c) == 0 && (a - b).dot(c - b) > 0)
+        return false; // the same edge twice
+      }
+      if (a || b)
+      {
+        // A common endpoint s, others u and v: folding back is invalid.
+        const Point2& shared = a ? e.A : e.B;
+        const Point2& u = a ? e.B : e.A;
+        const Point2& v = f.A == shared ? f.B : f.A;
+        if (orientInt(u, shared, v) == 0 && (u - shared).dot(v - shared) > 0)
         {
           return false;
         }
         continue;
       }
       if (segmentsMeetInt(e.A, e.B, f.A, f.B))
+      {
+        return false;
+      }
+    }
+  }
+  // Crossings at shared points: each visit of a point is the pair of angles
+  // of its incoming and outgoing edges (all distinct: overlaps were refused).
+  struct Visit
+  {
+    Point2 P;
+    double In, Out;
+  };
+  std::vector<Visit> visits;
+  for (const PolygonLoop& loop : loops)
+  {
+    const std::size_t n = loop.size();
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const Point2& p = loop[k];
+      const Point2 u = loop[(k + n - 1) % n] - p, v = loop[(k + 1) % n] - p;
+      visits.push_back({ p, std::atan2(u.y(), u.x()), std::atan2(v.y(), v.x()) });
+    }
+  }
+  const double twoPi = 2 * std::acos(-1.0);
+  auto between = [twoPi](double from, double to, double x) { // x strictly inside the ccw arc from -> to
+    auto wrap = [twoPi](double t) { return t < 0 ? t + twoPi : t; };
+    return wrap(x - from) < wrap(to - from);
+  };
+  for (std::size_t i = 0; i < visits.size(); ++i)
+  {
+    for (std::size_t j = i + 1; j < visits.size(); ++j)
+    {
+      if (visits[i].P != visits[j].P)
+      {
+        continue;
+      }
+      const Visit& v = visits[i];
+      const Visit& w = visits[j];
+      if (between(v.In, v.Out, w.In) != between(v.In, v.Out, w.Out))
       {
         return false;
       }
