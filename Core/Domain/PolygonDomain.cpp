@@ -1270,6 +1270,59 @@ PolygonDomain& PolygonDomain::operator=(PolygonDomain&& other) noexcept
 }
 PolygonDomain::~PolygonDomain() = default;
 
+namespace
+{
+/// Removes the spikes of a loop (positions `kept` into `loop`, cyclic, no
+/// two consecutive equal): a vertex q whose edges p -> q -> r run back along
+/// each other (collinear, r on the side of p; r = p included) is the tip of
+/// a zero-width spike, and p -> r bounds the same region of odd winding
+/// depth. Rounded coordinates make many (Natural Earth at 1:10m in
+/// world-atlas: an island's coast going out and back along one edge).
+void removeSpikes(const PolygonLoop& loop, std::vector<int>& kept)
+{
+  auto spike = [&loop](int p, int q, int r) {
+    return orient(loop[p], loop[q], loop[r]) == CGAL::COLLINEAR &&
+      CGAL::angle(toCgal(loop[p]), toCgal(loop[q]), toCgal(loop[r])) == CGAL::ACUTE;
+  };
+  for (bool changed = true; changed && kept.size() >= 3;)
+  {
+    changed = false;
+    std::vector<int> out;
+    out.reserve(kept.size());
+    for (int k : kept)
+    {
+      out.push_back(k);
+      while (out.size() >= 3 && spike(out[out.size() - 3], out[out.size() - 2], out.back()))
+      {
+        out.erase(out.end() - 2);
+        if (loop[out[out.size() - 2]] == loop[out.back()])
+        {
+          out.pop_back();
+        }
+        changed = true;
+      }
+    }
+    while (out.size() > 1 && loop[out.back()] == loop[out.front()])
+    {
+      out.pop_back();
+      changed = true;
+    }
+    const std::size_t n = out.size();
+    if (n >= 3 && spike(out[n - 2], out[n - 1], out[0]))
+    {
+      out.pop_back();
+      changed = true;
+    }
+    else if (n >= 3 && spike(out[n - 1], out[0], out[1]))
+    {
+      out.erase(out.begin());
+      changed = true;
+    }
+    kept = std::move(out);
+  }
+}
+} // namespace
+
 PolygonDomain::PolygonDomain(const std::vector<PolygonLoop>& loops)
 {
   if (loops.empty())
@@ -1333,10 +1386,18 @@ PolygonDomain::PolygonDomain(const std::vector<PolygonLoop>& loops)
       }
       else
       {
-        pieces = splitAtRepeatedPoints(loop, kept);
-        if (pieces.empty())
+        removeSpikes(loop, kept);
+        if (kept.size() < 3)
         {
-          degenerate << "loop " << l << " has zero area: it only goes back and forth between its points";
+          degenerate << "loop " << l << " has zero area: its edges run back along each other";
+        }
+        else
+        {
+          pieces = splitAtRepeatedPoints(loop, kept);
+          if (pieces.empty())
+          {
+            degenerate << "loop " << l << " has zero area: it only goes back and forth between its points";
+          }
         }
       }
     }

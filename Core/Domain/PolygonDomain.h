@@ -48,8 +48,10 @@ public:
 
   /// Builds the domain bounded by `loops` (any orientation, any order).
   /// Consecutive duplicate vertices and a closing vertex equal to the first
-  /// are dropped, and so are loops without area (see above); vertices of
-  /// equal position are one vertex. Throws InvalidDomainError.
+  /// are dropped, so are the tips of zero-width spikes (a vertex whose two
+  /// edges run back along each other: the region is the same without it)
+  /// and loops without area (see above); vertices of equal position are one
+  /// vertex. Throws InvalidDomainError.
   explicit PolygonDomain(const std::vector<PolygonLoop>& loops);
 
   /// Builds the domain covered by a triangulation (e.g. to carry a
@@ -85,8 +87,8 @@ public:
 
   /// Triangulation of the domain: vertices and counter-clockwise triangles.
   /// From loops: the distinct loop vertices in input order (loop by loop,
-  /// each loop in the order given, dropped duplicates and a vertex at the
-  /// position of an earlier one left out; see
+  /// each loop in the order given, dropped duplicates and spike tips and a
+  /// vertex at the position of an earlier one left out; see
   /// triangulationVertexSources()). From fromTriangulation: the given points.
   const std::vector<Point2>& triangulationVertices() const;
   const std::vector<std::array<int, 3>>& triangles() const;

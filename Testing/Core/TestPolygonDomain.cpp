@@ -521,8 +521,6 @@ TEST(PolygonDomain, BadInputsRaiseClearErrors)
     { { 0, 1, 2 }, { 3, 4, 5 } }, "are both at (1, 0)");
   // A vertex of the loop on one of its own edges.
   expectInvalid({ { { 0, 0 }, { 4, 0 }, { 4, 4 }, { 2, 0 }, { 0, 4 } } }, { "loop 0", "touches itself", "lies on" });
-  // A spike folding back onto the previous edge.
-  expectInvalid({ { { 0, 0 }, { 4, 0 }, { 2, 0 }, { 2, 3 } } }, { "loop 0", "overlaps" });
   // Two loops crossing.
   expectInvalid({ box(0, 0, 2, 2), box(1, 1, 3, 3) }, { "loop 0 and loop 1 intersect", "crosses" });
   // A hole crossing the outer boundary.
@@ -602,6 +600,25 @@ TEST(PolygonDomain, LoopsTouchingAtSharedVerticesAndLoopsWithoutArea)
     ASSERT_EQ(d.triangulationVertexSources().size(), 4u);
     EXPECT_EQ(d.triangulationVertexSources()[0].Loop, 1);
     EXPECT_FALSE(d.contains({ 5, 5 }));
+  }
+  // Zero-width spikes are cut off: a folding back onto the previous edge
+  // (its tip (4, 0)), a spike out and back to the same point across the
+  // loop's seam, and one whose removal leaves a spike behind it.
+  {
+    PolygonDomain d({ { { 0, 0 }, { 4, 0 }, { 2, 0 }, { 2, 3 } } });
+    EXPECT_DOUBLE_EQ(d.area(), 3.0);
+    EXPECT_EQ(d.triangulationVertices().size(), 3u);
+    EXPECT_FALSE(d.contains({ 3, 0 }));
+  }
+  {
+    PolygonDomain d({ { { 5, 2 }, { 4, 2 }, { 4, 4 }, { 0, 4 }, { 0, 0 }, { 4, 0 }, { 4, 2 } } });
+    EXPECT_DOUBLE_EQ(d.area(), 16.0);
+    EXPECT_EQ(d.triangulationVertices().size(), 5u); // (5, 2) and one (4, 2) gone
+  }
+  {
+    PolygonDomain d({ { { 0, 0 }, { 2, 0 }, { 2, 1 }, { 2, 3 }, { 2, 2 }, { 2, 1 }, { 2, 2 }, { 0, 2 } } });
+    EXPECT_DOUBLE_EQ(d.area(), 4.0);
+    EXPECT_EQ(d.triangulationVertices().size(), 5u); // (2, 3) and then (2, 2) gone
   }
   // Names in messages are the loops as given, counting those left out.
   expectInvalid({ { { 5, 5 }, { 5, 5 }, { 5, 5 } }, box(0, 0, 2, 2), box(1, 1, 3, 3) },
@@ -1092,12 +1109,12 @@ void splitLoop(const PolygonLoop& loop, bool whole, std::vector<PolygonLoop>& ou
 }
 
 /// Brute force, O(n^2): loops (after dropping consecutive and closing
-/// duplicates, dropping loops of < 3 vertices or flat ones, and splitting
-/// at repeated points; at least one must remain) meet only at shared
-/// vertices: two edges meet nowhere except at a common endpoint, without
-/// folding back onto each other, and are never the same edge; at a point
-/// several loop visits pass through, no two visits cross (their edge pairs
-/// do not interleave around the point).
+/// duplicates and spike tips, dropping loops of < 3 vertices or flat ones,
+/// and splitting at repeated points; at least one must remain) meet only at
+/// shared vertices: two edges meet nowhere except at a common endpoint,
+/// without folding back onto each other, and are never the same edge; at a
+/// point several loop visits pass through, no two visits cross (their edge
+/// pairs do not interleave around the point).
 bool validByBruteForce(std::vector<PolygonLoop> input)
 {
   std::vector<PolygonLoop> loops;
@@ -1114,6 +1131,30 @@ bool validByBruteForce(std::vector<PolygonLoop> input)
     while (clean.size() > 1 && clean.back() == clean.front())
     {
       clean.pop_back();
+    }
+    // Spike tips: cyclically, a vertex whose neighbours are collinear with
+    // it on the same side goes (and a duplicate that leaves), until none.
+    for (bool changed = true; changed && clean.size() >= 3;)
+    {
+      changed = false;
+      const std::size_t n = clean.size();
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        const Point2& p = clean[(k + n - 1) % n];
+        const Point2& q = clean[k];
+        const Point2& r = clean[(k + 1) % n];
+        if (orientInt(p, q, r) == 0 && (p - q).dot(r - q) > 0)
+        {
+          clean.erase(clean.begin() + long(k));
+          const std::size_t m = clean.size(), at = k % m, before = (k + m - 1) % m;
+          if (m > 1 && clean[at] == clean[before])
+          {
+            clean.erase(clean.begin() + long(at));
+          }
+          changed = true;
+          break;
+        }
+      }
     }
     if (clean.size() < 3)
     {
