@@ -25,6 +25,8 @@
 #include "vtkTable.h"
 #include "vtkVariant.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -210,20 +212,9 @@ void checkDensityArray(vtkPointSet* domain, const cvtcli::Options& options)
   }
 }
 
-int polygon(const cvtcli::Options& options)
-{
-  vtkSmartPointer<vtkPolyData> domain = cvtcli::readPolyData(options.Input);
-  checkDensityArray(domain, options);
-  vtkNew<vtkCVTFilter> filter;
-  filter->SetInputData(domain);
-  configure(filter, options);
-  return runAndWrite(filter.Get(), options, "cells",
-    { { filter->GetSitesOutput(), options.SitesOutput, "sites" } });
-}
-
-// True when all points lie in one plane (the smallest principal extent is
-// rounding): vtkCVTFilter would compute a planar CVT, not the volume asked for.
-bool isPlanar(vtkPointSet* domain)
+// The smallest principal extent of the points relative to the largest
+// (square roots of the covariance's eigenvalues): 0 for points in one plane.
+double relativeThickness(vtkPointSet* domain)
 {
   const vtkIdType n = domain->GetNumberOfPoints();
   double mean[3] = { 0, 0, 0 };
@@ -251,7 +242,35 @@ bool isPlanar(vtkPointSet* domain)
   double eigenvalues[3], v0[3], v1[3], v2[3];
   double* eigenvectors[3] = { v0, v1, v2 };
   vtkMath::Jacobi(covariance, eigenvalues, eigenvectors); // sorted, largest first
-  return n > 0 && !(eigenvalues[2] > 1e-20 * eigenvalues[0]);
+  return eigenvalues[0] > 0.0 ? std::sqrt(std::max(eigenvalues[2], 0.0) / eigenvalues[0]) : 0.0;
+}
+
+// True when all points lie in one plane (the smallest principal extent is
+// rounding): vtkCVTFilter would compute a planar CVT, not the volume asked for.
+bool isPlanar(vtkPointSet* domain)
+{
+  return domain->GetNumberOfPoints() > 0 && !(relativeThickness(domain) > 1e-10);
+}
+
+int polygon(const cvtcli::Options& options)
+{
+  vtkSmartPointer<vtkPolyData> domain = cvtcli::readPolyData(options.Input);
+  // Clearly three-dimensional: vtkCVTFilter would compute a volume CVT of a
+  // closed surface, not the planar one asked for. (Slightly bent inputs go
+  // on to the filter, whose plane fit names the farthest point.)
+  if (relativeThickness(domain) > 1e-3)
+  {
+    throw cvtcli::InputError("'" + options.Input +
+      "' is not planar (its points span three dimensions): 'cvt polygon' needs a planar "
+      "domain; a closed surface is a volume, for 'cvt volume', and 'cvt surface' remeshes a "
+      "surface");
+  }
+  checkDensityArray(domain, options);
+  vtkNew<vtkCVTFilter> filter;
+  filter->SetInputData(domain);
+  configure(filter, options);
+  return runAndWrite(filter.Get(), options, "cells",
+    { { filter->GetSitesOutput(), options.SitesOutput, "sites" } });
 }
 
 int volume(const cvtcli::Options& options)

@@ -407,6 +407,12 @@ class BadInput(unittest.TestCase):
         empty_ply = path("empty.ply")
         open(empty_ply, "w").close()
         self.assertFails(run("polygon", empty_ply), 2, "the file is empty")
+        # A closed surface given to 'polygon': a volume, not the planar CVT asked for.
+        tetra = path("tetra.off")
+        with open(tetra, "w") as f:
+            f.write("OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+                    "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n")
+        self.assertFails(run("polygon", tetra), 2, "is not planar", "for 'cvt volume'")
         if os.path.exists(path("missing.xyz")):
             os.remove(path("missing.xyz"))
         self.assertFails(run("polygon", path("missing.xyz")), 2, "cannot open")  # before the kind
