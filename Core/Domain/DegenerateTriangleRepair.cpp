@@ -47,7 +47,6 @@ public:
 private:
   std::unordered_map<std::uint64_t, std::vector<int>> Map;
 };
-} // namespace
 
 bool isDegenerateTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
 {
@@ -56,25 +55,36 @@ bool isDegenerateTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, co
     (b - a).cross(c - a).squaredNorm() == 0.0;
 }
 
-long long removeDegenerateTriangles(
-  const std::vector<Eigen::Vector3d>& points, std::vector<Triangle>& triangles, std::vector<int>& origin)
+/// Indices of the degenerate triangles.
+std::vector<int> degenerateTriangles(
+  const std::vector<Eigen::Vector3d>& points, const std::vector<Triangle>& triangles)
+{
+  std::vector<int> found;
+  for (int t = 0; t < static_cast<int>(triangles.size()); ++t)
+  {
+    const Triangle& tri = triangles[t];
+    if (isDegenerateTriangle(points[tri[0]], points[tri[1]], points[tri[2]]))
+    {
+      found.push_back(t);
+    }
+  }
+  return found;
+}
+} // namespace
+
+long long removeDegenerateTriangles(const std::vector<Eigen::Vector3d>& points,
+  std::vector<Triangle>& triangles, std::vector<int>& origin, std::vector<int>& left)
 {
   const auto degenerate = [&](const Triangle& t) {
     return isDegenerateTriangle(points[t[0]], points[t[1]], points[t[2]]);
   };
   long long removed = 0;
-  for (int pass = 0; pass < MaximumPasses; ++pass)
+  for (int pass = 0;; ++pass)
   {
-    std::vector<int> candidates;
-    for (int t = 0; t < static_cast<int>(triangles.size()); ++t)
+    std::vector<int> candidates = degenerateTriangles(points, triangles);
+    if (candidates.empty() || pass == MaximumPasses)
     {
-      if (degenerate(triangles[t]))
-      {
-        candidates.push_back(t);
-      }
-    }
-    if (candidates.empty())
-    {
+      left = std::move(candidates);
       break;
     }
     EdgeTriangles edges;
@@ -145,6 +155,7 @@ long long removeDegenerateTriangles(
     }
     if (progress == 0)
     {
+      left = std::move(candidates); // no triangle changed: these are what is left
       break;
     }
     removed += progress;

@@ -22,19 +22,17 @@
 namespace cvt
 {
 
-/// Whether the triangle's three (distinct) vertices are collinear, exactly
-/// (CGAL), or so nearly that the cross product underflows to zero.
-bool isDegenerateTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c);
-
 /// Removes the degenerate triangles of `triangles` (no repeated vertex in
 /// any) as described above, a few passes at most (a repair can uncover
 /// another one). `origin` gives each triangle's input index and is updated
 /// with it (new triangles inherit the split neighbour's). Returns the
-/// number of degenerate triangles removed; those that cannot be removed (a
+/// number of degenerate triangles removed. Those that cannot be removed (a
 /// long edge shared by more than two triangles, a neighbour degenerate
-/// itself after the last pass) are left for the caller to report.
+/// itself after the last pass) stay, their indices in `left` (collinear
+/// exactly, CGAL, or so nearly that the cross product underflows to zero),
+/// for the caller to report.
 long long removeDegenerateTriangles(const std::vector<Eigen::Vector3d>& points,
-  std::vector<std::array<int, 3>>& triangles, std::vector<int>& origin);
+  std::vector<std::array<int, 3>>& triangles, std::vector<int>& origin, std::vector<int>& left);
 
 } // namespace cvt
 

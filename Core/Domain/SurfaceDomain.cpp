@@ -300,7 +300,9 @@ SurfaceDomain SurfaceDomain::fromTriangles(
   // Zero-area triangles with three distinct, collinear vertices: merged
   // into their neighbour where that keeps the surface (Domain/
   // DegenerateTriangleRepair.h); the rest are reported below.
-  report.RepairedDegenerateTriangles = removeDegenerateTriangles(d->Vertices, d->Triangles, inputIndex);
+  std::vector<int> degenerate; // triangles no neighbour could absorb
+  report.RepairedDegenerateTriangles =
+    removeDegenerateTriangles(d->Vertices, d->Triangles, inputIndex, degenerate);
   if (d->Triangles.empty())
   {
     throw InvalidDomainError(std::string("the surface has no area: ") +
@@ -352,28 +354,15 @@ SurfaceDomain SurfaceDomain::fromTriangles(
     }
   }
 
-  // Zero-area triangles with distinct vertices (exact collinearity).
+  // Zero-area triangles left by the repair (the compaction above renumbered
+  // vertices, not triangles).
+  if (!degenerate.empty())
   {
-    long long degenerate = 0;
-    int first = -1;
-    for (std::size_t t = 0; t < d->Triangles.size(); ++t)
-    {
-      const Triangle& tri = d->Triangles[t];
-      if (isDegenerateTriangle(d->Vertices[tri[0]], d->Vertices[tri[1]], d->Vertices[tri[2]]))
-      {
-        if (degenerate++ == 0)
-        {
-          first = inputIndex[t];
-        }
-      }
-    }
-    if (degenerate > 0)
-    {
-      throw InvalidDomainError("the surface has " + plural(degenerate, "degenerate triangle") +
-        " (zero area, three distinct collinear vertices) that no neighbour can absorb (on a "
-        "non-manifold edge, or in a chain of them), the first is input triangle " +
-        std::to_string(first));
-    }
+    throw InvalidDomainError("the surface has " +
+      plural(static_cast<long long>(degenerate.size()), "degenerate triangle") +
+      " (zero area, three distinct collinear vertices) that no neighbour can absorb (on a "
+      "non-manifold edge, or in a chain of them), the first is input triangle " +
+      std::to_string(inputIndex[static_cast<std::size_t>(degenerate.front())]));
   }
 
   // Edges: at most two triangles each.

@@ -252,6 +252,17 @@ bool isPlanar(vtkPointSet* domain)
   return domain->GetNumberOfPoints() > 0 && !(relativeThickness(domain) > 1e-10);
 }
 
+// vtkCVTFilter on the domain with the options; writes the cells and sites.
+int runCVTFilter(vtkPointSet* domain, const cvtcli::Options& options)
+{
+  checkDensityArray(domain, options);
+  vtkNew<vtkCVTFilter> filter;
+  filter->SetInputData(domain);
+  configure(filter, options);
+  return runAndWrite(filter.Get(), options, "cells",
+    { { filter->GetSitesOutput(), options.SitesOutput, "sites" } });
+}
+
 int polygon(const cvtcli::Options& options)
 {
   vtkSmartPointer<vtkPolyData> domain = cvtcli::readPolyData(options.Input);
@@ -265,12 +276,7 @@ int polygon(const cvtcli::Options& options)
       "domain; a closed surface is a volume, for 'cvt volume', and 'cvt surface' remeshes a "
       "surface");
   }
-  checkDensityArray(domain, options);
-  vtkNew<vtkCVTFilter> filter;
-  filter->SetInputData(domain);
-  configure(filter, options);
-  return runAndWrite(filter.Get(), options, "cells",
-    { { filter->GetSitesOutput(), options.SitesOutput, "sites" } });
+  return runCVTFilter(domain, options);
 }
 
 int volume(const cvtcli::Options& options)
@@ -282,12 +288,7 @@ int volume(const cvtcli::Options& options)
       "' lies in one plane: that is a planar domain, for 'cvt polygon'; 'cvt volume' needs a "
       "closed surface or a tetrahedral mesh");
   }
-  checkDensityArray(domain, options);
-  vtkNew<vtkCVTFilter> filter;
-  filter->SetInputData(domain);
-  configure(filter, options);
-  return runAndWrite(filter.Get(), options, "cells",
-    { { filter->GetSitesOutput(), options.SitesOutput, "sites" } });
+  return runCVTFilter(domain, options);
 }
 
 int surface(const cvtcli::Options& options)
