@@ -193,26 +193,40 @@ double PlanarCVTObjective::admissibleStep(
 Point2 PlanarCVTObjective::tangentialPart(
   Point2 v, const std::vector<PolygonDomain::NearbyWall>& walls)
 {
-  for (int pass = 0; pass < 2; ++pass)
-  {
+  // The Euclidean projection of v onto the cone K = {u : u . n_k <= 0 for
+  // every wall k}. In the plane K is a wedge (or a half-plane, or {0}): the
+  // projection is v itself, or v's projection onto the line of one wall
+  // when that lands in K (then |v - p|^2 = |v|^2 - |p|^2: the longest such
+  // p is the nearest), or the apex. Removing the outward components wall
+  // after wall instead is wrong at an obtuse convex corner (e.g. 135
+  // degrees, where pixel staircases and polygon vertices put sites): the
+  // second removal brings back some of the first, and the result can even
+  // point uphill (v . p < 0).
+  const double scale = v.norm();
+  const auto inCone = [&](const Point2& u) {
     for (const PolygonDomain::NearbyWall& w : walls)
     {
-      const double outward = v.dot(w.OutwardNormal);
-      if (outward > 0.0)
+      if (u.dot(w.OutwardNormal) > 1e-12 * scale)
       {
-        v -= outward * w.OutwardNormal;
+        return false;
       }
     }
+    return true;
+  };
+  if (inCone(v))
+  {
+    return v;
   }
-  const double length = v.norm();
+  Point2 best = Point2::Zero();
   for (const PolygonDomain::NearbyWall& w : walls)
   {
-    if (v.dot(w.OutwardNormal) > 1e-12 * length)
+    const Point2 p = v - v.dot(w.OutwardNormal) * w.OutwardNormal;
+    if (p.squaredNorm() > best.squaredNorm() && inCone(p))
     {
-      return Point2::Zero(); // a corner: every direction left leads out
+      best = p;
     }
   }
-  return v;
+  return best;
 }
 
 double PlanarCVTObjective::onBoundaryDistance() const
@@ -247,12 +261,23 @@ int PlanarCVTObjective::freezeBlockedSites(
     {
       // On the boundary: slide along it (its tangential gradient must
       // vanish too), with a slight inward tilt so that rounding does not
-      // take the path out of the closed domain; in a corner, wait.
-      next = tangentialPart(di, walls);
-      const double length = next.norm();
+      // take the path out of the closed domain; in a corner, wait. The
+      // tilt against a wall that d_i presses into costs d_i . n of descent
+      // per unit: it is kept below a tenth of the slide's |t|^2, or a
+      // site nearly at rest along its wall would point uphill and stall
+      // the whole line search.
+      const Point2 slide = tangentialPart(di, walls);
+      const double length = slide.norm();
+      next = slide;
       for (const PolygonDomain::NearbyWall& w : walls)
       {
-        next -= 1e-3 * length * w.OutwardNormal;
+        const double pressing = di.dot(w.OutwardNormal);
+        double tilt = 1e-3 * length;
+        if (pressing > 0.0)
+        {
+          tilt = std::min(tilt, 0.1 * length * length / (pressing * static_cast<double>(walls.size())));
+        }
+        next -= tilt * w.OutwardNormal;
       }
     }
     else if (c.size() == x.size() &&
@@ -265,9 +290,16 @@ int PlanarCVTObjective::freezeBlockedSites(
     // Otherwise a long quasi-Newton step runs into a boundary the site has
     // no reason to reach: it waits (LBFGSOptimizer falls back to the
     // gradient when what remains does not descend).
-    if (!next.isZero() && pathStep(xi, next, t, candidates) < BlockedStepFraction * t)
+    if (!next.isZero())
     {
-      next.setZero();
+      // Sliding into a corner: the next wall ahead stops the slide. Half
+      // the way to it, as above, so that the site comes to rest in the
+      // corner (where the walls' cone decides) instead of stopping short.
+      const double slide = pathStep(xi, next, t, candidates);
+      if (slide < BlockedStepFraction * t)
+      {
+        next *= 0.5 * slide / t;
+      }
     }
     d[2 * i] = next.x();
     d[2 * i + 1] = next.y();

@@ -59,9 +59,10 @@ private:
   /// How close to the boundary a site counts as on it.
   double onBoundaryDistance() const;
 
-  /// v with the components along the outward normals it points into
-  /// removed (projection onto the tangent cone of a wall or a convex
-  /// corner); zero when that leaves none.
+  /// The projection of v onto the tangent cone of the walls (the
+  /// directions that point into none of them): v along one wall, or along
+  /// the wall of a convex corner that keeps the most of it; zero when no
+  /// direction is left.
   static Point2 tangentialPart(Point2 v, const std::vector<PolygonDomain::NearbyWall>& walls);
 
   const PolygonDomain Domain; // copies share the domain's data

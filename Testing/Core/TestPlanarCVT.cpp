@@ -213,3 +213,79 @@ TEST(PlanarCVT, StationarityDiscountsOnlyTheOutwardPartOnTheBoundary)
   objective.evaluate(x, g);
   EXPECT_EQ(objective.stationarity(x, g), 0.0);
 }
+
+namespace
+{
+// A square with a notch whose inner end is a convex apex of 136 degrees at
+// (-0.3, 0), between the walls (-0.5, 0.5)-(-0.3, 0) and (-0.3, 0)-(-0.5, -0.5).
+// The centroid, (-0.161, 0), lies in the notch; the domain point nearest
+// to it is the apex, so a single site's constrained CVT sits there.
+PolygonDomain squareWithApexInNotch()
+{
+  return PolygonDomain({ { { -1.0, -1.0 }, { 1.0, -1.0 }, { 1.0, -0.5 }, { -0.5, -0.5 },
+    { -0.3, 0.0 }, { -0.5, 0.5 }, { 1.0, 0.5 }, { 1.0, 1.0 }, { -1.0, 1.0 } } });
+}
+
+// (0, 1), (0, 0), (1, -1), (2, -1), (2, 1): at the origin the walls x = 0
+// (outward normal (-1, 0)) and y = -x (outward normal -(1, 1)/sqrt 2) meet
+// at a convex corner of 135 degrees.
+PolygonDomain obtuseCorner()
+{
+  return PolygonDomain({ { { 0.0, 1.0 }, { 0.0, 0.0 }, { 1.0, -1.0 }, { 2.0, -1.0 }, { 2.0, 1.0 } } });
+}
+} // namespace
+
+TEST(PlanarCVT, StationarityAtAnObtuseCornerIsTheProjectionOntoItsCone)
+{
+  const PolygonDomain domain = obtuseCorner();
+  PlanarCVTObjective objective(domain, Density(), 1);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(2);
+  Eigen::VectorXd g(2);
+  // Descent (-1, -3) points out of both walls; its nearest admissible
+  // direction slides along y = -x: (1, -1), of length sqrt 2.
+  g << 1.0, 3.0;
+  EXPECT_NEAR(objective.stationarity(x, g), std::sqrt(2.0), 1e-12);
+  // Descent (-2, -1): both walls' lines project it out of the other wall,
+  // so no admissible direction descends: the corner is a KKT point.
+  g << 2.0, 1.0;
+  EXPECT_EQ(objective.stationarity(x, g), 0.0);
+  // Descent (-1, 3) leaves only through x = 0: it slides up along it.
+  g << 1.0, -3.0;
+  EXPECT_NEAR(objective.stationarity(x, g), 3.0, 1e-12);
+}
+
+TEST(PlanarCVT, BlockedSitesNeverTurnUphillAtAnObtuseCorner)
+{
+  // A site in the corner whose raw descent points out of both walls: the
+  // direction it is left with must not ascend (it used to: removing the
+  // outward parts wall after wall turned (-2, -1) into (0.5, -0.5)).
+  const PolygonDomain domain = obtuseCorner();
+  PlanarCVTObjective objective(domain, Density(), 2);
+  Eigen::VectorXd x(4);
+  x << 0.0, 0.0, 1.5, 0.0;
+  Eigen::VectorXd g;
+  objective.evaluate(x, g);
+  const Eigen::Vector2d towardsCorner(2.0, 1.0);
+  for (const double t : { 1e-6, 1e-3, 1.0 })
+  {
+    Eigen::VectorXd d(4);
+    d << -towardsCorner.x(), -towardsCorner.y(), -g[2], -g[3];
+    ASSERT_GE(objective.freezeBlockedSites(x, d, t), 1);
+    EXPECT_LE(towardsCorner.dot(d.head<2>()), 0.0) << "t = " << t << ", d = " << d.head<2>().transpose();
+  }
+}
+
+TEST(PlanarCVT, ASiteWhoseNearestDomainPointIsAnObtuseApexConvergesThere)
+{
+  const PolygonDomain domain = squareWithApexInNotch();
+  for (const Method method : { Method::LBFGS, Method::Lloyd })
+  {
+    Eigen::VectorXd x(2);
+    x << -0.8, 0.7;
+    const OptimizationResult result = solve(method, domain, Density(), x, 300, 1e-10);
+    SCOPED_TRACE(toString(method));
+    EXPECT_EQ(result.Reason, StopReason::GradientTolerance) << result.Message;
+    EXPECT_NEAR(x[0], -0.3, 1e-7);
+    EXPECT_NEAR(x[1], 0.0, 1e-7);
+  }
+}
