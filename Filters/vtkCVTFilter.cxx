@@ -21,8 +21,11 @@
 #include "vtkTable.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <exception>
+#include <limits>
 #include <new>
 
 vtkStandardNewMacro(vtkCVTFilter);
@@ -53,6 +56,52 @@ vtkDataObject* cellsOutputFor(vtkInformationVector* outputVector, vtkCVTProblem:
   cells->FastDelete();
   return cells;
 }
+
+// The factors of SCALED_TOLERANCE (vtkCVTFilter::ToleranceMode): |grad F|
+// scales like M L and 1/2 sum_i |x_i - c_i|^2 like L^2, with M = \int rho
+// over the domain and L = |Omega|^(1/d). Both factors are relative to the
+// paper's [-1,1]^d with rho = 1 (M_0 = 2^d, L_0 = 2), where they come out
+// as exactly 1 (4 * 2 / (4 * 2) in floating point too).
+struct ToleranceScale
+{
+  double Gradient = 1.0;  ///< (M L) / (M_0 L_0)
+  double SquaredLength = 1.0; ///< (L / L_0)^2
+};
+
+ToleranceScale scaleOf(vtkCVTProblem& problem, cvt::Objective& objective, const Eigen::VectorXd& x)
+{
+  const int d = problem.dimension();
+  const double measure = problem.measure();
+  const cvt::Density& rho = problem.density();
+  double mass = 0.0;
+  if (rho.isConstant())
+  {
+    mass = rho.constantValue() * measure;
+  }
+  else
+  {
+    // The cells partition the domain, so their masses add up to \int rho
+    // (DESIGN.md), at any sites: one evaluation instead of a second
+    // integration code.
+    Eigen::VectorXd gradient;
+    objective.evaluate(x, gradient);
+    mass = objective.masses().sum();
+  }
+  const double length = d == 2 ? std::sqrt(measure) : std::cbrt(measure);
+  const double referenceLength = 2.0;
+  const double referenceMass = d == 2 ? 4.0 : 8.0;
+  ToleranceScale scale;
+  scale.Gradient = (mass * length) / (referenceMass * referenceLength);
+  scale.SquaredLength = (length / referenceLength) * (length / referenceLength);
+  return scale;
+}
+
+// a * b, kept finite (VTK_DOUBLE_MAX times a factor > 1 would be inf, which
+// the optimizers refuse).
+double finiteProduct(double a, double b)
+{
+  return std::min(a * b, std::numeric_limits<double>::max());
+}
 }
 
 //------------------------------------------------------------------------------
@@ -62,6 +111,7 @@ vtkCVTFilter::vtkCVTFilter()
   , RandomSeed(0)
   , MaximumNumberOfIterations(1000)
   , GradientTolerance(1e-7)
+  , ToleranceMode(SCALED_TOLERANCE)
   , LBFGSMemory(7)
   , HessianUpdatePeriod(20)
   , LloydNewtonSwitchTolerance(1e-6)
@@ -72,6 +122,7 @@ vtkCVTFilter::vtkCVTFilter()
   , CurrentIteration(-1)
   , CurrentEnergy(0.0)
   , CurrentGradientNorm(0.0)
+  , EffectiveGradientTolerance(0.0)
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(3);
@@ -99,6 +150,19 @@ const char* vtkCVTFilter::GetMethodAsString()
       return "Newton";
     case LLOYD_NEWTON:
       return "LloydNewton";
+  }
+  return "Unknown";
+}
+
+//------------------------------------------------------------------------------
+const char* vtkCVTFilter::GetToleranceModeAsString()
+{
+  switch (this->ToleranceMode)
+  {
+    case ABSOLUTE_TOLERANCE:
+      return "Absolute";
+    case SCALED_TOLERANCE:
+      return "Scaled";
   }
   return "Unknown";
 }
@@ -247,6 +311,7 @@ int vtkCVTFilter::RequestData(
   this->CurrentIteration = -1; // no iteration of this update yet
   this->CurrentEnergy = 0.0;
   this->CurrentGradientNorm = 0.0;
+  this->EffectiveGradientTolerance = 0.0;
   try
   {
     if (!initialSites && this->NumberOfSites < 1)
@@ -260,13 +325,20 @@ int vtkCVTFilter::RequestData(
     const std::unique_ptr<vtkCVTProblem> problem = vtkCVTProblem::New(
       input, this->DensityArrayName, this->DensityFunction, this->DensitySubdivisions);
     Eigen::VectorXd x = problem->initialSites(initialSites, this->NumberOfSites, this->RandomSeed);
+    cvt::Objective& objective = problem->objective(x.size() / problem->dimension());
 
+    // The stopping rule in the domain's units (see ToleranceMode).
+    const ToleranceScale scale = this->ToleranceMode == SCALED_TOLERANCE
+      ? scaleOf(*problem, objective, x)
+      : ToleranceScale();
     cvt::MethodParameters parameters;
     parameters.LBFGSMemory = this->LBFGSMemory;
     parameters.HessianUpdatePeriod = this->HessianUpdatePeriod;
-    parameters.LloydNewtonSwitchTolerance = this->LloydNewtonSwitchTolerance;
+    parameters.LloydNewtonSwitchTolerance =
+      finiteProduct(this->LloydNewtonSwitchTolerance, scale.SquaredLength);
     parameters.MaximumIterations = this->MaximumNumberOfIterations;
-    parameters.GradientTolerance = this->GradientTolerance;
+    parameters.GradientTolerance = finiteProduct(this->GradientTolerance, scale.Gradient);
+    this->EffectiveGradientTolerance = parameters.GradientTolerance;
     std::unique_ptr<cvt::Optimizer> optimizer =
       cvt::makeOptimizer(static_cast<cvt::Method>(this->Method), parameters);
 
@@ -283,7 +355,6 @@ int vtkCVTFilter::RequestData(
       return this->GetAbortExecute() == 0;
     });
 
-    cvt::Objective& objective = problem->objective(x.size() / problem->dimension());
     const cvt::OptimizationResult result = optimizer->minimize(objective, x);
 
     // One evaluation at the returned sites, so that every output describes
@@ -296,6 +367,10 @@ int vtkCVTFilter::RequestData(
     vtkCVTConversion::fillHistory(result.History, history);
     vtkCVTConversion::addSummary(
       energy, gradient.norm(), result, optimizer->name().c_str(), cells->GetFieldData());
+    vtkNew<vtkDoubleArray> tolerance;
+    tolerance->SetName("EffectiveGradientTolerance");
+    tolerance->InsertNextValue(this->EffectiveGradientTolerance);
+    cells->GetFieldData()->AddArray(tolerance);
     if (this->ComputeStability && objective.hasHessian())
     {
       // A local minimum of F (stable CVT) or a saddle (paper Definition 2).
@@ -334,6 +409,8 @@ void vtkCVTFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "MaximumNumberOfIterations: " << this->MaximumNumberOfIterations << "\n";
   os << indent << "GradientTolerance: " << this->GradientTolerance << "\n";
+  os << indent << "ToleranceMode: " << this->GetToleranceModeAsString() << "\n";
+  os << indent << "EffectiveGradientTolerance: " << this->EffectiveGradientTolerance << "\n";
   os << indent << "LBFGSMemory: " << this->LBFGSMemory << "\n";
   os << indent << "HessianUpdatePeriod: " << this->HessianUpdatePeriod << "\n";
   os << indent << "LloydNewtonSwitchTolerance: " << this->LloydNewtonSwitchTolerance << "\n";

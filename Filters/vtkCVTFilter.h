@@ -59,8 +59,9 @@
  *    both: SiteId (vtkIdType),
  *    Mass (\int rho over the piece), Centroid (3 components), Energy
  *    (\int rho |x - x_i|^2 over the piece). Field data: Energy,
- *    GradientNorm, Iterations, Evaluations (numbers), StopReason,
- *    StopMessage, Optimizer (strings), all of the final sites;
+ *    GradientNorm, EffectiveGradientTolerance, Iterations, Evaluations
+ *    (numbers), StopReason, StopMessage, Optimizer (strings), all of the
+ *    final sites;
  *    with ComputeStability, SmallestHessianEigenvalue (double) and IsStable
  *    (int, 1 for a stable CVT).
  *    A domain that comes from an upstream filter is known only when that
@@ -74,6 +75,15 @@
  *  - 2, the convergence history: vtkTable with one row per iteration (row 0
  *    is the initial sites): Iteration, Energy, GradientNorm, Evaluations
  *    (cumulative energy evaluations), Seconds (wall time).
+ *
+ * Stopping rule: the optimizer stops at |grad F| <= GradientTolerance x
+ * (M L) / (M_0 L_0) (default ToleranceMode SCALED_TOLERANCE), M = \int rho
+ * over the domain, L = |Omega|^(1/d), M_0 L_0 = 2^(d+1) the value of
+ * [-1,1]^d with rho = 1: scale-free (the same iterations in metres or
+ * millimetres, for rho or 10 rho), and exactly the paper's |grad F| <= 1e-7
+ * on [-1,1]^d with rho = 1. ABSOLUTE_TOLERANCE gives |grad F| <=
+ * GradientTolerance as given. Or it stops after MaximumNumberOfIterations,
+ * or when the line search or the iterate stalls (StopReason says which).
  *
  * The filter reports progress every iteration (iteration / maximum) and
  * stops at the next iteration when AbortExecute is set (e.g. from a
@@ -169,11 +179,68 @@ public:
   ///@{
   /**
    * The optimizer stops when the Euclidean norm of the gradient of F over
-   * all sites is at most this (default 1e-7, the paper's setting).
+   * all sites, |grad F|, is at most a bound set by this (default 1e-7, the
+   * paper's setting) and ToleranceMode: in the default SCALED_TOLERANCE
+   * mode the bound is GradientTolerance x (M L) / (M_0 L_0), the same
+   * criterion whatever the units of length and of rho (see
+   * ToleranceMode); in ABSOLUTE_TOLERANCE mode it is GradientTolerance
+   * itself. EffectiveGradientTolerance holds the bound of the last update.
    */
   vtkSetClampMacro(GradientTolerance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(GradientTolerance, double);
   ///@}
+
+  /**
+   * How GradientTolerance and LloydNewtonSwitchTolerance are read. The
+   * numbering is stable.
+   */
+  enum ToleranceModeType
+  {
+    ABSOLUTE_TOLERANCE = 0, ///< as given, in the domain's units
+    SCALED_TOLERANCE = 1    ///< for the reference domain [-1,1]^d, rho = 1 (default)
+  };
+
+  ///@{
+  /**
+   * The stopping rule's units (default SCALED_TOLERANCE). |grad F| scales
+   * like M L, with M = \int_Omega rho the total mass and L = |Omega|^(1/d)
+   * the domain's size (d = 2, |Omega| the area, for a planar domain; d = 3,
+   * the volume, for a volume): scaling the domain by s multiplies it by
+   * s^(d+1), scaling rho by c multiplies it by c. An absolute bound thus
+   * depends on the units: a country in square degrees starts near the
+   * paper's 1e-7 and stops after a few iterations, a part in millimetres
+   * never reaches it. Therefore, in SCALED_TOLERANCE mode the optimizer
+   * stops at
+   *   |grad F| <= GradientTolerance x (M L) / (M_0 L_0),
+   * where M_0 L_0 = 2^(d+1) is the value of the paper's reference domain
+   * [-1,1]^d with rho = 1 (M_0 = 2^d, L_0 = 2), and Lloyd-Newton switches
+   * to Newton at 1/2 sum_i |x_i - c_i|^2 <= LloydNewtonSwitchTolerance x
+   * (L / L_0)^2. On [-1,1]^d with rho = 1 both factors are exactly 1 (the
+   * paper's criterion); elsewhere the same domain in other units, or with
+   * rho times a constant, stops after the same iterations at the same
+   * sites (up to the change of units). The rule does not scale with the
+   * number of sites (neither does the paper's). For a constant rho, M is
+   * rho |Omega|; otherwise it is the sum of the cell masses of one extra
+   * energy evaluation at the initial sites. ABSOLUTE_TOLERANCE uses both
+   * tolerances as given (the rule before this mode existed; e.g. the
+   * paper's examples on other domains than [-1,1]^d, which used the
+   * absolute 1e-7).
+   */
+  vtkSetClampMacro(ToleranceMode, int, ABSOLUTE_TOLERANCE, SCALED_TOLERANCE);
+  vtkGetMacro(ToleranceMode, int);
+  void SetToleranceModeToAbsolute() { this->SetToleranceMode(ABSOLUTE_TOLERANCE); }
+  void SetToleranceModeToScaled() { this->SetToleranceMode(SCALED_TOLERANCE); }
+  const char* GetToleranceModeAsString();
+  ///@}
+
+  /**
+   * The bound on |grad F| that the optimizer of the last (or the running)
+   * update stops at, in the domain's units: GradientTolerance times the
+   * factor of ToleranceMode (0 before an update, or when it failed before
+   * the optimizer started). Also in the field data, as
+   * EffectiveGradientTolerance.
+   */
+  vtkGetMacro(EffectiveGradientTolerance, double);
 
   ///@{
   /**
@@ -197,9 +264,10 @@ public:
   ///@{
   /**
    * Epsilon of Lloyd-Newton: Lloyd iterations run until
-   * 1/2 sum_i |x_i - c_i|^2 (paper eq. 6) is at most this, then Newton's
-   * root finding takes over (default 1e-6). Must be > 0; RequestData reports other values. Used by
-   * the LLOYD_NEWTON method only.
+   * 1/2 sum_i |x_i - c_i|^2 (paper eq. 6) is at most this (times
+   * (L / L_0)^2 in SCALED_TOLERANCE mode, see ToleranceMode), then
+   * Newton's root finding takes over (default 1e-6). Must be > 0;
+   * RequestData reports other values. Used by the LLOYD_NEWTON method only.
    */
   vtkSetClampMacro(LloydNewtonSwitchTolerance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(LloydNewtonSwitchTolerance, double);
@@ -309,6 +377,7 @@ protected:
   vtkTypeUInt64 RandomSeed;
   int MaximumNumberOfIterations;
   double GradientTolerance;
+  int ToleranceMode;
   int LBFGSMemory;
   int HessianUpdatePeriod;
   double LloydNewtonSwitchTolerance;
@@ -320,6 +389,7 @@ protected:
   int CurrentIteration;
   double CurrentEnergy;
   double CurrentGradientNorm;
+  double EffectiveGradientTolerance;
 
 private:
   vtkCVTFilter(const vtkCVTFilter&) = delete;

@@ -49,6 +49,9 @@ public:
     return *Objective;
   }
 
+  double measure() const override { return Domain.Domain->area(); }
+  const cvt::Density& density() const override { return Rho; }
+
   void fillCells(vtkDataObject* cells) override
   {
     vtkCVTConversion::fillCells(
@@ -94,6 +97,9 @@ public:
     }
     return *Objective;
   }
+
+  double measure() const override { return Domain.Domain->volume(); }
+  const cvt::Density& density() const override { return Rho; }
 
   void fillCells(vtkDataObject* cells) override
   {

@@ -7,6 +7,7 @@
 #ifndef vtkCVTProblem_h
 #define vtkCVTProblem_h
 
+#include "Density/Density.h"
 #include "Optimization/Objective.h"
 
 #include "vtkType.h"
@@ -57,6 +58,11 @@ public:
   /// The CVT energy of `numberOfSites` sites (made on the first call, owned
   /// by the problem).
   virtual cvt::Objective& objective(Eigen::Index numberOfSites) = 0;
+
+  /// |Omega|: the area of a planar domain (in its plane) or the volume of a
+  /// volume domain; the density rho on it.
+  virtual double measure() const = 0;
+  virtual const cvt::Density& density() const = 0;
 
   /// Output 0 (of cellsTypeName(kind())) and output 1 from the objective's
   /// last evaluation, which must be at `x`.

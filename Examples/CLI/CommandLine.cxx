@@ -123,26 +123,40 @@ std::string helpText(Command command)
   if (cells)
   {
     options += "      --hessian-period T   plbfgs: the exact Hessian every T iterations (default 20)\n"
-               "      --switch-tolerance E lloyd-newton: Lloyd until no site is E from its centroid\n"
-               "                           (default 1e-6)\n"
+               "      --switch-tolerance E lloyd-newton: Lloyd until 1/2 sum |x_i - c_i|^2 <= E (L/2)^2\n"
+               "                           (sites to their centroids; default 1e-6)\n"
                "      --no-stability       skip the stability test of the result (smallest Hessian\n"
                "                           eigenvalue)\n";
   }
   switch (command)
   {
     case Command::Surface:
-      options += "  -t, --tolerance T        stop when |grad F| <= T (default 0)\n"
-                 "  -i, --max-iterations K   stop after K iterations at most (default 100)\n";
+      options += "  -t, --tolerance T        stop when |grad F| <= T (default 0)\n";
       break;
     case Command::Help:
-      options += "  -t, --tolerance T        stop when |grad F| <= T (default 1e-7; surface 0)\n"
-                 "  -i, --max-iterations K   stop after K iterations at most (default 1000; surface 100)\n";
+      options += "  -t, --tolerance T        stop when |grad F| <= T (M L) / (M0 L0) (default 1e-7; surface:\n"
+                 "                           |grad F| <= T, default 0)\n";
       break;
     default:
-      options += "  -t, --tolerance T        stop when |grad F| <= T (default 1e-7)\n"
-                 "  -i, --max-iterations K   stop after K iterations at most (default 1000)\n";
+      options += "  -t, --tolerance T        stop when |grad F| <= T (M L) / (M0 L0) (default 1e-7)\n";
       break;
   }
+  if (cells)
+  {
+    options += std::string(
+                 "                           M: the integral of rho over the domain, L: its size,\n"
+                 "                           area^(1/2) (volume^(1/3)), M0 L0 = 8 (16): the same for\n"
+                 "                           [-1,1]^2 ([-1,1]^3) with rho = 1. Scale-free: the same\n"
+                 "                           iterations in any units of length and density, and the\n"
+                 "                           paper's |grad F| <= 1e-7 on [-1,1]^d\n"
+                 "      --tolerance-mode MODE  scaled (default, as above) or absolute: |grad F| <= T\n"
+                 "                           and the --switch-tolerance E as given, in the input's\n"
+                 "                           units") +
+      (command == Command::Help ? " (polygon and volume)\n" : "\n");
+  }
+  options += std::string("  -i, --max-iterations K   stop after K iterations at most (default ") +
+    (command == Command::Surface ? "100)\n"
+                                 : (command == Command::Help ? "1000; surface 100)\n" : "1000)\n"));
   options += "  -s, --seed S             seed of the random initial sites (default 0; same seed, same result)\n"
              "      --density-array NAME a point array of the input giving the density rho (default rho = 1)\n";
   switch (command)
@@ -298,6 +312,15 @@ Options parseCommandLine(int argc, char* argv[])
         throw UsageError(arg + " must not be negative");
       }
     }
+    else if (arg == "--tolerance-mode")
+    {
+      options.ToleranceMode = value();
+      options.ToleranceModeGiven = true;
+      if (options.ToleranceMode != "scaled" && options.ToleranceMode != "absolute")
+      {
+        throw UsageError("unknown " + arg + " '" + options.ToleranceMode + "' (scaled or absolute)");
+      }
+    }
     else if (arg == "--relative-tolerance")
     {
       options.RelativeTolerance = parseReal(arg, value());
@@ -368,6 +391,11 @@ Options parseCommandLine(int argc, char* argv[])
   if (surface && options.Method != "lbfgs" && options.Method != "lloyd")
   {
     throw UsageError("cvt surface remeshes with --method lbfgs or lloyd, not " + options.Method);
+  }
+  if (surface && options.ToleranceModeGiven)
+  {
+    throw UsageError("--tolerance-mode is for polygon and volume: cvt surface stops at "
+                     "--tolerance (absolute) or --relative-tolerance (to the first |grad F|)");
   }
   if (surface && !options.SitesOutput.empty())
   {

@@ -34,7 +34,9 @@ struct Options
   int HessianPeriod = 20;           ///< T of P-L-BFGS(M, T)
   double SwitchTolerance = 1e-6;    ///< epsilon of Lloyd-Newton
   bool Stability = true;            ///< test the result's Hessian
-  double Tolerance = 1e-7;
+  double Tolerance = 1e-7;          ///< polygon, volume: read by ToleranceMode
+  std::string ToleranceMode = "scaled"; ///< scaled (for [-1,1]^d, rho = 1) or absolute
+  bool ToleranceModeGiven = false;
   int MaxIterations = 1000;
   bool ToleranceGiven = false;      ///< else the surface remesher's own defaults
   bool MaxIterationsGiven = false;

@@ -19,6 +19,14 @@ ProgressBar::ProgressBar(int maximumIterations, double gradientTolerance, bool e
 {
 }
 
+void ProgressBar::setGradientTolerance(double gradientTolerance)
+{
+  if (FirstGradientNorm < 0.0)
+  {
+    Tolerance = gradientTolerance;
+  }
+}
+
 double ProgressBar::fraction(int iteration, double gradientNorm) const
 {
   double done = Maximum > 0 ? static_cast<double>(iteration) / Maximum : 1.0;

@@ -19,6 +19,11 @@ public:
   ProgressBar(int maximumIterations, double gradientTolerance, bool enabled,
     double relativeTolerance = 0.0, std::FILE* out = stderr);
 
+  /// The absolute bound gradientTolerance, for a filter that sets it only
+  /// when its run starts (vtkCVTFilter scales its GradientTolerance to the
+  /// domain); no effect after the first update.
+  void setGradientTolerance(double gradientTolerance);
+
   /// One iteration done (iteration 0 is the initial sites).
   void update(int iteration, double energy, double gradientNorm);
 

@@ -31,6 +31,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,13 @@ std::string fieldString(vtkFieldData* fd, const char* name)
   return array && array->GetNumberOfValues() > 0 ? array->GetValue(0) : std::string("?");
 }
 
+std::string formatTolerance(double value)
+{
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
 double fieldNumber(vtkFieldData* fd, const char* name)
 {
   vtkDataArray* array = fd->GetArray(name);
@@ -85,6 +93,18 @@ struct ExtraOutput
   std::string Path; ///< empty: not asked for
   const char* What;
 };
+
+/// The absolute bound on |grad F| the running filter stops at: vtkCVTFilter
+/// sets it from GradientTolerance and the domain when it starts
+/// (ToleranceMode); the remesher's GradientTolerance is absolute.
+double runningTolerance(vtkCVTFilter* filter)
+{
+  return filter->GetEffectiveGradientTolerance();
+}
+double runningTolerance(vtkCCVTRemesher* filter)
+{
+  return filter->GetGradientTolerance();
+}
 
 /// Runs a configured filter (vtkCVTFilter or vtkCCVTRemesher) with the
 /// progress bar, writes output 0 (`what`), the extra outputs and the
@@ -108,6 +128,7 @@ int runAndWrite(Filter* filter, const cvtcli::Options& options, const char* what
     {
       return; // the executive's progress before the first iteration
     }
+    w->Bar->setGradientTolerance(runningTolerance(w->Algorithm));
     w->Bar->update(w->Algorithm->GetCurrentIteration(), w->Algorithm->GetCurrentEnergy(),
       w->Algorithm->GetCurrentGradientNorm());
   });
@@ -135,6 +156,14 @@ int runAndWrite(Filter* filter, const cvtcli::Options& options, const char* what
             << (last >= 0 ? history->GetValueByName(last, "Seconds").ToDouble() : 0.0) << "\n"
             << "  F             " << fieldNumber(fd, "Energy") << "\n"
             << "  |grad F|      " << fieldNumber(fd, "GradientNorm") << "\n";
+  if (fd->GetArray("EffectiveGradientTolerance"))
+  {
+    std::cout << "  tolerance     " << fieldNumber(fd, "EffectiveGradientTolerance") << " ("
+              << (options.ToleranceMode == "absolute" ? "absolute"
+                                                     : "scaled: " + formatTolerance(options.Tolerance) +
+                      " x M L / (M0 L0)")
+              << ")\n";
+  }
   if (fd->GetArray("IsStable"))
   {
     std::cout << "  stable        " << (fieldNumber(fd, "IsStable") != 0.0 ? "yes" : "no")
@@ -188,6 +217,14 @@ void configure(vtkCVTFilter* filter, const cvtcli::Options& options)
   filter->SetLloydNewtonSwitchTolerance(options.SwitchTolerance);
   filter->SetComputeStability(options.Stability);
   filter->SetGradientTolerance(options.Tolerance);
+  if (options.ToleranceMode == "absolute")
+  {
+    filter->SetToleranceModeToAbsolute();
+  }
+  else
+  {
+    filter->SetToleranceModeToScaled();
+  }
   filter->SetMaximumNumberOfIterations(options.MaxIterations);
   filter->SetRandomSeed(options.Seed);
   if (!options.DensityArray.empty())

@@ -186,6 +186,10 @@ int main(int argc, char* argv[])
   cvt->SetMethodToLBFGS();
   cvt->SetLBFGSMemory(7);
   cvt->SetGradientTolerance(1e-7);
+  // The paper's criterion |grad F| <= 1e-7 as it stated it, in the units of
+  // its octagon of radius 2 (the default scaled rule would read 1e-7 for
+  // [-1,1]^2 and stop at 4.76e-7 here).
+  cvt->SetToleranceModeToAbsolute();
   cvt->SetMaximumNumberOfIterations(1000);
   if (!cvt->GetExecutive()->Update())
   {

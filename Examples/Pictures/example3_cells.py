@@ -54,6 +54,7 @@ def tessellate(method, iterations, memory=7):
     cvt.SetHessianUpdatePeriod(20)
     cvt.SetComputeStability(False)
     cvt.SetGradientTolerance(1e-7)
+    cvt.SetToleranceModeToAbsolute()  # the paper's |grad F| <= 1e-7 on its octagon
     cvt.Update()
     cells = cvt.GetOutput(0)
     if cells.GetNumberOfCells() == 0:

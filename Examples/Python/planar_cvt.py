@@ -46,7 +46,7 @@ cvt.SetNumberOfSites(400)
 cvt.SetRandomSeed(7)
 cvt.SetDensityFunction(rho)
 cvt.SetMethodToLBFGS()  # or SetMethodToLloyd()
-cvt.SetGradientTolerance(1e-7)
+cvt.SetGradientTolerance(1e-7)  # scaled to the domain: |grad F| <= 1e-7 M L / (M0 L0)
 cvt.SetMaximumNumberOfIterations(1000)
 cvt.Update()
 

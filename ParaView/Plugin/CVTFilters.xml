@@ -127,9 +127,29 @@
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>
           The optimizer stops when the Euclidean norm of the gradient of F
-          over all sites is at most this (the paper uses 1e-7).
+          over all sites is at most a bound set by this (the paper uses 1e-7)
+          and Tolerance Mode.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="ToleranceMode"
+                         label="Tolerance Mode"
+                         command="SetToleranceMode"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Absolute" />
+          <Entry value="1" text="Scaled" />
+        </EnumerationDomain>
+        <Documentation>
+          Scaled (the default): stop at |grad F| &lt;= Gradient Tolerance x
+          (M L) / (M_0 L_0), with M the integral of rho over the domain, L =
+          |Omega|^(1/d) and M_0 L_0 = 2^(d+1) the value of [-1,1]^d with
+          rho = 1: the same criterion in any units of length or density,
+          and exactly the paper's on [-1,1]^d (the Lloyd-Newton switch
+          tolerance is scaled by (L / 2)^2). Absolute: stop at |grad F| &lt;=
+          Gradient Tolerance, in the domain's units.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="LBFGSMemory"
                          label="L-BFGS Memory"
                          command="SetLBFGSMemory"
@@ -179,9 +199,10 @@
                                    property="Method" value="4" />
         </Hints>
         <Documentation>
-          Epsilon of Lloyd-Newton: Lloyd iterations run until no site is
-          farther than this from its centroid, then Newton's root finding
-          takes over. Must be positive.
+          Epsilon of Lloyd-Newton: Lloyd iterations run until 1/2 sum_i
+          |x_i - c_i|^2 (sites to their centroids) is at most this (times
+          (L / 2)^2 in the Scaled tolerance mode), then Newton's root
+          finding takes over. Must be positive.
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ComputeStability"

@@ -142,7 +142,7 @@ class Help(unittest.TestCase):
             self.assertIn("Example:", r.stdout)
             # Each command lists the options it takes, and only those.
             second_order = ("plbfgs", "newton", "--hessian-period", "--no-stability",
-                            "--sites-output")
+                            "--sites-output", "--tolerance-mode")
             surface_only = ("--corner-angle", "--feature-angle", "--voronoi-output",
                             "--relative-tolerance")
             for option in second_order:
@@ -172,7 +172,36 @@ class Runs(unittest.TestCase):
             rows = list(csv.reader(f))
         self.assertEqual(rows[0], ["Iteration", "Energy", "GradientNorm", "Evaluations", "Seconds"])
         self.assertEqual(len(rows) - 1, iterations + 1)
-        self.assertLessEqual(float(rows[-1][2]), 1e-7)  # |grad F| reached the default tolerance
+        # |grad F| reached the default tolerance, scaled from [-1,1]^2 (M L = 8)
+        # to the octagon (M L = A sqrt(A)), and the summary states that bound.
+        bound = 1e-7 * OCTAGON_AREA * math.sqrt(OCTAGON_AREA) / 8.0
+        self.assertLessEqual(float(rows[-1][2]), bound)
+        said = [line.split() for line in r.stdout.splitlines() if line.split()[:1] == ["tolerance"]]
+        self.assertEqual(len(said), 1, r.stdout)
+        self.assertAlmostEqual(float(said[0][1]), bound, delta=1e-6 * bound)
+        self.assertIn("scaled", said[0])
+
+    def test_tolerance_is_scale_free(self):
+        """The octagon in units 1e-3 and 1e3 times larger, same seed: the
+        default rule runs the same iterations; the absolute one stops at
+        once in the small units and runs out of iterations in the large."""
+        iterations = {}
+        for scale in (1e-3, 1.0, 1e3):
+            domain = write(vtkXMLPolyDataWriter, octagon(2.0 * scale), "octagon_%g.vtp" % scale)
+            for mode in ("scaled", "absolute"):
+                r = run("polygon", "-q", "-n", "60", "-s", "4", "-i", "300", "--no-stability",
+                        "--tolerance-mode", mode, "-o", path("scale_%g.vtp" % scale), domain)
+                self.assertEqual(r.returncode, 0, r.stderr)
+                fd = read_cells("scale_%g.vtp" % scale).GetFieldData()
+                iterations[scale, mode] = (int(fd.GetArray("Iterations").GetValue(0)),
+                                           fd.GetAbstractArray("StopReason").GetValue(0))
+        reference = iterations[1.0, "scaled"]
+        self.assertEqual(reference[1], "gradient tolerance reached")
+        self.assertGreater(reference[0], 10)
+        self.assertEqual(iterations[1e-3, "scaled"], reference)
+        self.assertEqual(iterations[1e3, "scaled"], reference)
+        self.assertLess(iterations[1e-3, "absolute"][0], reference[0] // 2)
+        self.assertEqual(iterations[1e3, "absolute"], (300, "maximum number of iterations reached"))
 
     def test_same_seed_same_result(self):
         domain = write(vtkXMLPolyDataWriter, octagon(), "octagon_seed.vtp")
@@ -432,6 +461,10 @@ class BadInput(unittest.TestCase):
         self.assertFails(run("polygon", "--method", "gradient-descent", domain), 2, "unknown method")
         self.assertFails(run("polygon", "--tolerance", "-1", domain), 2, "must not be negative")
         self.assertFails(run("polygon", "--switch-tolerance", "0", domain), 2, "must be positive")
+        self.assertFails(run("polygon", "--tolerance-mode", "relative", domain), 2,
+                         "unknown --tolerance-mode 'relative' (scaled or absolute)")
+        self.assertFails(run("surface", "--tolerance-mode", "absolute", domain), 2,
+                         "--tolerance-mode is for polygon and volume")
         self.assertFails(run("polygon", "--frobnicate", domain), 2, "unknown option --frobnicate")
         self.assertFails(run("polygon", domain, "-n"), 2, "-n needs a value")
         self.assertFails(run("polygon", "-o", path("cells.png"), domain), 2, "--output must end in .vtp")

@@ -24,6 +24,8 @@ TEST(CVTFilterProperties, DocumentedDefaults)
   EXPECT_EQ(filter->GetRandomSeed(), 0u);
   EXPECT_EQ(filter->GetMaximumNumberOfIterations(), 1000);
   EXPECT_DOUBLE_EQ(filter->GetGradientTolerance(), 1e-7);
+  EXPECT_EQ(filter->GetToleranceMode(), vtkCVTFilter::SCALED_TOLERANCE);
+  EXPECT_EQ(filter->GetEffectiveGradientTolerance(), 0.0);
   EXPECT_EQ(filter->GetLBFGSMemory(), 7);
   EXPECT_EQ(filter->GetHessianUpdatePeriod(), 20);
   EXPECT_DOUBLE_EQ(filter->GetLloydNewtonSwitchTolerance(), 1e-6);
@@ -79,7 +81,8 @@ TEST(CVTFilterProperties, PrintSelfShowsEveryProperty)
   filter->Print(os);
   const std::string text = os.str();
   for (const char* name : { "Method: LBFGS", "NumberOfSites: 100", "RandomSeed: 0",
-         "MaximumNumberOfIterations: 1000", "GradientTolerance: 1e-07", "LBFGSMemory: 7",
+         "MaximumNumberOfIterations: 1000", "GradientTolerance: 1e-07", "ToleranceMode: Scaled",
+         "EffectiveGradientTolerance: 0", "LBFGSMemory: 7",
          "HessianUpdatePeriod: 20", "LloydNewtonSwitchTolerance: 1e-06", "ComputeStability: On",
          "DensityFunction: (none)", "DensitySubdivisions: 0", "DensityArrayName: rho" })
   {

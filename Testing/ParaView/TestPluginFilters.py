@@ -150,6 +150,8 @@ class PluginFilterTest(unittest.TestCase):
         self.assertEqual(cvt.NumberOfSites, 100)
         self.assertEqual(cvt.MaximumNumberOfIterations, 1000)
         self.assertAlmostEqual(cvt.GradientTolerance, 1e-7)
+        self.assertEqual(cvt.GetProperty("ToleranceMode").Available, ["Absolute", "Scaled"])
+        self.assertEqual(cvt.ToleranceMode, "Scaled")
         self.assertEqual(cvt.LBFGSMemory, 7)
         self.assertEqual(cvt.HessianUpdatePeriod, 20)
         self.assertAlmostEqual(cvt.LloydNewtonSwitchTolerance, 1e-6)
@@ -178,6 +180,15 @@ class PluginFilterTest(unittest.TestCase):
                                    delta=1e-9 * OCTAGON_AREA)
             energies = [history.GetValue(r, 1).ToDouble() for r in range(history.GetNumberOfRows())]
             self.assertLess(energies[-1], energies[0])
+        # The stopping bound: 1e-7 as given, or scaled from [-1,1]^2 (M L = 8)
+        # to the octagon (M L = A^(3/2)).
+        cvt.Method = "L-BFGS"
+        for mode, bound in (("Absolute", 1e-7), ("Scaled", 1e-7 * OCTAGON_AREA ** 1.5 / 8)):
+            cvt.ToleranceMode = mode
+            cvt.UpdatePipeline()
+            cells, points, history = self.check_outputs(cvt, n)
+            said = cells.GetFieldData().GetArray("EffectiveGradientTolerance").GetValue(0)
+            self.assertAlmostEqual(said, bound, delta=1e-9 * bound)
         Delete(cvt)
 
     def test_volumes(self):
