@@ -218,7 +218,8 @@ public:
    * (L / L_0)^2. On [-1,1]^d with rho = 1 both factors are exactly 1 (the
    * paper's criterion); elsewhere the same domain in other units, or with
    * rho times a constant, stops after the same iterations at the same
-   * sites (up to the change of units). The rule does not scale with the
+   * sites (up to the change of units and rounding; bit for bit under
+   * powers of two). The rule does not scale with the
    * number of sites (neither does the paper's). For a constant rho, M is
    * rho |Omega|; otherwise it is the sum of the cell masses of one extra
    * energy evaluation at the initial sites. ABSOLUTE_TOLERANCE uses both
