@@ -4,7 +4,8 @@
 
 The domain is a 4 x 3 rectangle with a round hole (a polygon with 40
 vertices), the density rho(x, y) = 1 + x^2 (a vtkQuadric); 400 sites, L-BFGS
-to |grad F| <= 1e-7. Writes OUTPUT_DIR/cells.vtp (the Voronoi cells: SiteId,
+to |grad F| <= 1e-7 M L / 8 (the default scale-free rule: M = int rho, L =
+sqrt(area); 8 for [-1,1]^2 with rho = 1). Writes OUTPUT_DIR/cells.vtp (the Voronoi cells: SiteId,
 Mass, Centroid, Energy), OUTPUT_DIR/sites.vtp (Mass, Gradient) and
 OUTPUT_DIR/history.csv, and prints a summary.
 """
