@@ -179,29 +179,33 @@ class Runs(unittest.TestCase):
         said = [line.split() for line in r.stdout.splitlines() if line.split()[:1] == ["tolerance"]]
         self.assertEqual(len(said), 1, r.stdout)
         self.assertAlmostEqual(float(said[0][1]), bound, delta=1e-6 * bound)
-        self.assertIn("scaled", said[0])
+        self.assertIn("(scaled:", said[0])
 
     def test_tolerance_is_scale_free(self):
-        """The octagon in units 1e-3 and 1e3 times larger, same seed: the
-        default rule runs the same iterations; the absolute one stops at
-        once in the small units and runs out of iterations in the large."""
-        iterations = {}
-        for scale in (1e-3, 1.0, 1e3):
+        """The octagon in units 1024 times smaller and larger, same seed:
+        the default rule runs the same iterations to the same cells (powers
+        of two change the units exactly, random sites included; by 1e3 the
+        octagon's equally good triangulations can tie-break otherwise and
+        the random sites differ); the absolute rule stops at once in the
+        small units and runs out of iterations in the large."""
+        runs = {}
+        for scale in (1.0 / 1024, 1.0, 1024.0):
             domain = write(vtkXMLPolyDataWriter, octagon(2.0 * scale), "octagon_%g.vtp" % scale)
             for mode in ("scaled", "absolute"):
                 r = run("polygon", "-q", "-n", "60", "-s", "4", "-i", "300", "--no-stability",
                         "--tolerance-mode", mode, "-o", path("scale_%g.vtp" % scale), domain)
                 self.assertEqual(r.returncode, 0, r.stderr)
                 fd = read_cells("scale_%g.vtp" % scale).GetFieldData()
-                iterations[scale, mode] = (int(fd.GetArray("Iterations").GetValue(0)),
-                                           fd.GetAbstractArray("StopReason").GetValue(0))
-        reference = iterations[1.0, "scaled"]
+                runs[scale, mode] = (int(fd.GetArray("Iterations").GetValue(0)),
+                                     fd.GetAbstractArray("StopReason").GetValue(0),
+                                     fd.GetArray("Energy").GetValue(0) / scale ** 4)
+        reference = runs[1.0, "scaled"]
         self.assertEqual(reference[1], "gradient tolerance reached")
         self.assertGreater(reference[0], 10)
-        self.assertEqual(iterations[1e-3, "scaled"], reference)
-        self.assertEqual(iterations[1e3, "scaled"], reference)
-        self.assertLess(iterations[1e-3, "absolute"][0], reference[0] // 2)
-        self.assertEqual(iterations[1e3, "absolute"], (300, "maximum number of iterations reached"))
+        self.assertEqual(runs[1.0 / 1024, "scaled"], reference)
+        self.assertEqual(runs[1024.0, "scaled"], reference)
+        self.assertEqual(runs[1.0 / 1024, "absolute"][0], 0)
+        self.assertEqual(runs[1024.0, "absolute"][:2], (300, "maximum number of iterations reached"))
 
     def test_same_seed_same_result(self):
         domain = write(vtkXMLPolyDataWriter, octagon(), "octagon_seed.vtp")

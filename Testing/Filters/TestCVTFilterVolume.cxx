@@ -597,6 +597,7 @@ TEST(CVTFilterVolume, EveryMethodReachesTheSameStableCVT)
       f->SetMethod(method.first);
       f->SetGradientTolerance(1e-10);
       f->SetLloydNewtonSwitchTolerance(1e-4);
+      f->SetToleranceModeToAbsolute(); // both as stated, in [0,3]^3's units
       run(f);
       checkPolyhedra(f, 27, 27.0, 27.0, Validator::Ignore);
       vtkUnstructuredGrid* cells = cellsOf(f);
