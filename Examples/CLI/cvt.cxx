@@ -156,6 +156,18 @@ int runAndWrite(Filter* filter, const cvtcli::Options& options, const char* what
             << (last >= 0 ? history->GetValueByName(last, "Seconds").ToDouble() : 0.0) << "\n"
             << "  F             " << fieldNumber(fd, "Energy") << "\n"
             << "  |grad F|      " << fieldNumber(fd, "GradientNorm") << "\n";
+  // The optimizers stop on the stationarity measure, recorded in the
+  // history: |grad F| without the outward parts of sites held on the
+  // boundary of a non-convex domain (Objective::stationarity). Where such
+  // sites remain, |grad F| itself stays above the tolerance.
+  const double stationarity =
+    last >= 0 ? history->GetValueByName(last, "GradientNorm").ToDouble() : 0.0;
+  if (last >= 0 && !(std::abs(stationarity - fieldNumber(fd, "GradientNorm")) <=
+        1e-6 * std::abs(stationarity)))
+  {
+    std::cout << "  stationarity  " << stationarity
+              << " (|grad F| without the outward parts at the boundary: the stop tests it)\n";
+  }
   if (fd->GetArray("EffectiveGradientTolerance"))
   {
     std::cout << "  tolerance     " << fieldNumber(fd, "EffectiveGradientTolerance") << " ("
