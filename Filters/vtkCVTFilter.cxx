@@ -64,7 +64,7 @@ vtkDataObject* cellsOutputFor(vtkInformationVector* outputVector, vtkCVTProblem:
 // as exactly 1 (4 * 2 / (4 * 2) in floating point too).
 struct ToleranceScale
 {
-  double Gradient = 1.0;  ///< (M L) / (M_0 L_0)
+  double Gradient = 1.0;      ///< (M L) / (M_0 L_0)
   double SquaredLength = 1.0; ///< (L / L_0)^2
 };
 

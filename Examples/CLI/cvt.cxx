@@ -170,11 +170,11 @@ int runAndWrite(Filter* filter, const cvtcli::Options& options, const char* what
   }
   if (fd->GetArray("EffectiveGradientTolerance"))
   {
+    const std::string rule = options.ToleranceMode == "absolute"
+      ? std::string("absolute")
+      : "scaled: " + formatTolerance(options.Tolerance) + " x M L / (M0 L0)";
     std::cout << "  tolerance     " << fieldNumber(fd, "EffectiveGradientTolerance") << " ("
-              << (options.ToleranceMode == "absolute" ? "absolute"
-                                                     : "scaled: " + formatTolerance(options.Tolerance) +
-                      " x M L / (M0 L0)")
-              << ")\n";
+              << rule << ")\n";
   }
   if (fd->GetArray("IsStable"))
   {

@@ -126,8 +126,8 @@ struct RunResult
   std::vector<double> Sites;
 };
 
-RunResult runOn(vtkDataObject* domain, vtkPolyData* sites, int method, int mode, const char* density,
-  int budget = 1000)
+RunResult runOn(vtkDataObject* domain, vtkPolyData* sites, int method, int mode,
+  const char* density, int budget = 1000)
 {
   vtkNew<vtkCVTFilter> f;
   f->SetInputData(domain);
@@ -157,8 +157,8 @@ RunResult runOn(vtkDataObject* domain, vtkPolyData* sites, int method, int mode,
 // The run on the domain scaled by s with rho times c is the reference run
 // in other units: the same iterations and stop, sites times s, F times
 // c s^(d+2), the bound times c s^(d+1).
-void expectSameRunInOtherUnits(
-  const RunResult& reference, const RunResult& other, double s, double c, int d, double siteTolerance)
+void expectSameRunInOtherUnits(const RunResult& reference, const RunResult& other, double s,
+  double c, int d, double siteTolerance)
 {
   EXPECT_EQ(other.Iterations, reference.Iterations);
   EXPECT_EQ(other.Stop, reference.Stop);
@@ -303,8 +303,9 @@ TEST(CVTFilterTolerance, LloydNewtonSwitchIsScaledToo)
   }
   // Under the absolute rule the small copy switches to Newton at once
   // (1/2 sum |x_i - c_i|^2 is 2^-20 times smaller) and runs otherwise.
-  const RunResult absolute = runOn(scaled(domain.Get(), 1.0 / 1024), scaled(sites.Get(), 1.0 / 1024),
-    vtkCVTFilter::LLOYD_NEWTON, vtkCVTFilter::ABSOLUTE_TOLERANCE, "rho");
+  const RunResult absolute = runOn(scaled(domain.Get(), 1.0 / 1024),
+    scaled(sites.Get(), 1.0 / 1024), vtkCVTFilter::LLOYD_NEWTON, vtkCVTFilter::ABSOLUTE_TOLERANCE,
+    "rho");
   EXPECT_NE(absolute.Iterations, reference.Iterations);
 }
 
