@@ -234,7 +234,7 @@ double PlanarCVTObjective::onBoundaryDistance() const
   // Blocked sites come to rest on the boundary geometrically (SiteStepControl
   // takes them half the way at each step); the error this admits in F is
   // |g_i| times this length.
-  return 1e-6 * (Domain.upperCorner() - Domain.lowerCorner()).norm();
+  return 1e-9 * (Domain.upperCorner() - Domain.lowerCorner()).norm();
 }
 
 int PlanarCVTObjective::freezeBlockedSites(
@@ -307,25 +307,32 @@ int PlanarCVTObjective::freezeBlockedSites(
   return changed;
 }
 
-double PlanarCVTObjective::stationarity(const Eigen::VectorXd& x, const Eigen::VectorXd& g) const
+void PlanarCVTObjective::feasibleGradient(
+  const Eigen::VectorXd& x, const Eigen::VectorXd& g, Eigen::VectorXd& out) const
 {
+  out = g;
   const double reach = onBoundaryDistance();
   const Point2 margin(reach, reach);
   std::vector<PolygonDomain::NearbyWall> walls;
-  double sum = 0.0;
   for (Eigen::Index i = 0; i < Sites; ++i)
   {
     const Point2 xi(x[2 * i], x[2 * i + 1]);
-    const Point2 descent(-g[2 * i], -g[2 * i + 1]);
     if (Domain.containsBox(xi - margin, xi + margin))
     {
-      sum += descent.squaredNorm();
       continue;
     }
     Domain.wallsNear(xi, reach, walls);
-    sum += tangentialPart(descent, walls).squaredNorm();
+    const Point2 descent = tangentialPart(Point2(-g[2 * i], -g[2 * i + 1]), walls);
+    out[2 * i] = -descent.x();
+    out[2 * i + 1] = -descent.y();
   }
-  return std::sqrt(sum);
+}
+
+double PlanarCVTObjective::stationarity(const Eigen::VectorXd& x, const Eigen::VectorXd& g) const
+{
+  Eigen::VectorXd feasible;
+  feasibleGradient(x, g, feasible);
+  return feasible.norm();
 }
 
 bool PlanarCVTObjective::isAdmissible(const Eigen::VectorXd& x, Eigen::Index site) const

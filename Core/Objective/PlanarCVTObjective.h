@@ -43,6 +43,8 @@ public:
   int freezeBlockedSites(const Eigen::VectorXd& x, Eigen::VectorXd& d, double t) const override;
   bool isAdmissible(const Eigen::VectorXd& x, Eigen::Index site) const override;
   double stationarity(const Eigen::VectorXd& x, const Eigen::VectorXd& g) const override;
+  void feasibleGradient(
+    const Eigen::VectorXd& x, const Eigen::VectorXd& g, Eigen::VectorXd& out) const override;
   bool hasHessian() const override { return true; }
 
   const PolygonDomain& domain() const { return Domain; }

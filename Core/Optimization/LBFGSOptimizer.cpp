@@ -96,6 +96,11 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
     throw NumericalError("L-BFGS: the objective is not finite at the start point");
   }
   double gNorm = objective.stationarity(x, g);
+  // Directions and correction pairs come from the feasible gradient (the
+  // boundary's normal forces on pressed sites left out).
+  Eigen::VectorXd gFeasible(n);
+  Eigen::VectorXd gTrialFeasible(n);
+  objective.feasibleGradient(x, g, gFeasible);
   if (stopsAtStart(result, f, gNorm, evaluations))
   {
     return result;
@@ -170,13 +175,13 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
     // not positive definite), forget the pairs, then fall back to -g.
     bool rawGradient = false;
     const auto chooseDirection = [&]() {
-      pairs.direction(g, *H0, d);
+      pairs.direction(gFeasible, *H0, d);
       double slope = g.dot(d);
       if (!(slope < 0.0) && !pairs.empty())
       {
         pairs.clear();
         ++resets;
-        pairs.direction(g, *H0, d);
+        pairs.direction(gFeasible, *H0, d);
         slope = g.dot(d);
       }
       rawGradient = !(slope < 0.0);
@@ -307,7 +312,8 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
     // and the objective's state belong to it. New pair s = x+ - x, y = g+ - g.
     Eigen::VectorXd& s = pairs.nextS();
     s = xTrial - x;
-    pairs.nextY() = gTrial - g;
+    objective.feasibleGradient(xTrial, gTrial, gTrialFeasible);
+    pairs.nextY() = gTrialFeasible - gFeasible;
     lastStepNorm = s.norm();
     if (!pairs.commit())
     {
@@ -315,6 +321,7 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
     }
     x.swap(xTrial);
     g.swap(gTrial);
+    gFeasible.swap(gTrialFeasible);
     f = fTrial;
     gNorm = objective.stationarity(x, g);
     objectiveAtX = true;

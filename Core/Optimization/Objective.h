@@ -82,6 +82,19 @@ public:
     return g.norm();
   }
 
+  /// The gradient as feasible motion sees it: g less, for each site held
+  /// on the boundary, the part of g_i that only presses it out (its normal
+  /// force); -out is the steepest feasible descent, and stationarity() its
+  /// norm where an objective defines both. L-BFGS builds its directions
+  /// and correction pairs from it, so that the pressing forces, which no
+  /// step can relieve, do not leak into the other sites' directions through
+  /// the inverse Hessian approximation. Default: out = g.
+  virtual void feasibleGradient(
+    const Eigen::VectorXd& /*x*/, const Eigen::VectorXd& g, Eigen::VectorXd& out) const
+  {
+    out = g;
+  }
+
   /// Whether site `site` of X is admissible (inside the closed domain);
   /// Lloyd–Newton (paper §5.2) counts the sites a Newton step moves out.
   /// Default: every site is (no constraint, like admissibleStep()).

@@ -289,3 +289,39 @@ TEST(PlanarCVT, ASiteWhoseNearestDomainPointIsAnObtuseApexConvergesThere)
     EXPECT_NEAR(x[1], 0.0, 1e-7);
   }
 }
+
+namespace
+{
+// A main island with a staircase coast and twelve small square islands
+// around it: many cells span several islands, their centroids lie in the
+// water, and their sites end pressed against the coasts.
+PolygonDomain archipelago()
+{
+  std::vector<PolygonLoop> loops = { { { 0.0, 0.0 }, { 4.0, 0.0 }, { 4.0, 1.0 }, { 3.5, 1.0 },
+    { 3.5, 2.0 }, { 4.0, 2.0 }, { 4.0, 4.0 }, { 2.0, 4.0 }, { 2.0, 3.5 }, { 1.0, 3.5 },
+    { 1.0, 4.0 }, { 0.0, 4.0 } } };
+  for (int k = 0; k < 12; ++k)
+  {
+    const double angle = 2.0 * 3.141592653589793 * k / 12.0;
+    const Point2 c(2.0 + 3.2 * std::cos(angle), 2.0 + 3.2 * std::sin(angle));
+    const double h = 0.2;
+    loops.push_back({ c + Point2(-h, -h), c + Point2(h, -h), c + Point2(h, h), c + Point2(-h, h) });
+  }
+  return PolygonDomain(loops);
+}
+} // namespace
+
+TEST(PlanarCVT, LBFGSConvergesWithSitesPressedAgainstIslandCoasts)
+{
+  // The normal forces on the pressed sites, which no step can relieve, must
+  // not enter the other sites' quasi-Newton directions (feasibleGradient):
+  // with them, L-BFGS reset its memory dozens of times and took 827 and
+  // more than 1000 iterations for these two starts.
+  const PolygonDomain domain = archipelago();
+  for (const std::uint64_t seed : { 0u, 2u })
+  {
+    Eigen::VectorXd x = randomSites(domain, Density(), 40, seed);
+    const OptimizationResult result = solve(Method::LBFGS, domain, Density(), x, 600, 1e-7);
+    EXPECT_EQ(result.Reason, StopReason::GradientTolerance) << "seed " << seed << ": " << result.Message;
+  }
+}
