@@ -1,7 +1,7 @@
 #include "Domain/PolyhedronDomain.h"
 
 #include "Common/Errors.h"
-#include "Domain/NearbyTriangles.h" // closestPointOnTriangle
+#include "Domain/SurfaceProjection.h"
 #include "Domain/SurfaceSelfIntersection.h"
 #include "Domain/SurfaceTetrahedralization.h"
 
@@ -12,9 +12,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <numeric>
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 namespace cvt
 {
@@ -127,6 +129,41 @@ public:
       });
   }
 
+  // Calls visit(item) once for each item listed in a grid cell [lo, hi]
+  // overlaps and whose box, given by boxOf(item, itemLo, itemHi), meets
+  // [lo, hi]: an item is reported only from the first grid cell of the
+  // overlap of its box and [lo, hi] (no duplicates to sort out).
+  template <typename BoxOf, typename Visit>
+  void queryOnce(const Point3& lo, const Point3& hi, BoxOf&& boxOf, Visit&& visit) const
+  {
+    if (Items.empty())
+    {
+      return;
+    }
+    int a[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      a[k] = cellIndex(lo[k], k);
+    }
+    forCells(lo, hi,
+      [&](int c, int i, int j, int l)
+      {
+        for (int k = Offsets[c]; k < Offsets[c + 1]; ++k)
+        {
+          const int item = Items[k];
+          Point3 itemLo, itemHi;
+          boxOf(item, itemLo, itemHi);
+          if ((itemLo.array() <= hi.array()).all() && (itemHi.array() >= lo.array()).all() &&
+            std::max(cellIndex(itemLo[0], 0), a[0]) == i &&
+            std::max(cellIndex(itemLo[1], 1), a[1]) == j &&
+            std::max(cellIndex(itemLo[2], 2), a[2]) == l)
+          {
+            visit(item);
+          }
+        }
+      });
+  }
+
 private:
   template <typename Visit>
   void forCells(const Point3& lo, const Point3& hi, Visit&& visit) const
@@ -143,7 +180,15 @@ private:
       {
         for (int l = a[2]; l <= b[2]; ++l)
         {
-          visit((i * Cells[1] + j) * Cells[2] + l);
+          const int c = (i * Cells[1] + j) * Cells[2] + l;
+          if constexpr (std::is_invocable_v<Visit, int, int, int, int>)
+          {
+            visit(c, i, j, l);
+          }
+          else
+          {
+            visit(c);
+          }
         }
       }
     }
@@ -180,6 +225,15 @@ struct PolyhedronDomain::Impl
   bool Convex = false;
   bool UserTetrahedra = false;
   BoxGrid TetrahedronGrid, BoundaryGrid;
+  // closestPoint(): an AABB tree over the boundary triangles, built on the
+  // first query (only the Lloyd map of a centroid outside a non-convex
+  // domain needs it); copies of the domain share it (they are immutable).
+  struct Projection
+  {
+    std::once_flag Built;
+    std::unique_ptr<SurfaceProjection> Tree;
+  };
+  std::shared_ptr<Projection> BoundaryProjection = std::make_shared<Projection>();
 
   bool inTetrahedron(int t, const Point3& p) const
   {
@@ -916,23 +970,38 @@ void PolyhedronDomain::tetrahedraOverlapping(
 {
   const Impl& d = *Internals;
   result.clear();
-  d.TetrahedronGrid.query(lo, hi,
-    [&](int t)
+  d.TetrahedronGrid.queryOnce(
+    lo, hi,
+    [&](int t, Point3& a, Point3& b)
     {
       const Tetrahedron& v = d.Tetrahedra[t];
-      Point3 a = d.Vertices[v[0]], b = a;
+      a = d.Vertices[v[0]];
+      b = a;
       for (int k = 1; k < 4; ++k)
       {
         a = a.cwiseMin(d.Vertices[v[k]]);
         b = b.cwiseMax(d.Vertices[v[k]]);
       }
-      if ((a.array() <= hi.array()).all() && (b.array() >= lo.array()).all())
-      {
-        result.push_back(t);
-      }
-    });
+    },
+    [&](int t) { result.push_back(t); });
   std::sort(result.begin(), result.end());
-  result.erase(std::unique(result.begin(), result.end()), result.end());
+}
+
+void PolyhedronDomain::boundaryTrianglesOverlapping(
+  const Point3& lo, const Point3& hi, std::vector<int>& result) const
+{
+  const Impl& d = *Internals;
+  result.clear();
+  d.BoundaryGrid.queryOnce(
+    lo, hi,
+    [&](int t, Point3& a, Point3& b)
+    {
+      const Triangle& v = d.Boundary[t];
+      a = d.Vertices[v[0]].cwiseMin(d.Vertices[v[1]]).cwiseMin(d.Vertices[v[2]]);
+      b = d.Vertices[v[0]].cwiseMax(d.Vertices[v[1]]).cwiseMax(d.Vertices[v[2]]);
+    },
+    [&](int t) { result.push_back(t); });
+  std::sort(result.begin(), result.end());
 }
 
 bool PolyhedronDomain::boundaryMayMeet(const Point3& lo, const Point3& hi) const
@@ -1036,19 +1105,11 @@ Point3 PolyhedronDomain::closestPoint(const Point3& p) const
     return p;
   }
   const Impl& d = *Internals;
-  Point3 best = p;
-  double bestDistance = std::numeric_limits<double>::infinity();
-  for (const Triangle& t : d.Boundary)
-  {
-    const Point3 q = closestPointOnTriangle(p, d.Vertices[t[0]], d.Vertices[t[1]], d.Vertices[t[2]]);
-    const double distance = (q - p).squaredNorm();
-    if (distance < bestDistance)
-    {
-      bestDistance = distance;
-      best = q;
-    }
-  }
-  return best;
+  Impl::Projection& projection = *d.BoundaryProjection;
+  std::call_once(projection.Built,
+    [&]() { projection.Tree = std::make_unique<SurfaceProjection>(d.Vertices, d.Boundary,
+              std::vector<std::vector<int>>()); });
+  return projection.Tree->closestPoint(p, -1).Position;
 }
 
 } // namespace cvt

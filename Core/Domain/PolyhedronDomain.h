@@ -116,6 +116,11 @@ public:
   /// Indices of the tetrahedra whose bounding boxes meet [lo, hi], sorted.
   void tetrahedraOverlapping(const Point3& lo, const Point3& hi, std::vector<int>& result) const;
 
+  /// Indices of the boundary triangles whose bounding boxes meet [lo, hi],
+  /// sorted.
+  void boundaryTrianglesOverlapping(
+    const Point3& lo, const Point3& hi, std::vector<int>& result) const;
+
   /// Whether some boundary triangle's bounding box meets [lo, hi]. When it
   /// does not, a connected set in the box that touches the domain lies in it.
   bool boundaryMayMeet(const Point3& lo, const Point3& hi) const;
@@ -125,7 +130,9 @@ public:
   /// Slightly conservative: the returned point is inside.
   double admissibleStep(const Point3& x, const Point3& d, double tMax) const;
 
-  /// The domain point nearest to p (p itself when inside).
+  /// The domain point nearest to p (p itself when inside): for p outside,
+  /// the nearest boundary point, by a CGAL AABB tree over the boundary
+  /// triangles (SurfaceProjection), built on the first such query.
   Point3 closestPoint(const Point3& p) const;
 
 private:

@@ -5,6 +5,7 @@
 #include "Common/Errors.h"
 #include "Common/Random.h"
 #include "Density/Density.h"
+#include "Domain/NearbyTriangles.h" // closestPointOnTriangle, the oracle
 #include "Domain/PolyhedronDomain.h"
 #include "Integration/TetrahedronIntegrals.h"
 #include "Sampling/RandomSitesInVolume.h"
@@ -330,6 +331,81 @@ TEST(PolyhedronDomain, AdmissibleStep)
   EXPECT_NEAR(ell.admissibleStep(start, Point3(0, 1, 0), 5.0), 1.5, 1e-9);
   EXPECT_EQ(ell.closestPoint(Point3(0.5, 0.5, 0.5)), Point3(0.5, 0.5, 0.5));
   EXPECT_NEAR((ell.closestPoint(Point3(1.5, 1.25, 0.5)) - Point3(1.5, 1.0, 0.5)).norm(), 0.0, 1e-14);
+}
+
+TEST(PolyhedronDomain, SearchesAgreeWithBruteForceOnTheBunny)
+{
+  // The grid queries (each element reported once) and the AABB-tree
+  // closest point against loops over every element.
+  CVT_REQUIRE_TETGEN();
+  const Surface s = bunny();
+  const auto d = PolyhedronDomain::fromSurface(s.Points, s.Triangles);
+  const auto& v = d.vertices();
+  const Point3 lo = d.lowerCorner(), hi = d.upperCorner();
+  RandomGenerator random(7);
+  const auto randomPoint = [&](double margin)
+  {
+    Point3 p;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double pad = margin * (hi[k] - lo[k]);
+      p[k] = random.uniform(lo[k] - pad, hi[k] + pad);
+    }
+    return p;
+  };
+  const auto meets = [](const Point3& a, const Point3& b, const Point3& lo, const Point3& hi)
+  { return (a.array() <= hi.array()).all() && (b.array() >= lo.array()).all(); };
+  std::vector<int> found, expected;
+  for (int q = 0; q < 40; ++q)
+  {
+    // Boxes from a point to a tenth of the domain, some reaching outside it.
+    const Point3 a = randomPoint(0.1);
+    const Point3 b = a + (q % 4 == 0 ? 0.0 : 0.1) * (randomPoint(0.0) - lo).cwiseAbs();
+    d.tetrahedraOverlapping(a, b, found);
+    expected.clear();
+    for (std::size_t t = 0; t < d.tetrahedra().size(); ++t)
+    {
+      const auto& c = d.tetrahedra()[t];
+      const Point3 tlo = v[c[0]].cwiseMin(v[c[1]]).cwiseMin(v[c[2]]).cwiseMin(v[c[3]]);
+      const Point3 thi = v[c[0]].cwiseMax(v[c[1]]).cwiseMax(v[c[2]]).cwiseMax(v[c[3]]);
+      if (meets(tlo, thi, a, b))
+      {
+        expected.push_back(static_cast<int>(t));
+      }
+    }
+    EXPECT_EQ(found, expected) << "query " << q;
+    d.boundaryTrianglesOverlapping(a, b, found);
+    expected.clear();
+    for (std::size_t t = 0; t < d.boundaryTriangles().size(); ++t)
+    {
+      const auto& c = d.boundaryTriangles()[t];
+      const Point3 tlo = v[c[0]].cwiseMin(v[c[1]]).cwiseMin(v[c[2]]);
+      const Point3 thi = v[c[0]].cwiseMax(v[c[1]]).cwiseMax(v[c[2]]);
+      if (meets(tlo, thi, a, b))
+      {
+        expected.push_back(static_cast<int>(t));
+      }
+    }
+    EXPECT_EQ(found, expected) << "query " << q;
+    EXPECT_EQ(d.boundaryMayMeet(a, b), !expected.empty());
+  }
+  const PolyhedronDomain copy = d; // shares the closest-point tree
+  for (int q = 0; q < 60; ++q)
+  {
+    const Point3 p = randomPoint(0.3);
+    const Point3 c = (q % 2 ? copy : d).closestPoint(p);
+    if (d.contains(p))
+    {
+      EXPECT_EQ(c, p);
+      continue;
+    }
+    double best = INFINITY;
+    for (const auto& t : d.boundaryTriangles())
+    {
+      best = std::min(best, (cvt::closestPointOnTriangle(p, v[t[0]], v[t[1]], v[t[2]]) - p).norm());
+    }
+    EXPECT_NEAR((c - p).norm(), best, 1e-12 * (hi - lo).norm()) << "point " << q;
+  }
 }
 
 TEST(PolyhedronDomain, AdmissibleStepMatchesMarchingOnNonConvexDomains)
