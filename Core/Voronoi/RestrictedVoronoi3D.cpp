@@ -62,6 +62,17 @@ struct Scratch
   std::vector<int> Face, Tetrahedra;
   std::vector<CellPiece3D> Pieces; // one cell's pieces, for output
   std::vector<Eigen::Vector4d> Bisectors; // (n, h): the cell is n . x <= h for all
+  // Non-convex mode, per domain vertex: bit k set when it lies strictly
+  // beyond Bisectors[k] (Beyond) or exactly on it (On); valid where
+  // VertexStamp equals VertexRound (no clearing per cell).
+  std::vector<std::uint64_t> VertexBeyond, VertexOn;
+  std::vector<unsigned> VertexStamp;
+  unsigned VertexRound = 0;
+  // reachTetrahedra(): tetrahedra met in the walk, where TetrahedronStamp
+  // equals TetrahedronRound; the boundary triangles near the cell.
+  std::vector<unsigned> TetrahedronStamp;
+  unsigned TetrahedronRound = 0;
+  std::vector<int> BoundaryNear;
 };
 
 // Where a domain tetrahedron lies against a cell.
@@ -71,6 +82,20 @@ enum class TetrahedronSide
   Outside,
   Straddles
 };
+
+// A domain tetrahedron against a cell: its side; the bisectors it
+// straddles (bits); whether a face of it lies exactly in a bisector plane.
+struct TetrahedronClass
+{
+  TetrahedronSide Side;
+  std::uint64_t Straddled;
+  bool Flush;
+};
+
+// The outward faces of a positive tetrahedron, face f opposite vertex f
+// (as in PolyhedronDomain and the tetrahedron planes).
+constexpr int TetrahedronFaceVertices[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 },
+  { 0, 2, 1 } };
 
 // Orients the faces of a closed polyhedron outward. Combinatorially where
 // the faces form a closed manifold: faces sharing an edge must run through it
@@ -196,6 +221,11 @@ struct RestrictedVoronoi3D::Impl
   ConvexPolytope DomainPolytope;                 // convex mode
   std::vector<std::array<Eigen::Vector4d, 4>> TetrahedronPlanes; // tet mode: (n, offset)
   std::vector<LinearPiece> LinearRho;           // piecewise-linear density per tet
+  // Tet mode: the tetrahedron each boundary triangle is a face of, and
+  // whether every boundary face of the tetrahedra is such a triangle (then
+  // cells find their tetrahedra by a walk, reachTetrahedra()).
+  std::vector<int> BoundaryTetrahedron;
+  bool WalkTetrahedra = false;
 
   Delaunay3D Triangulation;
   Eigen::VectorXd Sites, Masses, Centroids, Energies, FirstMoments;
@@ -268,7 +298,49 @@ struct RestrictedVoronoi3D::Impl
           TetrahedronPlanes[t][f] << n, n.dot(a);
         }
       }
+      findBoundaryTetrahedra();
     }
+  }
+
+  // BoundaryTetrahedron and WalkTetrahedra: the tetrahedron faces without a
+  // neighbour, matched to the boundary triangles by their vertex triples.
+  void findBoundaryTetrahedra()
+  {
+    const auto& tets = Domain.tetrahedra();
+    const auto& neighbors = Domain.tetrahedronNeighbors();
+    const auto& triangles = Domain.boundaryTriangles();
+    std::vector<std::pair<std::array<int, 3>, int>> faces; // sorted vertices, tetrahedron
+    for (std::size_t t = 0; t < tets.size(); ++t)
+    {
+      for (int f = 0; f < 4; ++f)
+      {
+        if (neighbors[t][f] < 0)
+        {
+          std::array<int, 3> key;
+          for (int k = 0; k < 3; ++k)
+          {
+            key[k] = tets[t][TetrahedronFaceVertices[f][k]];
+          }
+          std::sort(key.begin(), key.end());
+          faces.emplace_back(key, static_cast<int>(t));
+        }
+      }
+    }
+    std::sort(faces.begin(), faces.end());
+    BoundaryTetrahedron.assign(triangles.size(), -1);
+    std::size_t matched = 0;
+    for (std::size_t b = 0; b < triangles.size(); ++b)
+    {
+      std::array<int, 3> key = triangles[b];
+      std::sort(key.begin(), key.end());
+      const auto it = std::lower_bound(faces.begin(), faces.end(), std::make_pair(key, -1));
+      if (it != faces.end() && it->first == key)
+      {
+        BoundaryTetrahedron[b] = it->second;
+        ++matched;
+      }
+    }
+    WalkTetrahedra = matched == triangles.size() && faces.size() == triangles.size();
   }
 
   Eigen::Vector3d site(int i) const { return Sites.segment<3>(3 * i); }
@@ -405,6 +477,177 @@ struct RestrictedVoronoi3D::Impl
       inside = inside && out == 0;
     }
     return inside ? TetrahedronSide::Inside : TetrahedronSide::Straddles;
+  }
+
+  // Cells of more than 64 bisectors: straddling tetrahedra are cut from
+  // the cell, the others as classify() says.
+  static TetrahedronClass fallbackClass(TetrahedronSide side)
+  {
+    return { side, 0, side == TetrahedronSide::Straddles };
+  }
+
+  // Starts the per-vertex bisector masks of a new cell (classifyByMasks).
+  void beginVertexMasks(Scratch& s) const
+  {
+    const std::size_t n = Domain.vertices().size();
+    if (s.VertexStamp.size() < n || ++s.VertexRound == 0)
+    {
+      s.VertexStamp.assign(n, 0);
+      s.VertexBeyond.resize(n);
+      s.VertexOn.resize(n);
+      s.VertexRound = 1;
+    }
+  }
+
+  // The bisectors of the cell domain vertex w lies strictly beyond (bits),
+  // computed once per cell (with s.VertexOn[w], those it lies on).
+  std::uint64_t vertexBeyond(int w, Scratch& s) const
+  {
+    if (s.VertexStamp[w] != s.VertexRound)
+    {
+      s.VertexStamp[w] = s.VertexRound;
+      const Point3& p = Domain.vertices()[w];
+      std::uint64_t b = 0, o = 0;
+      for (std::size_t j = 0; j < s.Bisectors.size(); ++j)
+      {
+        const double d = s.Bisectors[j].head<3>().dot(p);
+        b |= std::uint64_t(d > s.Bisectors[j][3]) << j;
+        o |= std::uint64_t(d == s.Bisectors[j][3]) << j;
+      }
+      s.VertexBeyond[w] = b;
+      s.VertexOn[w] = o;
+    }
+    return s.VertexBeyond[w];
+  }
+
+  // The domain tetrahedra not Outside cell i, ascending, into
+  // s.Tetrahedra (vertex masks begun): a walk across tetrahedron faces
+  // through such tetrahedra, from the site's tetrahedron and from those of
+  // the boundary triangles in the cell's box [lo, hi] not wholly beyond
+  // one bisector. It finds every tetrahedron that meets the interior of
+  // the cell ∩ domain: each component of that either contains the site or
+  // has a boundary (relative to the cell's interior) of positive area on
+  // the domain boundary, and the tetrahedra meeting its interior are
+  // connected through faces that meet it (a path in it crosses tetrahedra
+  // through faces, generically). Tetrahedra touching the cell in a set of
+  // no volume may be missed: they add nothing.
+  void reachTetrahedra(const Eigen::Vector3d& xi, const Eigen::Vector3d& lo,
+    const Eigen::Vector3d& hi, Scratch& s) const
+  {
+    const std::size_t n = Domain.tetrahedra().size();
+    if (s.TetrahedronStamp.size() < n || ++s.TetrahedronRound == 0)
+    {
+      s.TetrahedronStamp.assign(n, 0);
+      s.TetrahedronRound = 1;
+    }
+    std::vector<int>& found = s.Tetrahedra;
+    found.clear();
+    const auto visit = [&](int t)
+    {
+      if (t >= 0 && s.TetrahedronStamp[t] != s.TetrahedronRound)
+      {
+        s.TetrahedronStamp[t] = s.TetrahedronRound;
+        if (classifyByMasks(t, s).Side != TetrahedronSide::Outside)
+        {
+          found.push_back(t);
+        }
+      }
+    };
+    visit(Domain.locateTetrahedron(xi));
+    Domain.boundaryTrianglesOverlapping(lo, hi, s.BoundaryNear);
+    const auto& triangles = Domain.boundaryTriangles();
+    for (int b : s.BoundaryNear)
+    {
+      const Triangle& v = triangles[b];
+      if ((vertexBeyond(v[0], s) & vertexBeyond(v[1], s) & vertexBeyond(v[2], s)) == 0)
+      {
+        visit(BoundaryTetrahedron[b]);
+      }
+    }
+    const auto& neighbors = Domain.tetrahedronNeighbors();
+    for (std::size_t k = 0; k < found.size(); ++k)
+    {
+      for (int u : neighbors[found[k]])
+      {
+        visit(u);
+      }
+    }
+    std::sort(found.begin(), found.end());
+  }
+
+  // classify() from the sides of each domain vertex against every bisector,
+  // found once per vertex and cell (a vertex is shared by ~6 tetrahedra),
+  // for cells of at most 64 bisectors. Outside: some bisector has all four
+  // corners strictly beyond it; Inside: no corner is beyond any; the
+  // straddled bisectors are those some corner is beyond.
+  TetrahedronClass classifyByMasks(int t, Scratch& s) const
+  {
+    const Tetrahedron& tet = Domain.tetrahedra()[t];
+    std::uint64_t beyond[4], on[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      const int w = tet[k];
+      beyond[k] = vertexBeyond(w, s);
+      on[k] = s.VertexOn[w];
+    }
+    TetrahedronClass c;
+    const std::uint64_t all = beyond[0] & beyond[1] & beyond[2] & beyond[3];
+    c.Straddled = beyond[0] | beyond[1] | beyond[2] | beyond[3];
+    c.Side = all ? TetrahedronSide::Outside
+                 : c.Straddled ? TetrahedronSide::Straddles : TetrahedronSide::Inside;
+    c.Flush = false;
+    for (const auto& f : TetrahedronFaceVertices)
+    {
+      c.Flush = c.Flush || (on[f[0]] & on[f[1]] & on[f[2]]) != 0;
+    }
+    return c;
+  }
+
+  // The part of domain tetrahedron t inside the bisectors `straddled` of
+  // cell i (bits of s.Bisectors), into s.Piece: the tetrahedron (faces
+  // labelled as tetrahedron faces) clipped by them alone — the cell's other
+  // bisectors contain it. False when nothing is left.
+  bool clipTetrahedron(int i, int t, std::uint64_t straddled, Scratch& s) const
+  {
+    const Tetrahedron& tet = Domain.tetrahedra()[t];
+    const std::vector<Point3>& v = Domain.vertices();
+    ConvexPolytope& piece = s.Piece;
+    piece.clear();
+    for (int k = 0; k < 4; ++k)
+    {
+      piece.addVertex(v[tet[k]]);
+    }
+    for (int f = 0; f < 4; ++f)
+    {
+      piece.addFace(TetrahedronFaceVertices[f], 3, tetrahedronFaceLabel(t, f));
+    }
+    const std::vector<int>& neighbors = Triangulation.star(i).Neighbors;
+    for (; straddled != 0; straddled &= straddled - 1)
+    {
+      const int k = __builtin_ctzll(straddled);
+      const Eigen::Vector4d& b = s.Bisectors[k];
+      if (!piece.clip(b.head<3>(), b[3], neighbors[k]))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // The part of domain tetrahedron t inside the cell, into s.Piece: the
+  // cell clipped by the tetrahedron's face planes. False when empty.
+  bool clipCell(int t, Scratch& s) const
+  {
+    s.Piece = s.Cell;
+    for (int f = 0; f < 4; ++f)
+    {
+      const Eigen::Vector4d& plane = TetrahedronPlanes[t][f];
+      if (!s.Piece.clip(plane.head<3>(), plane[3], tetrahedronFaceLabel(t, f)))
+      {
+        return false;
+      }
+    }
+    return true;
   }
 
   // The Voronoi cell of site i as a polytope: the dual of its Delaunay star
@@ -603,54 +846,68 @@ struct RestrictedVoronoi3D::Impl
         else
         {
           s.Cell.bounds(lo, hi);
-          Domain.tetrahedraOverlapping(lo, hi, s.Tetrahedra);
           s.Pieces.clear();
-          if (!sink)
+          bisectorsOf(i, s.Bisectors);
+          const bool masks = s.Bisectors.size() <= 64;
+          if (masks)
           {
-            bisectorsOf(i, s.Bisectors);
+            beginVertexMasks(s);
           }
+          if (masks && WalkTetrahedra)
+          {
+            reachTetrahedra(xi, lo, hi, s);
+          }
+          else
+          {
+            Domain.tetrahedraOverlapping(lo, hi, s.Tetrahedra);
+          }
+          const Tetrahedron* tets = Domain.tetrahedra().data();
+          const std::vector<Point3>& v = Domain.vertices();
           for (int t : s.Tetrahedra)
           {
-            if (!sink)
-            {
-              // Most tetrahedra of a fine mesh lie wholly inside the cell
-              // or outside it: integrated whole or skipped, not clipped.
-              const TetrahedronSide side = classify(t, s.Bisectors);
-              if (side == TetrahedronSide::Outside)
-              {
-                continue;
-              }
-              if (side == TetrahedronSide::Inside)
-              {
-                const Tetrahedron& tet = Domain.tetrahedra()[t];
-                const std::vector<Point3>& v = Domain.vertices();
-                addTetrahedron(v[tet[0]], v[tet[1]], v[tet[2]], v[tet[3]], xi, t, m);
-                continue;
-              }
-            }
-            s.Piece = s.Cell;
-            bool nonEmpty = true;
-            for (int f = 0; f < 4 && nonEmpty; ++f)
-            {
-              const Eigen::Vector4d& plane = TetrahedronPlanes[t][f];
-              nonEmpty = s.Piece.clip(plane.head<3>(), plane[3], tetrahedronFaceLabel(t, f));
-            }
-            if (!nonEmpty)
+            // Most tetrahedra of a fine mesh lie wholly inside the cell or
+            // outside it: integrated whole or skipped, not clipped. One
+            // that straddles it is clipped by the bisectors it straddles
+            // (a few planes on a tetrahedron, not four on the whole cell).
+            // A face lying exactly in a bisector plane keeps the cell's
+            // face there (its label, the Hessian's face integral): such a
+            // tetrahedron is cut from the cell.
+            const TetrahedronClass c = masks
+              ? classifyByMasks(t, s)
+              : fallbackClass(classify(t, s.Bisectors));
+            if (c.Side == TetrahedronSide::Outside)
             {
               continue;
             }
-            if (!sink)
+            CellMoments moments;
+            if (c.Side == TetrahedronSide::Inside && !sink && !(c.Flush && hessian))
             {
-              emit(s.Piece, t);
-              continue;
+              const Tetrahedron& tet = tets[t];
+              addTetrahedron(v[tet[0]], v[tet[1]], v[tet[2]], v[tet[3]], xi, t, moments);
+              m += moments;
             }
-            CellPiece3D piece;
-            addPiece(s.Piece, i, t, piece.Moments, hessian, hii, triplets);
-            m += piece.Moments;
-            piece.Shape = s.Piece;
-            piece.Volume = s.Piece.volume();
-            piece.Tetrahedra.push_back(t);
-            s.Pieces.push_back(std::move(piece));
+            else
+            {
+              // The output polyhedra are cut from the cell as before: the
+              // merge's tolerances were chosen for those vertices.
+              const bool nonEmpty =
+                c.Flush || sink ? clipCell(t, s) : clipTetrahedron(i, t, c.Straddled, s);
+              if (!nonEmpty)
+              {
+                continue;
+              }
+              addPiece(s.Piece, i, t, moments, hessian, hii, triplets);
+              m += moments;
+            }
+            if (sink)
+            {
+              CellPiece3D piece;
+              piece.Moments = moments;
+              piece.Shape = s.Piece;
+              piece.Volume = s.Piece.volume();
+              piece.Tetrahedra.push_back(t);
+              s.Pieces.push_back(std::move(piece));
+            }
           }
           if (sink)
           {

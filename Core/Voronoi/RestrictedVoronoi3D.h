@@ -10,8 +10,14 @@
 //    integrated directly by the cone decomposition from the site: one
 //    tetrahedron (x_i, a, b, c) per fan triangle of each face;
 //  - other cells are clipped exactly: by the face planes of a convex domain,
-//    or against every overlapping tetrahedron of a non-convex domain (or of
-//    a piecewise-linear density's mesh), all pieces counted;
+//    or against the tetrahedra of a non-convex domain (or of a piecewise-
+//    linear density's mesh), all pieces counted. The tetrahedra a cell may
+//    meet are found by a walk across tetrahedron faces from the site's
+//    tetrahedron and from the boundary triangles near the cell (so every
+//    part of a cell that the domain cuts in several is found); each domain
+//    vertex is classified once per cell against every bisector (bit
+//    masks); a tetrahedron inside the cell is integrated whole, one that
+//    straddles it is clipped by the few bisectors it straddles;
 //  - unbounded cells (sites on the convex hull of the sites) start from the
 //    domain (or its box) cut by the bisectors of the Delaunay neighbours.
 // Per site: mass m_i, centroid c_i, energy F_i = \int rho |x - x_i|^2 —

@@ -9,6 +9,7 @@
 #include "Integration/TetrahedronIntegrals.h"
 #include "Objective/VolumeCVTObjective.h"
 #include "Sampling/RandomSitesInVolume.h"
+#include "Voronoi/ConvexPolytope.h"
 #include "Voronoi/RestrictedVoronoi3D.h"
 
 #include "VolumeTestShapes.h"
@@ -20,6 +21,7 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <functional>
 
 
 // Non-convex surfaces are tetrahedralised by TetGen, optional at build time.
@@ -207,6 +209,61 @@ double convexityDefect(const RestrictedVoronoi3D::CellPiece& p)
   return worst;
 }
 
+// The Kuhn tetrahedra of the box [lo, hi] (n^3 sub-boxes) whose sub-box
+// centre `keep` accepts: a conforming mesh of a union of sub-boxes.
+TetrahedralMesh subBoxTetrahedra(
+  const Point3& lo, const Point3& hi, int n, const std::function<bool(const Point3&)>& keep)
+{
+  TetrahedralMesh all = boxTetrahedra(lo, hi, n);
+  TetrahedralMesh m;
+  m.Points = all.Points;
+  for (std::size_t t = 0; t < all.Tetrahedra.size(); ++t)
+  {
+    // Kuhn tetrahedra come 6 per sub-box, and all six contain its centre's
+    // diagonal: the first and last corners are opposite corners of it.
+    const Point3 centre =
+      0.5 * (all.Points[all.Tetrahedra[t][0]] + all.Points[all.Tetrahedra[t][3]]);
+    if (keep(centre))
+    {
+      m.Tetrahedra.push_back(all.Tetrahedra[t]);
+    }
+  }
+  return m;
+}
+
+// The volume of cell i ∩ domain by brute force: every domain tetrahedron
+// cut by the bisectors of site i with every other site.
+double bruteForceCellVolume(const PolyhedronDomain& d, const Eigen::VectorXd& x, int i)
+{
+  const int n = static_cast<int>(x.size() / 3);
+  const Point3 xi = x.segment<3>(3 * i);
+  double volume = 0.0;
+  for (const auto& t : d.tetrahedra())
+  {
+    cvt::ConvexPolytope p;
+    for (int k = 0; k < 4; ++k)
+    {
+      p.addVertex(d.vertices()[t[k]]);
+    }
+    const int faces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
+    for (const auto& f : faces)
+    {
+      p.addFace(f, 3, -1);
+    }
+    bool nonEmpty = true;
+    for (int j = 0; j < n && nonEmpty; ++j)
+    {
+      if (j != i)
+      {
+        const Point3 xj = x.segment<3>(3 * j), normal = xj - xi;
+        nonEmpty = p.clip(normal, normal.dot(0.5 * (xi + xj)), j);
+      }
+    }
+    volume += nonEmpty ? p.volume() : 0.0;
+  }
+  return volume;
+}
+
 } // namespace
 
 TEST(RestrictedVoronoi3D, GradientInCube)
@@ -297,6 +354,61 @@ TEST(RestrictedVoronoi3D, GridIsAnExactCVT)
     EXPECT_EQ(rvd.statistics().Builds, 1);
     EXPECT_NEAR(rvd.energy(), expected, 1e-13 * expected);
   }
+}
+
+TEST(RestrictedVoronoi3D, CellsMeetingTheDomainInSeveralPartsCountEachPart)
+{
+  // A C-shaped slab, [0,3]^2 without [1,3]x[1,2], z in [0,1]. The cell of
+  // the site at the tip of the upper arm also holds the tip of the lower
+  // arm (the sites in the spine are nearer everything between): its
+  // intersection with the domain has two parts, each found and counted.
+  const TetrahedralMesh mesh = subBoxTetrahedra(Point3(0, 0, 0), Point3(3, 3, 1), 3,
+    [](const Point3& c) { return !(c.x() > 1.0 && c.y() > 1.0 && c.y() < 2.0); });
+  const auto domain = PolyhedronDomain::fromTetrahedra(mesh.Points, mesh.Tetrahedra);
+  ASSERT_FALSE(domain.isConvex());
+  ASSERT_NEAR(domain.volume(), 7.0, 1e-13);
+  Eigen::VectorXd x(12);
+  x << 2.5, 2.5, 0.5, 0.5, 1.5, 0.2, 0.5, 1.5, 0.8, 0.3, 0.3, 0.5;
+  RestrictedVoronoi3D rvd(domain, Density());
+  rvd.compute(x);
+  EXPECT_NEAR(rvd.masses().sum(), 7.0, 1e-12);
+  for (int i = 0; i < 4; ++i)
+  {
+    EXPECT_NEAR(rvd.masses()[i], bruteForceCellVolume(domain, x, i), 1e-12) << "site " << i;
+  }
+  EXPECT_LT(gradientError(rvd, x, 1e-6), 1e-6);
+  // The output has pieces of the first cell in both arms, of that mass.
+  double upper = 0.0, lower = 0.0;
+  for (const auto& p : rvd.cellPieces())
+  {
+    if (p.Site == 0)
+    {
+      (p.Centroid.y() > 2.0 ? upper : lower) += p.Mass;
+      EXPECT_TRUE(p.Centroid.y() > 2.0 || p.Centroid.y() < 1.0);
+    }
+  }
+  EXPECT_GT(upper, 0.5);
+  EXPECT_GT(lower, 0.1);
+  EXPECT_NEAR(upper + lower, rvd.masses()[0], 1e-12);
+}
+
+TEST(RestrictedVoronoi3D, HessianWhereCellFacesLieOnTetrahedronFaces)
+{
+  // An L-shaped slab of Kuhn tetrahedra (sub-boxes of 1/4 x 1/4 x 1/8) and
+  // two sites mirrored across x = 3/2: their common face lies exactly in
+  // faces of tetrahedra, which then lie wholly inside one cell or the
+  // other; its integral must still enter the Hessian. The other sites are
+  // random (no other coincidence), so F is smooth here and central
+  // differences of the gradient are the oracle.
+  const TetrahedralMesh mesh = subBoxTetrahedra(Point3(0, 0, 0), Point3(2, 2, 1), 8,
+    [](const Point3& c) { return !(c.x() > 1.0 && c.y() > 1.0); });
+  const auto domain = PolyhedronDomain::fromTetrahedra(mesh.Points, mesh.Tetrahedra);
+  ASSERT_FALSE(domain.isConvex());
+  const Eigen::VectorXd others = cvt::randomSitesInVolume(domain, Density(), 6, 31);
+  Eigen::VectorXd x(6 + others.size());
+  x << 1.2, 0.4, 0.3, 1.8, 0.4, 0.3, others;
+  RestrictedVoronoi3D rvd(domain, Density());
+  EXPECT_LT(hessianError(rvd, x, 1e-6), 1e-6);
 }
 
 TEST(RestrictedVoronoi3D, StanfordBunnyPartition)
