@@ -16,12 +16,76 @@ struct UnitPlane
   double Offset;
 };
 
+// A ball around a part's vertices, to skip the vertex loop of outside()
+// for parts that lie well inside a plane; computed once per part.
+struct Ball
+{
+  Eigen::Vector3d Centre;
+  double Radius;
+};
+
+Ball ballAround(const CellPiece3D& part)
+{
+  if (part.BallRadius < 0.0)
+  {
+    part.BallCentre = part.Shape.vertexMean();
+    part.BallRadius = 0.0;
+    for (const Eigen::Vector3d& v : part.Shape.vertices())
+    {
+      part.BallRadius = std::max(part.BallRadius, (v - part.BallCentre).norm());
+    }
+  }
+  return { part.BallCentre, part.BallRadius };
+}
+
+// False only when no vertex within the ball lies more than `depth` outside
+// h, as outside() computes it: n . v - o <= n . c - o + |v - c| for unit n,
+// and the margin covers the rounding of both sides (relative 1e-13 of the
+// magnitudes, some hundred times the unit roundoff), so that skipping the
+// exact test never changes its answer.
+bool mayReachBeyond(const Ball& b, const UnitPlane& h, double depth)
+{
+  const double centre = h.Normal.dot(b.Centre) - h.Offset;
+  const double margin =
+    1e-12 * b.Radius + 1e-13 * (b.Centre.lpNorm<Eigen::Infinity>() + b.Radius + std::abs(h.Offset));
+  return !(centre + b.Radius + margin <= depth);
+}
+
+// Per thread, reused from cell to cell (Decomposition::index()).
+thread_local std::vector<int> ThreadPartOf;
+thread_local std::vector<unsigned> ThreadPartStamp;
+thread_local unsigned ThreadRound = 0;
+
+// A copy of a polytope's shape without its clipping scratch.
+void copyShape(const ConvexPolytope& from, ConvexPolytope& to)
+{
+  to.clear();
+  for (const Eigen::Vector3d& v : from.vertices())
+  {
+    to.addVertex(v);
+  }
+  std::vector<int> face;
+  for (int f = 0; f < from.numberOfFaces(); ++f)
+  {
+    face.clear();
+    for (int k = from.faceBegin(f); k < from.faceEnd(f); ++k)
+    {
+      face.push_back(from.faceVertex(k));
+    }
+    to.addFace(face.data(), static_cast<int>(face.size()), from.faceLabel(f));
+  }
+}
+
 class Decomposition
 {
 public:
   Decomposition(const ConvexPolytope& cell, const TetrahedronFaces& faces, double scale,
-    const PieceIntegrator& integrate, std::vector<CellPiece3D>& out)
-    : Cell(cell)
+    const PieceIntegrator& integrate, std::vector<CellPiece3D>& out, std::size_t limit)
+    : Limit(limit)
+    , PartOf(ThreadPartOf)
+    , PartStamp(ThreadPartStamp)
+    , Round(ThreadRound)
+    , Cell(cell)
     , Faces(faces)
     , Integrate(integrate)
     , Distance(1e-12 * scale)
@@ -37,42 +101,53 @@ public:
   void run(std::vector<CellPiece3D>& pieces, int depth)
   {
     const int n = static_cast<int>(pieces.size());
-    std::vector<int> tets(n);
-    for (int p = 0; p < n; ++p)
-    {
-      tets[p] = pieces[p].Tetrahedra.front();
-    }
-    std::vector<char> seen(n, 0);
-    std::vector<int> component;
+    index(pieces);
+    // Components in the order of their first piece, labelled before any is
+    // decomposed (decompose() re-indexes).
+    std::vector<int> componentOf(n, -1), order;
+    order.reserve(n);
+    std::vector<int> starts;
     for (int seed = 0; seed < n; ++seed)
     {
-      if (seen[seed])
+      if (componentOf[seed] >= 0)
       {
         continue;
       }
-      component.assign(1, seed);
-      seen[seed] = 1;
-      for (std::size_t k = 0; k < component.size(); ++k)
+      const int c = static_cast<int>(starts.size());
+      starts.push_back(static_cast<int>(order.size()));
+      order.push_back(seed);
+      componentOf[seed] = c;
+      for (std::size_t k = starts.back(); k < order.size(); ++k)
       {
-        for (int label : tetrahedronLabels(pieces[component[k]].Shape))
+        const ConvexPolytope& shape = pieces[order[k]].Shape;
+        for (int f = 0; f < shape.numberOfFaces(); ++f)
         {
-          const int q = pieceAcross(label, tets);
-          if (q >= 0 && !seen[q])
+          const int q = partAcross(shape.faceLabel(f));
+          if (q >= 0 && componentOf[q] < 0)
           {
-            seen[q] = 1;
-            component.push_back(q);
+            componentOf[q] = c;
+            order.push_back(q);
           }
         }
       }
-      std::sort(component.begin(), component.end());
+    }
+    starts.push_back(static_cast<int>(order.size()));
+    for (std::size_t c = 0; c + 1 < starts.size() && !Aborted; ++c)
+    {
+      std::sort(order.begin() + starts[c], order.begin() + starts[c + 1]);
       std::vector<CellPiece3D> parts;
-      for (int p : component)
+      parts.reserve(starts[c + 1] - starts[c]);
+      for (int k = starts[c]; k < starts[c + 1]; ++k)
       {
-        parts.push_back(std::move(pieces[p]));
+        parts.push_back(std::move(pieces[order[k]]));
       }
       decompose(parts, depth);
     }
   }
+
+  // Whether the output grew past `limit` parts, and the decomposition
+  // stopped there (the caller keeps the pieces then).
+  bool aborted() const { return Aborted; }
 
 private:
   // One face-connected component: its union if convex, else cut by the
@@ -80,6 +155,13 @@ private:
   void decompose(std::vector<CellPiece3D>& parts, int depth)
   {
     ConvexPolytope shape;
+    if (Out.size() > Limit)
+    {
+      // The output only grows: it will have more parts than the pieces,
+      // which are then kept instead.
+      Aborted = true;
+      return;
+    }
     if (parts.size() == 1 || Work > WorkBudget)
     {
       for (CellPiece3D& p : parts)
@@ -191,11 +273,7 @@ private:
   // the union without its shallow dents.
   bool convexUnion(const std::vector<CellPiece3D>& parts, ConvexPolytope& shape, double depth)
   {
-    std::vector<int> tets;
-    for (const CellPiece3D& p : parts)
-    {
-      tets.push_back(p.Tetrahedra.front());
-    }
+    index(parts);
     // The faces that glue no two parts: their planes are tested against
     // each other (repeats) and against every part.
     long long open = 0;
@@ -204,7 +282,7 @@ private:
       for (int f = 0; f < p.Shape.numberOfFaces(); ++f)
       {
         const int label = p.Shape.faceLabel(f);
-        open += label < -1 && (isCut(label) || pieceAcross(label, tets) < 0);
+        open += label < -1 && (isCut(label) || partAcross(label) < 0);
       }
     }
     if (!charge(open * open / 2 + open * static_cast<long long>(parts.size())))
@@ -219,7 +297,7 @@ private:
       for (int f = 0; f < p.Shape.numberOfFaces(); ++f)
       {
         const int label = p.Shape.faceLabel(f);
-        if (label >= -1 || (!isCut(label) && pieceAcross(label, tets) >= 0))
+        if (label >= -1 || (!isCut(label) && partAcross(label) >= 0))
         {
           continue; // a Voronoi face, or glued to another part
         }
@@ -250,7 +328,7 @@ private:
     {
       for (const CellPiece3D& p : parts)
       {
-        if (outside(p.Shape, h) > depth)
+        if (mayReachBeyond(ballAround(p), h, depth) && outside(p.Shape, h) > depth)
         {
           return false;
         }
@@ -307,7 +385,7 @@ private:
         const UnitPlane h = plane(label);
         for (const CellPiece3D& q : parts)
         {
-          if (outside(q.Shape, h) > Shallow)
+          if (mayReachBeyond(ballAround(q), h, Shallow) && outside(q.Shape, h) > Shallow)
           {
             found.emplace_back(faceArea(p.Shape, f), h);
             break;
@@ -357,31 +435,39 @@ private:
     return static_cast<int>(Cuts.size()) - 1;
   }
 
-  // The tetrahedron-face labels of `shape`'s faces.
-  std::vector<int> tetrahedronLabels(const ConvexPolytope& shape) const
+  // Makes partAcross() answer for `parts` (each in a distinct tetrahedron).
+  void index(const std::vector<CellPiece3D>& parts)
   {
-    std::vector<int> labels;
-    for (int f = 0; f < shape.numberOfFaces(); ++f)
+    if (++Round == 0)
     {
-      if (isTetrahedronFace(shape.faceLabel(f)))
-      {
-        labels.push_back(shape.faceLabel(f));
-      }
+      std::fill(PartStamp.begin(), PartStamp.end(), 0u);
+      Round = 1;
     }
-    return labels;
+    for (std::size_t k = 0; k < parts.size(); ++k)
+    {
+      const int t = parts[k].Tetrahedra.front();
+      if (PartStamp.size() <= static_cast<std::size_t>(t))
+      {
+        PartStamp.resize(Faces.Neighbors.size(), 0u);
+        PartOf.resize(Faces.Neighbors.size());
+      }
+      PartStamp[t] = Round;
+      PartOf[t] = static_cast<int>(k);
+    }
   }
 
-  // Among the parts in tetrahedra `tets` (ascending), the one across the
-  // tetrahedron face `label`, or -1.
-  int pieceAcross(int label, const std::vector<int>& tets) const
+  // Among the parts last index()ed, the one across the tetrahedron face
+  // `label`, or -1.
+  int partAcross(int label) const
   {
     if (!isTetrahedronFace(label))
     {
       return -1;
     }
     const int t = Faces.Neighbors[labelTetrahedron(label)][labelFace(label)];
-    const auto it = std::lower_bound(tets.begin(), tets.end(), t);
-    return t >= 0 && it != tets.end() && *it == t ? static_cast<int>(it - tets.begin()) : -1;
+    return t >= 0 && static_cast<std::size_t>(t) < PartStamp.size() && PartStamp[t] == Round
+      ? PartOf[t]
+      : -1;
   }
 
   UnitPlane plane(int label) const
@@ -414,6 +500,12 @@ private:
   // remaining parts are output as they are (convex and exact all the same).
   static constexpr long long WorkBudget = 20000000;
   long long Work = 0;
+  std::size_t Limit;
+  bool Aborted = false;
+  // index(): the part in each tetrahedron, valid where PartStamp is Round.
+  std::vector<int>& PartOf;
+  std::vector<unsigned>& PartStamp;
+  unsigned& Round;
   const ConvexPolytope& Cell;
   const TetrahedronFaces& Faces;
   const PieceIntegrator& Integrate;
@@ -434,10 +526,17 @@ void mergeCellPieces(const ConvexPolytope& cell, const TetrahedronFaces& faces, 
   {
     return;
   }
-  std::vector<CellPiece3D> out, given = pieces;
-  Decomposition decomposition(cell, faces, scale, integrate, out);
+  std::vector<CellPiece3D> out, given(pieces.size());
+  for (std::size_t k = 0; k < pieces.size(); ++k)
+  {
+    copyShape(pieces[k].Shape, given[k].Shape);
+    given[k].Moments = pieces[k].Moments;
+    given[k].Volume = pieces[k].Volume;
+    given[k].Tetrahedra = pieces[k].Tetrahedra;
+  }
+  Decomposition decomposition(cell, faces, scale, integrate, out, given.size());
   decomposition.run(pieces, 0);
-  if (out.size() > given.size())
+  if (decomposition.aborted() || out.size() > given.size())
   {
     // Cuts (seams on reflex planes) left more parts than there were
     // pieces: the pieces are the better output.

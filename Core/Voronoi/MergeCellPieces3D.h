@@ -68,6 +68,10 @@ struct CellPiece3D
   CellMoments Moments;
   double Volume = 0.0;
   std::vector<int> Tetrahedra;
+  /// A ball around the shape's vertices, computed by mergeCellPieces when
+  /// first needed (radius < 0: not yet).
+  mutable Eigen::Vector3d BallCentre = Eigen::Vector3d::Zero();
+  mutable double BallRadius = -1.0;
 };
 
 /// The planes of the domain's tetrahedra, (n, offset) with inside
