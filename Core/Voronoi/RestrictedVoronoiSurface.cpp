@@ -323,6 +323,7 @@ struct RestrictedVoronoiSurface::Impl
   // Rank its inverse; the results are the caller's order again.
   std::vector<int> Order, Rank;
   std::vector<Eigen::Vector3d> X; // by inside number
+  std::vector<Eigen::Vector3d> PreviousX; // X of the compute before
   SiteNeighborhoods Lists;
   std::vector<double> Needed2; // per site: (2R)^2 of its largest piece, last evaluation
   std::vector<int> VertexSeeds;
@@ -497,6 +498,7 @@ void RestrictedVoronoiSurface::Impl::validateSites(const Eigen::VectorXd& sites)
     Needed2.assign(static_cast<std::size_t>(n), FirstReach * FirstReach * Domain.area() / static_cast<double>(n));
     numberByPlace(sites);
   }
+  PreviousX.swap(X); // (kept for a trial that fails)
   X.resize(static_cast<std::size_t>(n));
   tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 2048), [&](const tbb::blocked_range<Eigen::Index>& r) {
     for (Eigen::Index k = r.begin(); k != r.end(); ++k)
@@ -1078,13 +1080,10 @@ void RestrictedVoronoiSurface::compute(const Eigen::VectorXd& sites, const Reque
 {
   Impl& d = *Internals;
   d.validateSites(sites);
-  try
+  const bool kept = d.Lists.built(d.N);
+  if (kept)
   {
-    if (!d.Lists.built(d.N))
-    {
-      d.rebuildLists({});
-    }
-    else
+    try
     {
       // The sites moved: keep the lists, but renew those predicted to fall
       // short (their cell needed, at the last evaluation, about as much as
@@ -1106,6 +1105,27 @@ void RestrictedVoronoiSurface::compute(const Eigen::VectorXd& sites, const Reque
       {
         d.rebuildLists(renew);
       }
+    }
+    catch (const InvalidSitesError&)
+    {
+      // Coincident sites (an optimizer's trial step that projected two
+      // sites on one point): back to the last sites, whose lists, seeds and
+      // reaches all stand. Starting afresh instead made the next
+      // evaluations cost several first ones (on a CT surface whose tiny
+      // boundary loops crowded sites, most of a remesh's time).
+      d.X.swap(d.PreviousX);
+      if (d.Lists.positions() != d.X)
+      {
+        d.Lists.update(d.X); // a renewal found them: the lists are at the trial's
+      }
+      throw;
+    }
+  }
+  try
+  {
+    if (!kept)
+    {
+      d.rebuildLists({});
     }
     d.locateVertices();
     // A list shorter than a cell needs shows when the cell is clipped: then

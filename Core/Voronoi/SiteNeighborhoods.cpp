@@ -193,6 +193,7 @@ struct SiteNeighborhoods::Workspace
   std::vector<int> Offsets, Sites;
   std::vector<double> Distances2;
   std::vector<char> Coincident; // update()
+  std::vector<Eigen::Vector3d> Previous; // update(): the positions before
 };
 
 SiteNeighborhoods::SiteNeighborhoods()
@@ -466,8 +467,35 @@ void SiteNeighborhoods::update(const std::vector<Eigen::Vector3d>& x)
   {
     largest2 = std::max(largest2, (x[i] - Current[i]).squaredNorm());
   }
+  const double drift = Drift;
   Drift += std::sqrt(largest2);
+  Work->Previous.swap(Current);
   Current = x;
+  if (resort())
+  {
+    return;
+  }
+  // Two listed sites coincide: back to the lists of the previous positions
+  // (sorting them again restores the order, which depends only on the
+  // positions), so that the caller may go on from there. A trial step the
+  // optimizer rejects this way must not cost a fresh start of the lists.
+  int i = 0;
+  while (!Work->Coincident[i])
+  {
+    ++i;
+  }
+  const int j = Sites[begin(i)];
+  const Eigen::Vector3d at = x[i];
+  Current.swap(Work->Previous);
+  Drift = drift;
+  resort();
+  throwCoincident(i, j, at, Names);
+}
+
+bool SiteNeighborhoods::resort()
+{
+  const int n = static_cast<int>(Current.size());
+  const std::vector<Eigen::Vector3d>& x = Current;
   std::vector<char>& coincident = Work->Coincident;
   coincident.resize(static_cast<std::size_t>(n));
   tbb::parallel_for(tbb::blocked_range<int>(0, n, 256), [&](const tbb::blocked_range<int>& r) {
@@ -498,13 +526,7 @@ void SiteNeighborhoods::update(const std::vector<Eigen::Vector3d>& x)
       coincident[i] = end(i) > begin(i) && Distances2[begin(i)] == 0.0;
     }
   });
-  for (int i = 0; i < n; ++i)
-  {
-    if (coincident[i])
-    {
-      throwCoincident(i, Sites[begin(i)], x[i], Names);
-    }
-  }
+  return std::find(coincident.begin(), coincident.end(), 1) == coincident.end();
 }
 
 } // namespace cvt

@@ -57,8 +57,12 @@ public:
 
   /// The sites moved to `x` (same number): re-sorts each list by distance
   /// and updates the guaranteed radii. Throws InvalidSitesError when two
-  /// listed sites coincide.
+  /// listed sites coincide, and then leaves the lists as they were (at the
+  /// positions of the last build() or update()).
   void update(const std::vector<Eigen::Vector3d>& x);
+
+  /// The positions of the last build() or update().
+  const std::vector<Eigen::Vector3d>& positions() const { return Current; }
 
   /// List of site i: entries [begin(i), end(i)).
   int begin(Eigen::Index i) const { return Offsets[i]; }
@@ -86,6 +90,9 @@ private:
   void query(const std::vector<Eigen::Vector3d>& x, const std::vector<int>& sites,
     const std::vector<double>& radius2, const std::vector<double>& hint2, int minimum);
   void refreshGuarantees(int site);
+  // Re-sorts every list by the distances at Current and refreshes the
+  // guarantees; false when two listed sites coincide.
+  bool resort();
 
   std::unique_ptr<Workspace> Work;
 

@@ -307,6 +307,44 @@ TEST(RestrictedVoronoiSurface, ResultsDoNotDependOnTheHistory)
   }
 }
 
+TEST(RestrictedVoronoiSurface, CoincidentTrialKeepsTheLists)
+{
+  // A trial the optimizer rejects (two sites projected on one point, as
+  // sites crowded on a tiny boundary loop are) throws, but the next
+  // evaluation near the last good sites reuses the lists: no fresh start
+  // (which cost a first evaluation each time), and the same diagram.
+  const SurfaceDomain domain = domainOf(bunny());
+  Eigen::VectorXd x = randomSurfaceSites(domain, Density(), 1500, 1).Positions;
+  x.segment<3>(3 * 41) = x.segment<3>(3 * 40) + Eigen::Vector3d(1e-3, 0.0, 0.0); // a close pair
+  Eigen::VectorXd near = x;
+  for (Eigen::Index k = 0; k < near.size(); ++k)
+  {
+    near[k] += 1e-4 * std::sin(0.37 * static_cast<double>(k));
+  }
+  RestrictedVoronoiSurface rvd(domain, Density());
+  rvd.compute(x);
+  Eigen::VectorXd twice = near;
+  twice.segment<3>(3 * 41) = twice.segment<3>(3 * 40);
+  EXPECT_THROW(rvd.compute(twice), InvalidSitesError);
+  rvd.compute(near);
+  // The same work as without the failed trial.
+  RestrictedVoronoiSurface direct(domain, Density());
+  direct.compute(x);
+  direct.compute(near);
+  EXPECT_EQ(rvd.statistics().ListsBuilt, direct.statistics().ListsBuilt);
+  EXPECT_EQ(rvd.statistics().ListRebuilds, direct.statistics().ListRebuilds);
+  EXPECT_EQ(rvd.statistics().ShortListPasses, direct.statistics().ShortListPasses);
+  RestrictedVoronoiSurface fresh(domain, Density());
+  fresh.compute(near);
+  EXPECT_EQ(rvd.energy(), fresh.energy());
+  EXPECT_TRUE((rvd.masses().array() == fresh.masses().array()).all());
+  EXPECT_TRUE((rvd.centroids().array() == fresh.centroids().array()).all());
+  Eigen::VectorXd g, h;
+  rvd.gradient(g);
+  fresh.gradient(h);
+  EXPECT_TRUE((g.array() == h.array()).all());
+}
+
 TEST(RestrictedVoronoiSurface, SingleSiteOnAPlate)
 {
   // One site at the centre of the unit square: F = \int |x - c|^2 = 1/6.

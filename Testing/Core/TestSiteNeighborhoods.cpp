@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace cvt;
@@ -97,4 +98,48 @@ TEST(SiteNeighborhoods, SmallSetsListEveryoneAndCoincidencesAreErrors)
   lists.build(y, { 0.0, 0.0, 0.0 }, 12);
   y[2] = y[0];
   EXPECT_THROW(lists.update(y), InvalidSitesError);
+}
+
+TEST(SiteNeighborhoods, CoincidentSitesLeaveTheListsAsTheyWere)
+{
+  // An optimizer's rejected trial (two sites moved onto one point) must
+  // leave lists that still serve the positions before it.
+  RandomGenerator random(5);
+  const int n = 300;
+  std::vector<Eigen::Vector3d> x(n);
+  for (Eigen::Vector3d& p : x)
+  {
+    p = Eigen::Vector3d(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1)).normalized();
+  }
+  SiteNeighborhoods lists;
+  lists.build(x, std::vector<double>(n, 0.05), 8);
+  std::vector<Eigen::Vector3d> moved = x;
+  for (Eigen::Vector3d& p : moved)
+  {
+    p += 0.01 * Eigen::Vector3d(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+  }
+  lists.update(moved);
+  std::vector<int> sites(lists.sites(), lists.sites() + lists.end(n - 1));
+  std::vector<double> distances(lists.distances2(), lists.distances2() + lists.end(n - 1));
+  std::vector<double> guarantees(n);
+  for (int i = 0; i < n; ++i)
+  {
+    guarantees[i] = lists.guaranteed2(i);
+  }
+  // Site 17 onto its nearest neighbour, everyone else moved on.
+  std::vector<Eigen::Vector3d> trial = moved;
+  for (Eigen::Vector3d& p : trial)
+  {
+    p += 0.01 * Eigen::Vector3d(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+  }
+  trial[17] = trial[lists.site(lists.begin(17))];
+  EXPECT_THROW(lists.update(trial), InvalidSitesError);
+  EXPECT_TRUE(lists.positions() == moved);
+  for (int i = 0; i < n; ++i)
+  {
+    EXPECT_EQ(lists.guaranteed2(i), guarantees[i]) << "site " << i;
+  }
+  EXPECT_TRUE(std::equal(sites.begin(), sites.end(), lists.sites()));
+  EXPECT_TRUE(std::equal(distances.begin(), distances.end(), lists.distances2()));
+  expectGuarantee(lists, moved);
 }
