@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <sstream>
 #include <unordered_map>
@@ -78,6 +79,56 @@ std::vector<EdgeUse> edgeUses(const std::vector<Triangle>& triangles)
   std::sort(uses.begin(), uses.end());
   return uses;
 }
+
+// The triangles of uses [i, j) (more than two, one edge) in pairs across
+// the wedges inside their orientation (see fromTriangles), or none when
+// they do not alternate in direction along the edge around it (an odd
+// number, a fin, triangles in one plane, or an input oriented at random).
+std::vector<std::pair<int, int>> pairAroundEdge(const std::vector<Point3>& v,
+  const std::vector<Triangle>& triangles, const std::vector<EdgeUse>& uses, std::size_t i, std::size_t j)
+{
+  const std::size_t m = j - i;
+  if (m % 2 != 0)
+  {
+    return {};
+  }
+  const Point3& low = v[uses[i].Low];
+  const Eigen::Vector3d axis = (v[uses[i].High] - low).normalized();
+  const Eigen::Vector3d e1 = axis.unitOrthogonal(), e2 = axis.cross(e1);
+  struct Around
+  {
+    double Angle;
+    bool Forward; // traverses Low -> High
+    int Triangle;
+  };
+  std::vector<Around> around;
+  for (std::size_t k = i; k < j; ++k)
+  {
+    const Triangle& t = triangles[uses[k].TriangleIndex];
+    const Eigen::Vector3d w = v[t[(uses[k].Corner + 2) % 3]] - low;
+    around.push_back({ std::atan2(w.dot(e2), w.dot(e1)), t[uses[k].Corner] == uses[i].Low, uses[k].TriangleIndex });
+  }
+  std::sort(around.begin(), around.end(),
+    [](const Around& a, const Around& b) { return a.Angle < b.Angle; });
+  for (std::size_t k = 0; k < m; ++k)
+  {
+    const Around &a = around[k], &b = around[(k + 1) % m];
+    if (a.Forward == b.Forward || a.Angle == b.Angle)
+    {
+      return {};
+    }
+  }
+  // A triangle going Low -> High has its normal (b - a) x (c - a) towards
+  // increasing angle: the wedge from a backward one to the next forward
+  // one (by angle) lies behind both, inside.
+  const std::size_t first = around[0].Forward ? 1 : 0;
+  std::vector<std::pair<int, int>> paired;
+  for (std::size_t k = first; k < first + m; k += 2)
+  {
+    paired.emplace_back(around[k % m].Triangle, around[(k + 1) % m].Triangle);
+  }
+  return paired;
+}
 } // namespace
 
 struct SurfaceDomain::Impl
@@ -125,6 +176,11 @@ std::string SurfaceDomain::Report::describe() const
   {
     parts.push_back("removed " + plural(RepairedDegenerateTriangles, "zero-area triangle") +
       " with three collinear vertices (its neighbour split at the middle vertex)");
+  }
+  if (SplitEdges > 0)
+  {
+    parts.push_back("split " + plural(SplitEdges, "non-manifold edge") +
+      " (its triangles paired by orientation around it)");
   }
   if (SplitVertices > 0)
   {
@@ -365,10 +421,17 @@ SurfaceDomain SurfaceDomain::fromTriangles(
       std::to_string(inputIndex[static_cast<std::size_t>(degenerate.front())]));
   }
 
-  // Edges: at most two triangles each.
+  // Edges: two triangles each, or split. An edge of more (marching-cubes
+  // sheets that touch along it) is split when its triangles, in the order
+  // of their angle around it, alternate in direction along it: then each
+  // is paired with its neighbour across the wedge they enclose (inside
+  // their orientation's solid), as two solids touching along an edge
+  // separate, and the vertex split below gives the edge's ends one copy
+  // per sheet. Pairs[k]: the triangles paired across non-manifold edge k.
+  std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> pairs;
   {
     const std::vector<EdgeUse> uses = edgeUses(d->Triangles);
-    long long nonManifold = 0;
+    long long unsplittable = 0;
     std::pair<int, int> firstEdge{ -1, -1 };
     for (std::size_t i = 0; i < uses.size();)
     {
@@ -379,38 +442,69 @@ SurfaceDomain SurfaceDomain::fromTriangles(
       }
       if (j - i > 2)
       {
-        if (nonManifold++ == 0)
+        std::vector<std::pair<int, int>> paired = pairAroundEdge(d->Vertices, d->Triangles, uses, i, j);
+        if (paired.empty())
         {
-          firstEdge = { uses[i].Low, uses[i].High };
+          if (unsplittable++ == 0)
+          {
+            firstEdge = { uses[i].Low, uses[i].High };
+          }
+        }
+        else
+        {
+          pairs[{ uses[i].Low, uses[i].High }] = std::move(paired);
         }
       }
       i = j;
     }
-    if (nonManifold > 0)
+    if (unsplittable > 0)
     {
       std::ostringstream msg;
-      msg << "the surface has " << plural(nonManifold, "non-manifold edge")
-          << " (shared by more than two triangles), the first between points ("
+      msg << "the surface has " << plural(unsplittable, "non-manifold edge")
+          << " (shared by more than two triangles, which do not pair up by orientation around it),"
+             " the first between points ("
           << d->Vertices[firstEdge.first].transpose() << ") and ("
           << d->Vertices[firstEdge.second].transpose() << ")";
       throw InvalidDomainError(msg.str());
     }
+    report.SplitEdges = static_cast<long long>(pairs.size());
   }
 
   // Orientation: make neighbours agree (they must traverse their common edge
   // in opposite directions), keeping the majority orientation of each
   // component. Breadth-first over edge adjacency, in triangle order.
-  const auto buildAdjacency = [&d]() {
+  const auto buildAdjacency = [&d, &pairs]() {
     const std::vector<EdgeUse> uses = edgeUses(d->Triangles);
     d->Adjacency.assign(d->Triangles.size(), { -1, -1, -1 });
-    for (std::size_t i = 0; i + 1 < uses.size(); ++i)
+    for (std::size_t i = 0; i < uses.size();)
     {
-      const EdgeUse &a = uses[i], &b = uses[i + 1];
-      if (a.Low == b.Low && a.High == b.High)
+      std::size_t j = i;
+      while (j < uses.size() && uses[j].Low == uses[i].Low && uses[j].High == uses[i].High)
       {
+        ++j;
+      }
+      if (j - i == 2)
+      {
+        const EdgeUse &a = uses[i], &b = uses[i + 1];
         d->Adjacency[a.TriangleIndex][a.Corner] = b.TriangleIndex;
         d->Adjacency[b.TriangleIndex][b.Corner] = a.TriangleIndex;
       }
+      else if (j - i > 2)
+      {
+        // A split edge: each use's partner from the pairing.
+        const std::vector<std::pair<int, int>>& paired = pairs.at({ uses[i].Low, uses[i].High });
+        for (std::size_t m = i; m < j; ++m)
+        {
+          for (const auto& [t, u] : paired)
+          {
+            if (uses[m].TriangleIndex == t || uses[m].TriangleIndex == u)
+            {
+              d->Adjacency[uses[m].TriangleIndex][uses[m].Corner] = uses[m].TriangleIndex == t ? u : t;
+            }
+          }
+        }
+      }
+      i = j;
     }
   };
   buildAdjacency();
@@ -572,6 +666,36 @@ SurfaceDomain SurfaceDomain::fromTriangles(
         }
         d->Triangles[t][k] = found.first->second;
       }
+    }
+  }
+
+  // A split edge whose ends were not split (its sheets meet again around
+  // them) is still one edge of more than two triangles.
+  if (report.SplitEdges > 0)
+  {
+    const std::vector<EdgeUse> uses = edgeUses(d->Triangles);
+    long long shared = 0;
+    std::pair<int, int> firstEdge{ -1, -1 };
+    for (std::size_t i = 0; i + 2 < uses.size(); ++i)
+    {
+      if (uses[i].Low == uses[i + 2].Low && uses[i].High == uses[i + 2].High &&
+        (i == 0 || uses[i - 1].Low != uses[i].Low || uses[i - 1].High != uses[i].High))
+      {
+        if (shared++ == 0)
+        {
+          firstEdge = { uses[i].Low, uses[i].High };
+        }
+      }
+    }
+    if (shared > 0)
+    {
+      std::ostringstream msg;
+      msg << "the surface has " << plural(shared, "non-manifold edge")
+          << " (shared by more than two triangles) that could not be split: its sheets meet "
+             "again around its ends; the first between points ("
+          << d->Vertices[firstEdge.first].transpose() << ") and ("
+          << d->Vertices[firstEdge.second].transpose() << ")";
+      throw InvalidDomainError(msg.str());
     }
   }
 

@@ -19,10 +19,16 @@
 //    is split into one vertex per fan, all at its position (safe: the
 //    triangles and the point set stay; only fans that share no edge are
 //    no longer joined);
+//  - an edge of more than two triangles (marching-cubes sheets touching
+//    along it) whose triangles alternate in direction along it, in their
+//    order around it, is split: each triangle is paired with its neighbour
+//    across the wedge inside them, and the split of vertices above gives
+//    the edge's ends one copy per sheet (safe as the vertex split is);
 // and rejects, with InvalidDomainError giving counts and the first offender:
 // no triangles, indices out of range, non-finite coordinates, degenerate
 // triangles that could not be removed so (on a non-manifold edge), edges
-// shared by more than two triangles, and non-orientable components.
+// shared by more than two triangles that do not pair up so (an odd number,
+// a fin) or whose ends stay shared, and non-orientable components.
 //
 // Boundary edges (one incident triangle) form the boundary loops, polylines
 // that follow the triangles' orientation. Closest-point queries on the
@@ -76,6 +82,7 @@ public:
     long long CollapsedTriangles = 0;  ///< a repeated vertex: skipped
     long long DuplicateTriangles = 0;  ///< same vertices as an earlier one: skipped
     long long ReorientedTriangles = 0; ///< flipped to agree with their component
+    long long SplitEdges = 0;          ///< non-manifold edges split, triangles paired around them
     long long SplitVertices = 0;       ///< non-manifold vertices split, one copy per fan
     long long RepairedDegenerateTriangles = 0; ///< zero-area, collinear: absorbed by a neighbour
     long long Components = 0;          ///< edge-connected components

@@ -344,6 +344,72 @@ TEST(SurfaceDomain, PinchedVerticesAreSplit)
   EXPECT_EQ(atPinch, 2);
 }
 
+// Non-manifold edges (marching-cubes sheets touching along an edge) are
+// split when their triangles pair up by orientation around them.
+TEST(SurfaceDomain, TouchingSheetsAreSplitAlongTheirEdge)
+{
+  // Two cubes touching along an edge (x = y = 1), as two voxels that share
+  // only an edge come out of marching cubes: 4 segments of 4 triangles.
+  const int k = 4;
+  TriangleSurface touching = cube(k);
+  const TriangleSurface second = cube(k);
+  const int offset = static_cast<int>(touching.Points.size());
+  for (const Point3& p : second.Points)
+  {
+    touching.Points.push_back(p + Point3(2.0, 2.0, 0.0));
+  }
+  for (Triangle t : second.Triangles)
+  {
+    touching.Triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
+  }
+  const SurfaceDomain cubes = domainOf(touching);
+  const SurfaceDomain one = domainOf(cube(k));
+  EXPECT_EQ(cubes.report().SplitEdges, k);
+  EXPECT_EQ(cubes.report().SplitVertices, k + 1); // the edge's vertices, one copy each
+  EXPECT_EQ(cubes.report().Components, 2);
+  EXPECT_EQ(cubes.report().ReorientedTriangles, 0);
+  EXPECT_EQ(cubes.numberOfVertices(), 2 * one.numberOfVertices());
+  EXPECT_TRUE(cubes.isClosed());
+  EXPECT_NEAR(cubes.area(), 2.0 * one.area(), 1e-12);
+  EXPECT_NE(cubes.report().describe().find("split 4 non-manifold edges"), std::string::npos)
+    << cubes.report().describe();
+  // Each cube keeps its own vertices: no vertex is in triangles of both.
+  EXPECT_EQ(cubes.numberOfTriangles(), 2 * one.numberOfTriangles());
+  std::vector<int> cubeOf(cubes.numberOfVertices(), 0);
+  for (const Triangle& t : cubes.triangles())
+  {
+    int which = 0;
+    for (int v : t)
+    {
+      const double s = cubes.vertices()[v].x() + cubes.vertices()[v].y();
+      which = s < 2.0 ? 1 : (s > 2.0 ? 2 : which);
+    }
+    ASSERT_NE(which, 0);
+    for (int v : t)
+    {
+      EXPECT_TRUE(cubeOf[v] == 0 || cubeOf[v] == which) << "vertex " << v << " in both cubes";
+      cubeOf[v] = which;
+    }
+  }
+
+  // Triangles that do not alternate in direction around the edge (the
+  // second cube turned inside out) are refused, as before.
+  TriangleSurface inverted = touching;
+  for (std::size_t t = one.numberOfTriangles(); t < inverted.Triangles.size(); ++t)
+  {
+    std::swap(inverted.Triangles[t][1], inverted.Triangles[t][2]);
+  }
+  try
+  {
+    domainOf(inverted);
+    ADD_FAILURE() << "an edge of 4 triangles not alternating was accepted";
+  }
+  catch (const InvalidDomainError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("4 non-manifold edges"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SurfaceDomain, BoundaryLoops)
 {
   const int around = 24;
