@@ -407,6 +407,15 @@ int vtkCCVTRemesher::RequestData(
     {
       vtkWarningMacro(<< "input surface: " << cleaning);
     }
+    if (result.NoisyFixedSites > 0)
+    {
+      vtkWarningMacro(<< "the surface's corners and " << result.NoisyFeatureLines
+                      << " feature lines would fix " << result.NoisyFixedSites << " of the "
+                      << result.Sites.size()
+                      << " sites: taken for noise (a scanned or marching-cubes staircase), not "
+                         "creases, and left out; a larger FeatureAngle and CornerAngle, or more "
+                         "sites, keep the sharpest ones");
+    }
     if (!result.Mesh.isManifold())
     {
       vtkWarningMacro(<< "the remesh is not a manifold (" << result.Mesh.describe()

@@ -84,10 +84,23 @@ SurfaceRemeshResult remeshSurface(const SurfaceDomain& domain, const Density& de
     ? static_cast<double>(domain.numberOfVertices())
     : static_cast<double>(std::max<Eigen::Index>(parameters.GivenSites.size() / 3, 1));
   const double spacing = std::sqrt(2.0 * domain.area() / (std::sqrt(3.0) * sites));
-  const ConstraintCurves curves(domain, parameters.FeatureAngle,
+  ConstraintCurves curves(domain, parameters.FeatureAngle,
     surfaceCorners(domain, parameters.CornerDefect), MinimumFeatureLineSpacings * spacing);
 
   SurfaceRemeshResult result;
+  if (!(parameters.MaximumFixedSiteFraction >= 0.0))
+  {
+    throw InvalidArgumentError("the maximum fraction of fixed sites must be >= 0");
+  }
+  const long long fixed = static_cast<long long>(curves.fixedVertices().size());
+  if (parameters.MaximumFixedSiteFraction < 1.0 && fixed > SurfaceRemeshParameters::MinimumNoisyFixedSites &&
+    static_cast<double>(fixed) > parameters.MaximumFixedSiteFraction * sites)
+  {
+    // Noise, not creases (see MaximumFixedSiteFraction): boundary loops only.
+    result.NoisyFixedSites = fixed;
+    result.NoisyFeatureLines = curves.numberOfFeatureLines();
+    curves = ConstraintCurves(domain);
+  }
   result.FeatureEdges = curves.numberOfFeatureEdges();
   result.FeatureLines = curves.numberOfFeatureLines();
   switch (parameters.Initial)
@@ -165,7 +178,10 @@ SurfaceRemeshResult remeshSurface(const SurfaceDomain& domain, const Density& de
     int joined = 0;
     for (Eigen::Index i = 0; i < result.Sites.size(); ++i)
     {
-      if (result.Sites.Constraints[i] == FreeSite && contacts[i] >= 0)
+      // (Not onto a boundary loop shorter than a spacing: the sampling
+      // leaves those out, Sampling/SurfaceSites.h.)
+      if (result.Sites.Constraints[i] == FreeSite && contacts[i] >= 0 &&
+        !(curves.isBoundaryLoop(contacts[i]) && curves.length(contacts[i]) < spacing))
       {
         result.Sites.Constraints[i] = contacts[i]; // curve l is boundary loop l
         x.segment<3>(3 * i) = curves.closestInnerPoint(x.segment<3>(3 * i), contacts[i]).Position;

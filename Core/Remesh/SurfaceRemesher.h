@@ -60,6 +60,16 @@ struct SurfaceRemeshParameters
   /// (default 45 degrees: sharper than the coarse bunny's 30-degree edges).
   double FeatureAngle = DefaultFeatureAngle;
   static constexpr double DefaultFeatureAngle = M_PI / 4;
+  /// Corners and feature lines that would fix more than this fraction of
+  /// the sites (and more than MinimumNoisyFixedSites of them) are taken for
+  /// noise and left out (SurfaceRemeshResult::NoisyFixedSites says so): a
+  /// scanned or marching-cubes surface's staircase has sharp edges and
+  /// corners by the thousand (a CT skull at 5000 sites: 1837 lines fixing
+  /// 1578 sites), which no remesh at that resolution can follow, and a
+  /// remesh mostly of fixed sites is no CVT; a CAD model's creases fix few
+  /// (fandisk at 3000 sites: 24). 1 or more keeps them, however many.
+  double MaximumFixedSiteFraction = 0.1;
+  static constexpr long long MinimumNoisyFixedSites = 64;
 
   Method TheMethod = Method::LBFGS; ///< Lloyd or LBFGS
   int LBFGSMemory = 7;
@@ -94,6 +104,11 @@ struct SurfaceRemeshResult
   long long FeatureEdges = 0; ///< interior edges sharper than FeatureAngle
   long long FeatureLines = 0; ///< the polylines they form
   long long FixedSites = 0;   ///< corners, feature line junctions and ends
+  /// Corners, junctions and ends left out as noise (see
+  /// MaximumFixedSiteFraction), and the feature lines between them; 0 when
+  /// they were kept. FeatureEdges, FeatureLines and FixedSites are then 0.
+  long long NoisyFixedSites = 0;
+  long long NoisyFeatureLines = 0;
 };
 
 /// Runs the remeshing. The callback (progress, abort) is called after every

@@ -209,6 +209,11 @@ SurfaceSites randomSurfaceSites(const SurfaceDomain& domain, const ConstraintCur
   const long long fixedSites = static_cast<long long>(fixedVertices.size());
   std::vector<long long> perCurve(static_cast<std::size_t>(nc), 0);
   long long boundarySites = 0, curveSites = 0;
+  // Boundary loops shorter than the spacing of all non-fixed sites in the
+  // interior (the smallest the spacing can be; fixed, not iterated below)
+  // get no sites.
+  const double pinhole =
+    std::sqrt(2.0 * sqrtRhoTotal / (std::sqrt(3.0) * std::max(1.0, static_cast<double>(count - fixedSites))));
   for (int iteration = 0; iteration < 4 && nc > 0; ++iteration)
   {
     const double effective =
@@ -220,6 +225,10 @@ SurfaceSites randomSurfaceSites(const SurfaceDomain& domain, const ConstraintCur
       const long long intervals = std::llround(measure[c].back() / spacing);
       perCurve[c] = curves.isClosed(c) ? std::max<long long>(3, intervals)
                                        : std::max<long long>(1, intervals) - 1;
+      if (curves.isBoundaryLoop(c) && measure[c].back() < pinhole)
+      {
+        perCurve[c] = 0; // a pinhole or a speck (see the header)
+      }
       curveSites += perCurve[c];
       boundarySites += curves.isBoundaryLoop(c) ? perCurve[c] : 0;
     }

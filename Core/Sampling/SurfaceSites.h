@@ -10,7 +10,12 @@
 // cells of (sqrt 3 / 2) h^2, and h scales as rho^(-1/4) (cell size in a
 // 2D CVT goes as rho^(-1/(d+2))); a loop of length L gets about
 // \int_L ds / h sites (at least 3, so that a hole stays a hole), spaced
-// evenly in that measure.
+// evenly in that measure. A boundary loop shorter than one spacing (that
+// of all the non-fixed sites in the interior) gets none: a pinhole, or a
+// speck of a component (marching-cubes output has many), that no remesh at
+// that spacing can keep, and whose 3 sites, a third of a spacing apart or
+// closer, the cells around pushed onto one corner (coincident sites: every
+// optimizer step then failed).
 //
 // Corners of the surface — vertices where the mesh concentrates curvature:
 // an angle defect |2 pi - (sum of the angles at the vertex)| (pi - sum on

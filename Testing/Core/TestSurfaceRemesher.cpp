@@ -234,6 +234,87 @@ TEST(SurfaceRemesher, PinchedBoundaryCornerGetsOneSite)
   EXPECT_EQ(vertices.FixedSites, 11);
 }
 
+// Specks: tiny isolated triangles just above a plate, as marching-cubes
+// output of a CT scan has by the hundred. Their boundary loops, far shorter
+// than a spacing, get no sites: 3 sites on each were pushed by the plate's
+// cells onto one corner, and every optimizer step then failed on
+// coincident sites (the remesh stalled).
+TEST(SurfaceRemesher, SpecksShorterThanASpacingGetNoSites)
+{
+  TriangleSurface specks = plate(20);
+  for (int k = 0; k < 6; ++k)
+  {
+    const int first = static_cast<int>(specks.Points.size());
+    const Point3 corner(0.13 + 0.15 * k, 0.2 + 0.1 * k, 0.002);
+    specks.Points.push_back(corner);
+    specks.Points.push_back(corner + Point3(0.004, 0.0, 0.0));
+    specks.Points.push_back(corner + Point3(0.0, 0.004, 0.0));
+    specks.Triangles.push_back({ first, first + 1, first + 2 });
+  }
+  const SurfaceDomain domain = domainOf(specks);
+  ASSERT_EQ(domain.boundaryLoops().size(), 7u);
+  SurfaceRemeshParameters parameters;
+  parameters.NumberOfSites = 400;
+  parameters.MaximumIterations = 100;
+  const SurfaceRemeshResult result = remeshSurface(domain, Density(), parameters);
+  const ConstraintCurves curves(domain);
+  for (Eigen::Index i = 0; i < result.Sites.size(); ++i)
+  {
+    const int c = result.Sites.Constraints[i];
+    EXPECT_TRUE(c < 0 || curves.length(c) > 1.0) << "site " << i << " on speck " << c;
+  }
+  // The optimization progresses (stalled: 15x in 130 iterations; without
+  // the specks 1000x in 80), at about one evaluation per iteration (each
+  // failed trial is one more: 1430 in 130 iterations).
+  EXPECT_GT(result.Optimization.History.front().GradientNorm / result.Optimization.final().GradientNorm, 100.0);
+  EXPECT_LT(result.Optimization.final().Evaluations, 2 * result.Optimization.final().Iteration + 10);
+  EXPECT_EQ(result.Mesh.IsolatedSites, 0) << result.Mesh.describe();
+}
+
+// A voxel staircase (a tilted plane sampled as marching cubes would see
+// it: heights rounded to voxels twice the grid step, risers of 63 degrees):
+// its step edges are sharper than the default feature angle, but no crease
+// at 400 sites. Corners and lines that would fix more than a tenth of the
+// sites are left out as noise; on request they are kept.
+TEST(SurfaceRemesher, StaircaseEdgesAreNoiseNotCreases)
+{
+  TriangleSurface stairs = plate(40);
+  for (Point3& p : stairs.Points)
+  {
+    const double voxel = 0.05;
+    p.z() = voxel * std::floor(0.8 * (p.x() + 0.37 * p.y()) / voxel);
+  }
+  const SurfaceDomain domain = domainOf(stairs);
+  SurfaceRemeshParameters parameters;
+  parameters.NumberOfSites = 400;
+  parameters.MaximumIterations = 40;
+  parameters.CornerDefect = M_PI / 4;
+  const SurfaceRemeshResult noisy = remeshSurface(domain, Density(), parameters);
+  EXPECT_GT(noisy.NoisyFixedSites, 40); // > 10% of 400
+  EXPECT_GT(noisy.NoisyFeatureLines, 20);
+  EXPECT_EQ(noisy.FeatureLines, 0);
+  EXPECT_EQ(noisy.FeatureEdges, 0);
+  EXPECT_EQ(noisy.FixedSites, 0);
+  for (int c : noisy.Sites.Constraints)
+  {
+    EXPECT_NE(c, FixedSite);
+    EXPECT_LT(c, 1); // free, or on the one boundary loop
+  }
+  EXPECT_GT(noisy.Optimization.History.front().GradientNorm / noisy.Optimization.final().GradientNorm, 10.0);
+  // Kept, the steps' corners and ends would take more than all the sites.
+  parameters.MaximumFixedSiteFraction = 1.0;
+  EXPECT_THROW(remeshSurface(domain, Density(), parameters), InvalidSitesError);
+  // Without the corners and with more sites they fit, and are kept.
+  parameters.CornerDefect = 0.0;
+  parameters.NumberOfSites = 2000;
+  const SurfaceRemeshResult kept = remeshSurface(domain, Density(), parameters);
+  EXPECT_EQ(kept.NoisyFixedSites, 0);
+  EXPECT_GT(kept.FeatureLines, 20);
+  EXPECT_GT(kept.FixedSites, 40);
+  parameters.MaximumFixedSiteFraction = -1.0;
+  EXPECT_THROW(remeshSurface(domain, Density(), parameters), InvalidArgumentError);
+}
+
 TEST(SurfaceRemesher, CubeKeepsItsTwelveEdgesAndEightCorners)
 {
   const SurfaceDomain box = domainOf(cube(4));
