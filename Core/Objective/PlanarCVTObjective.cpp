@@ -272,7 +272,10 @@ int PlanarCVTObjective::freezeBlockedSites(
       for (const PolygonDomain::NearbyWall& w : walls)
       {
         const double pressing = di.dot(w.OutwardNormal);
-        double tilt = 1e-3 * length;
+        // ... and it may not carry the site (at the trial step t) farther
+        // than half the on-boundary distance from the wall, or the site
+        // would leave the boundary's reach and its normal force count again.
+        double tilt = std::min(1e-3 * length, 0.5 * (reach - w.Distance) / t);
         if (pressing > 0.0)
         {
           tilt = std::min(tilt, 0.1 * length * length / (pressing * static_cast<double>(walls.size())));
