@@ -571,8 +571,16 @@ struct Delaunay3D::Impl
                 continue;
               }
               // For a positively oriented cell the positive side is the inside.
-              if (inverted[c] || inverted[across[i]] ||
-                CGAL::side_of_oriented_sphere(p0, p1, p2, p3, point(o)) == CGAL::ON_POSITIVE_SIDE)
+              // Co-spherical: CGAL's symbolic perturbation decides, as in its
+              // insertions and removals, which assume a Delaunay
+              // triangulation in that sense (a removal from one that is
+              // Delaunay only without it fails: CGAL's hole retriangulation
+              // does not match).
+              const CGAL::Oriented_side side =
+                CGAL::side_of_oriented_sphere(p0, p1, p2, p3, point(o));
+              if (inverted[c] || inverted[across[i]] || side == CGAL::ON_POSITIVE_SIDE ||
+                (side == CGAL::ON_ORIENTED_BOUNDARY &&
+                  T.side_of_sphere(Handles[c], point(o), true) == CGAL::ON_BOUNDED_SIDE))
               {
                 const int five[5] = { v[0], v[1], v[2], v[3], o };
                 blame(five, 5);
@@ -594,7 +602,7 @@ struct Delaunay3D::Impl
             const CGAL::Orientation o = CGAL::orientation(a, b, d, e);
             if (o == CGAL::POSITIVE ||
               (o == CGAL::COPLANAR &&
-                CGAL::coplanar_side_of_bounded_circle(a, b, d, e) == CGAL::ON_BOUNDED_SIDE))
+                T.side_of_sphere(Handles[c], e, true) == CGAL::ON_BOUNDED_SIDE))
             {
               const int four[4] = { v[hullFacet[k][0]], v[hullFacet[k][1]], v[hullFacet[k][2]],
                 Opposite[c][i] };
@@ -686,7 +694,7 @@ struct Delaunay3D::Impl
         {
           continue; // a hull facet: the orientation of its finite cell covers it
         }
-        if (T.side_of_sphere(c, opposite->point()) == CGAL::ON_BOUNDED_SIDE)
+        if (T.side_of_sphere(c, opposite->point(), true) == CGAL::ON_BOUNDED_SIDE)
         {
           const VertexHandle five[5] = { v[0], v[1], v[2], v[3], opposite };
           blame(five, 5);

@@ -225,3 +225,29 @@ TEST(Delaunay3DRepair, KeptDiagramEqualsAFreshOneBitForBit)
   EXPECT_GE(kept.statistics().Repairs, 4);
   EXPECT_GE(kept.statistics().Kept + kept.statistics().Repairs, 12);
 }
+
+TEST(Delaunay3DRepair, CosphericalSitesMovedBackAndForth)
+{
+  // Six sites, two triangles of a right prism: every five of them are
+  // co-spherical. Moving one by +-1e-6 at a time on the same object used to
+  // crash in CGAL's vertex removal: the kept triangulation was Delaunay
+  // with co-spherical facets accepted either way, but not in the sense of
+  // CGAL's symbolic perturbation, which its removal relies on.
+  Eigen::VectorXd x(18);
+  x << 0.5, 0.5, 0.25, 1.5, 0.5, 0.25, 0.5, 1.5, 0.25, 0.5, 0.5, 0.75, 1.5, 0.5, 0.75, 0.5, 1.5, 0.75;
+  cvt::Delaunay3D delaunay;
+  delaunay.update(x);
+  for (int site = 0; site < 6; ++site)
+  {
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      for (const double step : { 1e-6, -1e-6 })
+      {
+        Eigen::VectorXd y = x;
+        y[3 * site + axis] += step;
+        delaunay.update(y);
+        ASSERT_TRUE(delaunay.isValid()) << "site " << site << " axis " << axis << " step " << step;
+      }
+    }
+  }
+}
