@@ -43,25 +43,57 @@ using CellHandle = Triangulation::Cell_handle;
 using Quadruple = std::array<int, 4>;
 
 constexpr Quadruple NoCell = { -1, -1, -1, -1 };
-constexpr Quadruple LastKey = { INT_MAX, INT_MAX, INT_MAX, INT_MAX };
 
-// Lexicographic order of sorted quadruples (std::array's operators call
-// memcmp / a generic loop; this is the hot comparison of the ring export).
-inline bool before(const Quadruple& a, const Quadruple& b)
+// A cell's sorted site quadruple packed into two 64-bit words (sites are
+// non-negative ints), so that the lexicographic order of quadruples, the
+// hot comparison of the ring export, is two integer comparisons. Infinite
+// cells and unused numbers get the largest key.
+struct CellKey
 {
-  for (int k = 0; k < 3; ++k)
-  {
-    if (a[k] != b[k])
-    {
-      return a[k] < b[k];
-    }
-  }
-  return a[3] < b[3];
+  std::uint64_t High, Low;
+};
+constexpr CellKey LastKey = { ~std::uint64_t(0), ~std::uint64_t(0) };
+
+inline CellKey packed(const Quadruple& q)
+{
+  const auto word = [](int a, int b)
+  { return std::uint64_t(std::uint32_t(a)) << 32 | std::uint32_t(b); };
+  return { word(q[0], q[1]), word(q[2], q[3]) };
 }
 
-inline bool isFinite(const Quadruple& key)
+inline bool before(const CellKey& a, const CellKey& b)
 {
-  return key[0] != INT_MAX;
+  return a.High < b.High || (a.High == b.High && a.Low < b.Low);
+}
+
+inline bool isFinite(const CellKey& key)
+{
+  return key.High != LastKey.High;
+}
+
+// The sites of a finite cell sorted, then the last two swapped if sorting
+// took an odd permutation of CGAL's order: positively oriented, and the
+// same for the same cell whatever CGAL's order (so is the circumcentre
+// computed from it). A five-comparator sorting network; each exchange is a
+// transposition, so their count gives the permutation's parity.
+inline Quadruple canonicalSites(Quadruple q, Quadruple& sorted)
+{
+  bool odd = false;
+  const auto order = [&](int i, int j)
+  {
+    if (q[i] > q[j])
+    {
+      std::swap(q[i], q[j]);
+      odd = !odd;
+    }
+  };
+  order(0, 1);
+  order(2, 3);
+  order(0, 2);
+  order(1, 3);
+  order(1, 2);
+  sorted = q;
+  return odd ? Quadruple{ q[0], q[1], q[3], q[2] } : q;
 }
 
 CPoint site(const Eigen::VectorXd& sites, Eigen::Index i)
@@ -93,7 +125,7 @@ struct Delaunay3D::Impl
   std::vector<Quadruple> CellNeighbors; // numbers; neighbour k is opposite vertex k
   std::vector<Quadruple> Opposite;      // the neighbour's vertex across facet k
   std::vector<Quadruple> CellSites;     // finite cells: smallest first, same orientation
-  std::vector<Quadruple> Keys;          // finite cells: sorted sites; else LastKey
+  std::vector<CellKey> Keys;            // finite cells: sorted sites; else LastKey
   std::vector<char> Alive;
   std::vector<int> FreeNumbers;
   std::vector<std::vector<int>> SiteCells; // numbers of the cells incident to each site
@@ -104,7 +136,15 @@ struct Delaunay3D::Impl
   // edgesOf(): per site, the call that last listed it; and its list.
   std::vector<unsigned> Listed;
   unsigned ListStamp = 0;
-  std::vector<std::pair<int, int>> Edges;
+  std::vector<std::pair<int, int>> Edges; // (neighbour, a cell on the edge)
+  // exportAll(): the xor of each cell's vertices; every edge's ring, once;
+  // per site the number of edges and of ring cells (then: edges written).
+  struct EdgeRing
+  {
+    int U, V, Begin; // u < v; ring from Begin to the next edge's Begin
+  };
+  std::vector<int> VertexXors, AllRings, Degree, RingTotal;
+  std::vector<EdgeRing> AllEdges;
   // failingSites(): whether each site is blamed.
   std::unique_ptr<std::atomic<unsigned char>[]> Blamed;
   std::size_t BlamedSize = 0;
@@ -198,56 +238,51 @@ struct Delaunay3D::Impl
       CellNeighbors[k][i] = n->info().Value;
       Opposite[k][i] = siteOf(n->vertex(n->index(c)));
     }
-    if (std::find(v.begin(), v.end(), -1) != v.end())
+    setKey(k);
+  }
+
+  // Keys[k] and CellSites[k] from CellVertices[k].
+  void setKey(int k)
+  {
+    const Quadruple& v = CellVertices[k];
+    if ((v[0] | v[1] | v[2] | v[3]) < 0)
     {
       CellSites[k] = NoCell;
       Keys[k] = LastKey;
       return;
     }
-    // Sorted, then the last two swapped if that takes an odd permutation of
-    // CGAL's order: positively oriented, and the same for the same cell
-    // whatever CGAL's order (so is the circumcentre computed from it).
-    Keys[k] = v;
-    std::sort(Keys[k].begin(), Keys[k].end());
-    int inversions = 0;
-    for (int i = 0; i < 4; ++i)
-    {
-      for (int j = i + 1; j < 4; ++j)
-      {
-        inversions += v[i] > v[j];
-      }
-    }
-    const Quadruple& q = Keys[k];
-    CellSites[k] = inversions % 2 == 0 ? q : Quadruple{ q[0], q[1], q[3], q[2] };
+    Quadruple sorted;
+    CellSites[k] = canonicalSites(v, sorted);
+    Keys[k] = packed(sorted);
   }
 
-  // Numbers every cell afresh and exports all stars.
+  // Numbers every cell afresh (in CGAL's order) and exports all stars.
   void exportAll()
   {
     const int n = static_cast<int>(Vertices.size());
-    Handles.clear();
-    CellVertices.clear();
-    CellNeighbors.clear();
-    Opposite.clear();
-    CellSites.clear();
-    Keys.clear();
-    Alive.clear();
-    Seen.clear();
     FreeNumbers.clear();
     SiteCells.resize(n);
     Stars.resize(n);
     for (int i = 0; i < n; ++i)
     {
       SiteCells[i].clear();
-      Stars[i].Neighbors.clear();
-      Stars[i].RingOffsets.assign(1, 0);
-      Stars[i].RingCells.clear();
     }
     if (T.dimension() < 3)
     {
       // Degenerate sites: no cells; every site neighbours every other.
+      Handles.clear();
+      CellVertices.clear();
+      CellNeighbors.clear();
+      Opposite.clear();
+      CellSites.clear();
+      Keys.clear();
+      Alive.clear();
+      Seen.clear();
       for (int i = 0; i < n; ++i)
       {
+        Stars[i].Neighbors.clear();
+        Stars[i].RingOffsets.assign(1, 0);
+        Stars[i].RingCells.clear();
         for (int j = 0; j < n; ++j)
         {
           if (j != i)
@@ -259,50 +294,112 @@ struct Delaunay3D::Impl
       }
       return;
     }
-    const std::size_t count = T.number_of_cells();
-    Handles.reserve(count);
+    // The per-cell arrays sized once (finite and infinite cells), filled
+    // in two passes: the vertices (and the cells incident to each site),
+    // then the neighbours, whose opposite vertex is the xor of their four
+    // vertices with the three shared ones (the infinite vertex, -1,
+    // included: xor is its own inverse).
+    const int count = static_cast<int>(T.tds().number_of_cells());
+    Handles.resize(count);
+    CellVertices.resize(count);
+    CellNeighbors.resize(count);
+    Opposite.resize(count);
+    CellSites.resize(count);
+    Keys.resize(count);
+    Alive.assign(count, 1);
+    Seen.assign(count, 0);
+    VertexXors.resize(count);
+    int k = 0;
     for (CellHandle c : T.all_cell_handles())
     {
-      newNumber(c);
-    }
-    for (int k = 0; k < static_cast<int>(Handles.size()); ++k)
-    {
-      record(k);
-      for (int s : CellVertices[k])
+      Handles[k] = c;
+      c->info().Value = k;
+      Quadruple& v = CellVertices[k];
+      for (int i = 0; i < 4; ++i)
       {
-        if (s >= 0)
+        v[i] = siteOf(c->vertex(i));
+        if (v[i] >= 0)
         {
-          SiteCells[s].push_back(k);
+          SiteCells[v[i]].push_back(k);
         }
       }
+      VertexXors[k] = v[0] ^ v[1] ^ v[2] ^ v[3];
+      setKey(k);
+      ++k;
     }
-    // Each edge (u, v), u < v, walked once, in order of u then v: every
-    // site gets its lower neighbours first (ascending), then its higher.
-    std::vector<int> neighbors, starts;
-    Ring ring;
+    for (k = 0; k < count; ++k)
+    {
+      const CellHandle c = Handles[k];
+      for (int i = 0; i < 4; ++i)
+      {
+        const int across = c->neighbor(i)->info().Value;
+        CellNeighbors[k][i] = across;
+        Opposite[k][i] = VertexXors[across] ^ VertexXors[k] ^ CellVertices[k][i];
+      }
+    }
+    // Each edge (u, v), u < v, walked once, in order of u then v, its ring
+    // kept in one buffer; then each star is sized and filled. In that
+    // order every site gets its lower neighbours first (ascending), then
+    // its higher: the neighbours ascend.
+    AllRings.clear();
+    AllRings.reserve(6 * static_cast<std::size_t>(count)); // each cell is on 6 rings at most
+    AllEdges.clear();
+    Degree.assign(n, 0);
+    RingTotal.assign(n, 0);
     for (int u = 0; u < n; ++u)
     {
-      edgesOf(u, u, neighbors, starts);
-      for (std::size_t e = 0; e < neighbors.size(); ++e)
+      edgesOf(u, u);
+      for (const auto& [v, start] : Edges)
       {
-        walkRing(u, neighbors[e], starts[e], ring);
-        appendEdge(Stars[u], neighbors[e], ring);
-        appendEdge(Stars[neighbors[e]], u, ring);
+        const int begin = static_cast<int>(AllRings.size());
+        walkRing(u, v, start, AllRings);
+        const int m = static_cast<int>(AllRings.size()) - begin;
+        AllEdges.push_back({ u, v, begin });
+        ++Degree[u];
+        ++Degree[v];
+        RingTotal[u] += m;
+        RingTotal[v] += m;
       }
+    }
+    for (int i = 0; i < n; ++i)
+    {
+      Delaunay3D::SiteStar& star = Stars[i];
+      star.Neighbors.resize(Degree[i]);
+      star.RingOffsets.resize(Degree[i] + 1);
+      star.RingOffsets[0] = 0;
+      star.RingCells.resize(RingTotal[i]);
+      Degree[i] = 0; // now: the edges written
+    }
+    const auto write = [&](int i, int neighbor, const int* ring, int m)
+    {
+      Delaunay3D::SiteStar& star = Stars[i];
+      const int e = Degree[i]++;
+      const int begin = star.RingOffsets[e];
+      star.Neighbors[e] = neighbor;
+      std::copy(ring, ring + m, star.RingCells.data() + begin);
+      star.RingOffsets[e + 1] = begin + m;
+    };
+    for (std::size_t e = 0; e < AllEdges.size(); ++e)
+    {
+      const EdgeRing& edge = AllEdges[e];
+      const int end =
+        e + 1 < AllEdges.size() ? AllEdges[e + 1].Begin : static_cast<int>(AllRings.size());
+      const int* ring = AllRings.data() + edge.Begin;
+      write(edge.U, edge.V, ring, end - edge.Begin);
+      write(edge.V, edge.U, ring, end - edge.Begin);
     }
   }
 
-  // The neighbours v > above of site u (ascending), each with a cell
-  // containing the edge (u, v).
-  void edgesOf(int u, int above, std::vector<int>& neighbors, std::vector<int>& starts)
+  // Edges: the neighbours v > above of site u (ascending), each with a
+  // cell containing the edge (u, v).
+  void edgesOf(int u, int above)
   {
     if (Listed.size() != Vertices.size() || ++ListStamp == 0)
     {
       Listed.assign(Vertices.size(), 0);
       ListStamp = 1;
     }
-    std::vector<std::pair<int, int>>& local = Edges;
-    local.clear();
+    Edges.clear();
     for (int c : SiteCells[u])
     {
       for (int v : CellVertices[c])
@@ -310,31 +407,19 @@ struct Delaunay3D::Impl
         if (v > above && v != u && Listed[v] != ListStamp)
         {
           Listed[v] = ListStamp;
-          local.emplace_back(v, c);
+          Edges.emplace_back(v, c);
         }
       }
     }
-    std::sort(local.begin(), local.end());
-    neighbors.clear();
-    starts.clear();
-    for (const auto& [v, c] : local)
-    {
-      neighbors.push_back(v);
-      starts.push_back(c);
-    }
+    std::sort(Edges.begin(), Edges.end());
   }
 
-  // The cells around edge (u, v), from `start`, in the canonical order:
-  // from the cell with the smallest sorted sites, towards the smaller of
-  // its two ring neighbours (infinite cells count as the largest), so that
-  // it depends neither on CGAL nor on the numbering: `Cells` is the walk,
-  // `Ordered` the ring as exported (infinite cells as -1), written once
-  // for the stars of both ends.
-  struct Ring
-  {
-    std::vector<int> Cells, Ordered;
-  };
-  void walkRing(int u, int v, int start, Ring& walk) const
+  // Appends the cells around edge (u, v) to `ring`, walking from `start`,
+  // in the canonical order: from the cell with the smallest sorted sites,
+  // towards the smaller of its two ring neighbours (infinite cells count
+  // as the largest, and are written as -1), so that it depends neither on
+  // CGAL nor on the numbering; written once for the stars of both ends.
+  void walkRing(int u, int v, int start, std::vector<int>& ring) const
   {
     const auto position = [&](int c, int s)
     {
@@ -344,8 +429,6 @@ struct Delaunay3D::Impl
     // Leave the current cell through the facet opposite w (it holds u, v
     // and z); in the next cell the new vertex w' is opposite the facet we
     // came through; continue with (w, z) = (z, w').
-    std::vector<int>& ring = walk.Cells;
-    ring.clear();
     int w = -2, z = -2;
     for (int s : CellVertices[start])
     {
@@ -354,14 +437,21 @@ struct Delaunay3D::Impl
         (w == -2 ? w : z) = s;
       }
     }
-    int current = start;
+    const std::size_t offset = ring.size();
+    int current = start, first = 0;
+    CellKey smallest = Keys[start];
     for (int guard = 0; guard < 100000; ++guard)
     {
-      ring.push_back(current);
+      ring.push_back(isFinite(Keys[current]) ? current : -1);
       const int next = CellNeighbors[current][position(current, w)];
       if (next == start)
       {
         break;
+      }
+      if (before(Keys[next], smallest))
+      {
+        smallest = Keys[next];
+        first = static_cast<int>(ring.size() - offset);
       }
       // The next cell holds u, v, z and one more vertex (-1: infinite).
       const Quadruple& q = CellVertices[next];
@@ -370,30 +460,30 @@ struct Delaunay3D::Impl
       z = fresh;
       current = next;
     }
-    const int m = static_cast<int>(ring.size());
-    int first = 0;
-    for (int k = 1; k < m; ++k)
+    // In place: forwards is the rotation that brings `first` to the front
+    // (three reversals), backwards is first, first - 1, ..., 0, m - 1, ...,
+    // first + 1 (two).
+    int* walk = ring.data() + offset;
+    const int m = static_cast<int>(ring.size() - offset);
+    const auto key = [&](int c) { return c < 0 ? LastKey : Keys[c]; };
+    if (m > 2 && before(key(walk[(first + m - 1) % m]), key(walk[(first + 1) % m])))
     {
-      if (before(Keys[ring[k]], Keys[ring[first]]))
-      {
-        first = k;
-      }
+      std::reverse(walk, walk + first + 1);
+      std::reverse(walk + first + 1, walk + m);
     }
-    const bool backwards =
-      m > 2 && before(Keys[ring[(first + m - 1) % m]], Keys[ring[(first + 1) % m]]);
-    const int step = backwards ? m - 1 : 1;
-    walk.Ordered.resize(m);
-    for (int k = 0, r = first; k < m; ++k, r = r + step < m ? r + step : r + step - m)
+    else if (first > 0)
     {
-      walk.Ordered[k] = isFinite(Keys[ring[r]]) ? ring[r] : -1;
+      std::reverse(walk, walk + first);
+      std::reverse(walk + first, walk + m);
+      std::reverse(walk, walk + m);
     }
   }
 
-  // Appends the edge to `neighbor` with its ring in the canonical order.
-  static void appendEdge(Delaunay3D::SiteStar& star, int neighbor, const Ring& walk)
+  // Appends the edge to `neighbor` with its ring.
+  static void appendEdge(Delaunay3D::SiteStar& star, int neighbor, const std::vector<int>& ring)
   {
     star.Neighbors.push_back(neighbor);
-    star.RingCells.insert(star.RingCells.end(), walk.Ordered.begin(), walk.Ordered.end());
+    star.RingCells.insert(star.RingCells.end(), ring.begin(), ring.end());
     star.RingOffsets.push_back(static_cast<int>(star.RingCells.size()));
   }
 
@@ -450,19 +540,19 @@ struct Delaunay3D::Impl
       std::sort(lists[t].begin(), lists[t].end());
       SiteCells[touched[t]].swap(lists[t]);
     }
-    std::vector<int> neighbors, starts;
-    Ring ring;
+    std::vector<int> ring;
     for (int u : touched)
     {
       Delaunay3D::SiteStar& star = Stars[u];
       star.Neighbors.clear();
       star.RingOffsets.assign(1, 0);
       star.RingCells.clear();
-      edgesOf(u, -1, neighbors, starts);
-      for (std::size_t e = 0; e < neighbors.size(); ++e)
+      edgesOf(u, -1);
+      for (const auto& [v, start] : Edges)
       {
-        walkRing(u, neighbors[e], starts[e], ring);
-        appendEdge(star, neighbors[e], ring);
+        ring.clear();
+        walkRing(u, v, start, ring);
+        appendEdge(star, v, ring);
       }
     }
     return true;
