@@ -220,6 +220,13 @@ struct PolyhedronDomain::Impl
   std::vector<Triangle> Boundary;
   std::vector<Plane> Planes;
   std::vector<Triangle> PlaneTriangles; // a boundary triangle on each plane (exact tests)
+  // Per plane triangle (a, b, c): a, n = (b - a) x (c - a) in floating
+  // point, and the bound terms of its cofactors (convexSide()).
+  struct PlaneFilter
+  {
+    Eigen::Vector3d Origin, Normal, Cofactors;
+  };
+  std::vector<PlaneFilter> Filters;
   double Volume = 0.0;
   Point3 Lower = Point3::Zero(), Upper = Point3::Zero();
   bool Convex = false;
@@ -234,6 +241,32 @@ struct PolyhedronDomain::Impl
     std::unique_ptr<SurfaceProjection> Tree;
   };
   std::shared_ptr<Projection> BoundaryProjection = std::make_shared<Projection>();
+
+  // The sign of orient(a, b, c, p) for the k-th plane triangle, with a
+  // floating-point filter: det(b - a, c - a, p - a) = (p - a) . n computed
+  // as Shewchuk's orient3dfast computes it (a cofactor expansion with
+  // rounded differences) is off by at most (7 + 56 eps) eps times the
+  // permanent |p - a| . (|u_y v_z| + |u_z v_y|, ...) (Shewchuk 1997, bound
+  // A; the order of the last sum does not matter to it). With ten times
+  // that margin the sign is certain; inside it, or should the products
+  // underflow, the exact predicate decides. Far from the boundary, where
+  // nearly every query of the optimizer falls, this is a dozen flops
+  // instead of CGAL's filtered predicate on four constructed points.
+  CGAL::Orientation convexSide(std::size_t k, const Point3& p) const
+  {
+    const PlaneFilter& f = Filters[k];
+    const Eigen::Vector3d w = p - f.Origin;
+    const double det = w.x() * f.Normal.x() + w.y() * f.Normal.y() + w.z() * f.Normal.z();
+    const double permanent = std::abs(w.x()) * f.Cofactors.x() +
+      std::abs(w.y()) * f.Cofactors.y() + std::abs(w.z()) * f.Cofactors.z();
+    const double bound = 1e-14 * permanent;
+    if (bound > 1e-280 && std::abs(det) > bound)
+    {
+      return det > 0.0 ? CGAL::POSITIVE : CGAL::NEGATIVE;
+    }
+    const Triangle& t = PlaneTriangles[k];
+    return orient(Vertices[t[0]], Vertices[t[1]], Vertices[t[2]], p);
+  }
 
   bool inTetrahedron(int t, const Point3& p) const
   {
@@ -266,6 +299,7 @@ void PolyhedronDomain::Impl::detectConvexity()
   Convex = false;
   Planes.clear();
   PlaneTriangles.clear();
+  Filters.clear();
   std::vector<char> used(Vertices.size(), 0);
   for (const Triangle& t : Boundary)
   {
@@ -322,6 +356,13 @@ void PolyhedronDomain::Impl::detectConvexity()
     plane.Normal = (b - a).cross(c - a).normalized();
     plane.Offset = plane.Normal.dot((a + b + c) / 3.0);
     Planes.push_back(plane);
+    const Eigen::Vector3d u = b - a, v = c - a;
+    Filters.push_back({ a,
+      Eigen::Vector3d(u.y() * v.z() - u.z() * v.y(), u.z() * v.x() - u.x() * v.z(),
+        u.x() * v.y() - u.y() * v.x()),
+      Eigen::Vector3d(std::abs(u.y() * v.z()) + std::abs(u.z() * v.y()),
+        std::abs(u.z() * v.x()) + std::abs(u.x() * v.z()),
+        std::abs(u.x() * v.y()) + std::abs(u.y() * v.x())) });
   }
 }
 
@@ -933,9 +974,9 @@ bool PolyhedronDomain::contains(const Point3& p) const
   }
   if (d.Convex)
   {
-    for (const Triangle& t : d.PlaneTriangles)
+    for (std::size_t k = 0; k < d.PlaneTriangles.size(); ++k)
     {
-      if (orient(d.Vertices[t[0]], d.Vertices[t[1]], d.Vertices[t[2]], p) == CGAL::POSITIVE)
+      if (d.convexSide(k, p) == CGAL::POSITIVE)
       {
         return false;
       }

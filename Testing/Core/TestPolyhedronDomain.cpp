@@ -12,6 +12,10 @@
 
 #include "VolumeTestShapes.h"
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <Eigen/Geometry>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -110,6 +114,91 @@ TEST(PolyhedronDomain, ConvexBoxSurface)
     EXPECT_LT(plane.Normal.dot(Point3(0, 0.5, 0.25)), plane.Offset);
   }
   expectOutwardNormals(d, Point3(0.5, 0.5, 0.25));
+}
+
+// contains() of a convex domain decides by a floating-point plane test
+// where it is certain and by the exact predicate otherwise: points within
+// rounding of tilted face planes (an octahedron under a rotation with
+// inexact coordinates) must get the exact answer, here CGAL's exact
+// orientation against every boundary triangle.
+TEST(PolyhedronDomain, ConvexContainsIsExactNearTiltedFaces)
+{
+  const Eigen::Matrix3d rotation =
+    (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()) *
+      Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+  const Point3 centre(0.3, -0.2, 0.1);
+  std::vector<Point3> points;
+  for (int k = 0; k < 6; ++k)
+  {
+    Point3 e = Point3::Zero();
+    e[k / 2] = k % 2 == 0 ? 1.7 : -1.7;
+    points.push_back(centre + rotation * e);
+  }
+  // Faces of the octahedron +-x, +-y, +-z, outward.
+  std::vector<cvt::Triangle> triangles;
+  for (int sx = 0; sx < 2; ++sx)
+  {
+    for (int sy = 0; sy < 2; ++sy)
+    {
+      for (int sz = 0; sz < 2; ++sz)
+      {
+        const int a = sx, b = 2 + sy, c = 4 + sz;
+        triangles.push_back((sx + sy + sz) % 2 == 0 ? cvt::Triangle{ a, b, c } : cvt::Triangle{ a, c, b });
+      }
+    }
+  }
+  const auto d = PolyhedronDomain::fromSurface(points, triangles);
+  ASSERT_TRUE(d.isConvex());
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  const auto exact = [&](const Point3& p)
+  {
+    const auto q = [](const Point3& x) { return Kernel::Point_3(x.x(), x.y(), x.z()); };
+    for (const auto& t : d.boundaryTriangles())
+    {
+      const auto& v = d.vertices();
+      if (CGAL::orientation(q(v[t[0]]), q(v[t[1]]), q(v[t[2]]), q(p)) == CGAL::POSITIVE)
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  RandomGenerator random(7);
+  int inside = 0, outside = 0;
+  const double offsets[] = { 0.0, 1e-17, 1e-16, 4e-16, 1e-15, 3e-15, 1e-14, 3e-14, 1e-13, 1e-12, 1e-6 };
+  for (const auto& t : d.boundaryTriangles())
+  {
+    const auto& v = d.vertices();
+    const Point3 normal = (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]).normalized();
+    for (int sample = 0; sample < 200; ++sample)
+    {
+      double a = random.uniform(), b = random.uniform();
+      if (a + b > 1.0)
+      {
+        a = 1.0 - a;
+        b = 1.0 - b;
+      }
+      const Point3 onFace = v[t[0]] + a * (v[t[1]] - v[t[0]]) + b * (v[t[2]] - v[t[0]]);
+      for (double offset : offsets)
+      {
+        for (double sign : { -1.0, 1.0 })
+        {
+          const Point3 p = onFace + sign * offset * normal;
+          const bool expected = exact(p);
+          EXPECT_EQ(d.contains(p), expected) << p.transpose();
+          (expected ? inside : outside) += 1;
+        }
+      }
+    }
+  }
+  for (const Point3& corner : points)
+  {
+    EXPECT_TRUE(d.contains(corner));
+  }
+  // Both answers occur close to the planes (not only far from them).
+  EXPECT_GT(inside, 4000);
+  EXPECT_GT(outside, 4000);
 }
 
 TEST(PolyhedronDomain, OrientationIsNormalised)
