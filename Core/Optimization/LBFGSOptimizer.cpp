@@ -95,12 +95,13 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
   {
     throw NumericalError("L-BFGS: the objective is not finite at the start point");
   }
-  double gNorm = objective.stationarity(x, g);
   // Directions and correction pairs come from the feasible gradient (the
-  // boundary's normal forces on pressed sites left out).
+  // boundary's normal forces on pressed sites left out); its norm is the
+  // stationarity measure (Objective::stationarity()).
   Eigen::VectorXd gFeasible(n);
   Eigen::VectorXd gTrialFeasible(n);
   objective.feasibleGradient(x, g, gFeasible);
+  double gNorm = gFeasible.norm();
   if (stopsAtStart(result, f, gNorm, evaluations))
   {
     return result;
@@ -323,7 +324,7 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
     g.swap(gTrial);
     gFeasible.swap(gTrialFeasible);
     f = fTrial;
-    gNorm = objective.stationarity(x, g);
+    gNorm = gFeasible.norm();
     objectiveAtX = true;
     hessianAtXValid = trialWithHessian;
 

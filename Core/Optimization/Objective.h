@@ -84,11 +84,13 @@ public:
 
   /// The gradient as feasible motion sees it: g less, for each site held
   /// on the boundary, the part of g_i that only presses it out (its normal
-  /// force); -out is the steepest feasible descent, and stationarity() its
-  /// norm where an objective defines both. L-BFGS builds its directions
+  /// force); -out is the steepest feasible descent. L-BFGS builds its directions
   /// and correction pairs from it, so that the pressing forces, which no
   /// step can relieve, do not leak into the other sites' directions through
-  /// the inverse Hessian approximation. Default: out = g.
+  /// the inverse Hessian approximation. An objective that overrides it must
+  /// keep stationarity() equal to |out|: L-BFGS reports the norm of the
+  /// feasible gradient it already holds instead of asking again.
+  /// Default: out = g.
   virtual void feasibleGradient(
     const Eigen::VectorXd& /*x*/, const Eigen::VectorXd& g, Eigen::VectorXd& out) const
   {

@@ -325,3 +325,23 @@ TEST(PlanarCVT, LBFGSConvergesWithSitesPressedAgainstIslandCoasts)
     EXPECT_EQ(result.Reason, StopReason::GradientTolerance) << "seed " << seed << ": " << result.Message;
   }
 }
+
+TEST(PlanarCVT, ReportedStationarityIsTheFeasibleGradientsNorm)
+{
+  // L-BFGS reports |feasibleGradient()| as |grad F|; it must be the
+  // objective's stationarity() at the result, which with sites pressed
+  // against the coasts is far below |g|.
+  const PolygonDomain domain = archipelago();
+  Eigen::VectorXd x = randomSites(domain, Density(), 40, 0);
+  PlanarCVTObjective objective(domain, Density(), 40);
+  LBFGSOptimizer optimizer(7);
+  optimizer.setMaximumIterations(600);
+  optimizer.setGradientTolerance(1e-7);
+  const OptimizationResult result = optimizer.minimize(objective, x);
+  Eigen::VectorXd g(x.size()), feasible;
+  objective.evaluate(x, g);
+  objective.feasibleGradient(x, g, feasible);
+  EXPECT_EQ(result.History.back().GradientNorm, objective.stationarity(x, g));
+  EXPECT_EQ(objective.stationarity(x, g), feasible.norm());
+  EXPECT_GT(g.norm(), 1e3 * result.History.back().GradientNorm);
+}
