@@ -19,6 +19,7 @@
 // and per phase the figures that must not change when only speed does: the
 // energy to all digits, the sum of masses, the number of pieces.
 #include "Common/OffFile.h"
+#include "Common/ProcessTime.h"
 #include "Domain/PolyhedronDomain.h"
 #include "Objective/VolumeCVTObjective.h"
 #include "Optimization/LBFGSOptimizer.h"
@@ -39,25 +40,10 @@
 namespace
 {
 
-using Clock = std::chrono::steady_clock;
-
-double milliseconds(Clock::time_point a, Clock::time_point b)
-{
-  return std::chrono::duration<double, std::milli>(b - a).count();
-}
-
-double cpuMilliseconds()
-{
-  timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
-}
-
-double median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
+using Clock = cvt::examples::WallClock;
+using cvt::examples::cpuMilliseconds;
+using cvt::examples::median;
+constexpr auto milliseconds = cvt::examples::wallMilliseconds;
 
 // Times `run` R times; prints the medians and the check figures it returns.
 template <typename Run>

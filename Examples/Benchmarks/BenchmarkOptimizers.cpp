@@ -2,6 +2,7 @@
 // recursion of L-BFGS(M) and an L-BFGS iteration's own work (direction, line
 // search bookkeeping, pair update) measured on an O(n) objective whose time
 // is subtracted. n = number of coordinates (2 per planar site).
+#include "Common/ProcessTime.h"
 #include "Common/Random.h"
 #include "Optimization/CorrectionMemory.h"
 #include "Optimization/LBFGSOptimizer.h"
@@ -10,16 +11,11 @@
 
 #include <ctime>
 
+// CPU time of this thread: the machine is shared, wall time is not ours.
+using cvt::examples::threadCpuSeconds;
+
 namespace
 {
-
-/// CPU time of this thread: the machine is shared, wall time is not ours.
-double cpuSeconds()
-{
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
 
 /// H0 = I / 2.
 class HalfIdentity : public cvt::InitialInverseHessian
@@ -89,11 +85,11 @@ public:
   using Objective::evaluate;
   double evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& g, Eigen::SparseMatrix<double>*) override
   {
-    const double start = cpuSeconds();
+    const double start = threadCpuSeconds();
     g = (L.array() * (x.array() - 1.0)).matrix();
     const double f = 0.5 * (x.array() - 1.0).matrix().dot(g);
     C = x - g.cwiseQuotient(2.0 * M);
-    Seconds += cpuSeconds() - start;
+    Seconds += threadCpuSeconds() - start;
     return f;
   }
   const Eigen::VectorXd& masses() const override { return M; }
@@ -130,9 +126,9 @@ void LBFGSIterationOverhead(benchmark::State& state)
     cvt::LBFGSOptimizer optimizer(memory);
     optimizer.setGradientTolerance(0.0);
     optimizer.setMaximumIterations(iterations);
-    const double start = cpuSeconds();
+    const double start = threadCpuSeconds();
     const cvt::OptimizationResult result = optimizer.minimize(objective, x);
-    const double total = cpuSeconds() - start;
+    const double total = threadCpuSeconds() - start;
     const int done = std::max(1, result.final().Iteration);
     overhead += (total - objective.Seconds) / done;
     calls += double(result.final().Evaluations) / done;

@@ -16,6 +16,7 @@ add_executable(cvt
 target_link_libraries(cvt PRIVATE
   vtkCVT::FiltersCVT VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::IOXML VTK::IOLegacy VTK::IOGeometry VTK::IOPLY VTK::FiltersGeometry)
+target_include_directories(cvt PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
 set_target_properties(cvt PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
 if (VTKCVT_BUILD_TESTING)

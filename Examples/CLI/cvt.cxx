@@ -5,6 +5,7 @@
 // Exit status: 0 done, 1 the computation or writing failed, 2 a bad command
 // line or input file.
 #include "CommandLine.h"
+#include "Common/TableCSV.h"
 #include "DomainReader.h"
 #include "ProgressBar.h"
 #include "VTKMessages.h"
@@ -45,27 +46,6 @@ enum ExitStatus
   BadInput = 2
 };
 
-
-bool writeCSV(vtkTable* table, const std::string& path)
-{
-  std::ofstream out(path);
-  out << std::setprecision(17);
-  for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
-  {
-    out << (c ? "," : "") << table->GetColumnName(c);
-  }
-  out << "\n";
-  for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
-  {
-    for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
-    {
-      out << (c ? "," : "") << table->GetValue(r, c).ToDouble();
-    }
-    out << "\n";
-  }
-  out.close();
-  return static_cast<bool>(out);
-}
 
 std::string fieldString(vtkFieldData* fd, const char* name)
 {

@@ -6,6 +6,7 @@ if (VTKCVT_BUILD_FILTERS AND TARGET VTK::RenderingOpenGL2 AND TARGET VTK::IOXML
   target_link_libraries(cvt_demo PRIVATE
     vtkCVT::FiltersCVT VTK::IOXML VTK::IOImage VTK::RenderingCore
     VTK::RenderingOpenGL2 VTK::RenderingAnnotation VTK::RenderingFreeType)
+  target_include_directories(cvt_demo PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
   # Registers the OpenGL and FreeType implementations with VTK's factories.
   vtk_module_autoinit(TARGETS cvt_demo
     MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)

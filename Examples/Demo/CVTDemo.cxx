@@ -12,6 +12,8 @@
 //   cvt_demo [output-folder]      (default: out)
 #include "vtkCVTFilter.h"
 
+#include "Common/TableCSV.h"
+
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
@@ -72,26 +74,6 @@ bool writePolyData(vtkPolyData* data, const std::string& path)
   writer->SetFileName(path.c_str());
   writer->SetDataModeToAppended();
   return writer->Write() == 1;
-}
-
-bool writeCSV(vtkTable* table, const std::string& path)
-{
-  std::ofstream out(path);
-  out << std::setprecision(17);
-  for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
-  {
-    out << (c ? "," : "") << table->GetColumnName(c);
-  }
-  out << "\n";
-  for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
-  {
-    for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
-    {
-      out << (c ? "," : "") << table->GetValue(r, c).ToDouble();
-    }
-    out << "\n";
-  }
-  return static_cast<bool>(out);
 }
 
 bool renderPNG(vtkPolyData* cells, vtkPolyData* sites, const std::string& path)

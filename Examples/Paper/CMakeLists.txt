@@ -1,7 +1,10 @@
-# Reproductions of the paper's experiments (tables printed to stdout).
+# Reproductions of the paper's experiments (tables printed to stdout);
+# Examples/Common holds the helpers they share.
 add_executable(cvt_paper_planar ReproducePlanarExamples.cpp)
+target_include_directories(cvt_paper_planar PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(cvt_paper_planar PRIVATE cvtcore TBB::tbb)
 add_executable(cvt_paper_table4 ReproduceTableIV.cpp)
+target_include_directories(cvt_paper_table4 PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(cvt_paper_table4 PRIVATE cvtcore TBB::tbb)
 add_executable(cvt_paper_surface ReproduceSurfaceExample.cpp)
 target_include_directories(cvt_paper_surface PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
@@ -10,4 +13,5 @@ add_executable(cvt_remesh_quality ReproduceRemeshQuality.cpp)
 target_include_directories(cvt_remesh_quality PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(cvt_remesh_quality PRIVATE cvtcore TBB::tbb)
 add_executable(cvt_paper_example5 ReproduceExample5.cpp)
+target_include_directories(cvt_paper_example5 PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(cvt_paper_example5 PRIVATE cvtcore TBB::tbb)

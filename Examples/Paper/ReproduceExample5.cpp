@@ -23,6 +23,8 @@
 //                      [--history DIR]   (writes DIR/example5_<method>.csv)
 // --all adds the paper's other rows (Newton, P-L-BFGS(20,10), P-L-BFGS(200,20)).
 #include "Common/Errors.h"
+#include "Common/FileLabel.h"
+#include "Common/ProcessTime.h"
 #include "Density/Density.h"
 #include "Domain/PolyhedronDomain.h"
 #include "Objective/VolumeCVTObjective.h"
@@ -41,6 +43,9 @@
 #include <fstream>
 #include <string>
 #include <vector>
+
+using cvt::examples::cpuSeconds;
+using cvt::examples::fileLabel;
 
 namespace
 {
@@ -115,22 +120,6 @@ cvt::PolyhedronDomain scaledIcosahedron()
   return cvt::PolyhedronDomain::fromSurface(v, faces);
 }
 
-double cpuSeconds()
-{
-  timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
-std::string fileLabel(const std::string& label)
-{
-  std::string out;
-  for (char c : label)
-  {
-    out += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::tolower(c)) : '_';
-  }
-  return out;
-}
 } // namespace
 
 int main(int argc, char** argv)

@@ -16,6 +16,8 @@
 //                    [--method LABEL]  (only that row, e.g. "P-L-BFGS(20,20)"; repeatable)
 //                    [--repeat R]      (each row R times, the fastest CPU time shown)
 #include "Common/Errors.h"
+#include "Common/FileLabel.h"
+#include "Common/ProcessTime.h"
 #include "Density/Density.h"
 #include "Domain/PolygonDomain.h"
 #include "Objective/PlanarCVTObjective.h"
@@ -32,6 +34,9 @@
 #include <fstream>
 #include <string>
 #include <vector>
+
+using cvt::examples::cpuSeconds;
+using cvt::examples::fileLabel;
 
 namespace
 {
@@ -91,25 +96,6 @@ std::vector<Row> rows(bool four)
     { "P-L-BFGS(20,10)", Method::PLBFGS, 20, 10, "140   168  21.47  1.4173879e-4  3.489e-8" },
     { "P-L-BFGS(20,20)", Method::PLBFGS, 20, 20, "154   221  23.37  1.4175610e-4  4.254e-8" },
     { "P-L-BFGS(200,20)", Method::PLBFGS, 200, 20, "172   229  26.06  1.4162808e-4  4.223e-8" } };
-}
-
-/// CPU time of the process (all threads): on a shared machine the wall time
-/// of a single-threaded run is inflated by the other jobs, this is not.
-double cpuSeconds()
-{
-  timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
-std::string fileLabel(const std::string& label)
-{
-  std::string out;
-  for (char c : label)
-  {
-    out += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::tolower(c)) : '_';
-  }
-  return out;
 }
 
 void run(const Example& example, long long sites, std::uint64_t seed, const std::string& historyDir,

@@ -13,6 +13,7 @@
 //   tar xzf x/usr/share/doc/libcgal-demo/data.tar.gz   # -> data/meshes/
 // The plain CCVT of the paper: no fixed corner sites.
 #include "Common/OffFile.h"
+#include "Common/ProcessTime.h"
 
 #include "Density/Density.h"
 #include "Objective/SurfaceCVTObjective.h"
@@ -29,13 +30,7 @@
 #include <exception>
 #include <string>
 
-namespace
-{
-double cpuSeconds()
-{
-  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
-}
-} // namespace
+using cvt::examples::cpuSeconds;
 
 int main(int argc, char** argv)
 {

@@ -13,6 +13,7 @@
 //
 //   cvt_paper_table4 [--trials N] [--sites N] [--threads T] [--max-iterations N]
 #include "Common/Errors.h"
+#include "Common/ProcessTime.h"
 #include "Density/Density.h"
 #include "Domain/PolygonDomain.h"
 #include "Objective/PlanarCVTObjective.h"
@@ -32,6 +33,8 @@
 #include <memory>
 #include <string>
 
+using cvt::examples::cpuSeconds;
+
 namespace
 {
 struct Row
@@ -46,13 +49,6 @@ struct Row
   double Iterations = 0.0;
   double Seconds = 0.0;
 };
-
-double cpuSeconds()
-{
-  timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
 
 /// Runs `trials` trials with the optimizer made by `make`, classifies the
 /// results; `counts` reads (Lloyd, Newton) iterations after each run.
