@@ -36,6 +36,8 @@
 #include <string>
 #include <vector>
 
+using cvt::examples::writeCSV;
+
 namespace
 {
 

@@ -46,6 +46,8 @@
 #include <string>
 #include <sys/stat.h>
 
+using cvt::examples::writeCSV;
+
 namespace
 {
 
