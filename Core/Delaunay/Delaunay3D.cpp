@@ -1,6 +1,7 @@
 #include "Delaunay/Delaunay3D.h"
 
 #include "Common/Errors.h"
+#include "Delaunay/CircumsphereFilter.h"
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Delaunay_triangulation_cell_base_3.h>
@@ -145,7 +146,9 @@ struct Delaunay3D::Impl
   };
   std::vector<int> VertexXors, AllRings, Degree, RingTotal;
   std::vector<EdgeRing> AllEdges;
-  // failingSites(): whether each site is blamed.
+  // failingSites(): each finite cell's filter (from the orientation pass,
+  // reused by the sphere pass); whether each site is blamed.
+  std::vector<CircumsphereFilter> Filters;
   std::unique_ptr<std::atomic<unsigned char>[]> Blamed;
   std::size_t BlamedSize = 0;
 
@@ -611,8 +614,13 @@ struct Delaunay3D::Impl
       }
     };
     const auto point = [&](int s) { return site(sites, s); };
+    const auto coordinates = [&](int s) { return sites.data() + 3 * static_cast<Eigen::Index>(s); };
     const int count = static_cast<int>(Handles.size());
     std::vector<char> inverted(count, 0);
+    if (Filters.size() < static_cast<std::size_t>(count))
+    {
+      Filters.resize(count);
+    }
     tbb::parallel_for(tbb::blocked_range<int>(0, count, 4096),
       [&](const tbb::blocked_range<int>& range)
       {
@@ -621,8 +629,12 @@ struct Delaunay3D::Impl
           if (Alive[c] && isFinite(Keys[c]))
           {
             const Quadruple& v = CellVertices[c];
-            inverted[c] =
-              CGAL::orientation(point(v[0]), point(v[1]), point(v[2]), point(v[3])) != CGAL::POSITIVE;
+            CircumsphereFilter& filter = Filters[c];
+            filter.set(coordinates(v[0]), coordinates(v[1]), coordinates(v[2]), coordinates(v[3]));
+            const int sign = filter.orientation();
+            inverted[c] = sign != 0 ? sign < 0
+                                    : CGAL::orientation(point(v[0]), point(v[1]), point(v[2]),
+                                        point(v[3])) != CGAL::POSITIVE;
             if (inverted[c])
             {
               blame(v.data(), 4);
@@ -647,7 +659,7 @@ struct Delaunay3D::Impl
           const Quadruple& across = CellNeighbors[c];
           if (isFinite(Keys[c]))
           {
-            const CPoint p0 = point(v[0]), p1 = point(v[1]), p2 = point(v[2]), p3 = point(v[3]);
+            const CircumsphereFilter& filter = Filters[c];
             for (int i = 0; i < 4; ++i)
             {
               const int o = Opposite[c][i];
@@ -666,11 +678,26 @@ struct Delaunay3D::Impl
               // triangulation in that sense (a removal from one that is
               // Delaunay only without it fails: CGAL's hole retriangulation
               // does not match).
-              const CGAL::Oriented_side side =
-                CGAL::side_of_oriented_sphere(p0, p1, p2, p3, point(o));
-              if (inverted[c] || inverted[across[i]] || side == CGAL::ON_POSITIVE_SIDE ||
-                (side == CGAL::ON_ORIENTED_BOUNDARY &&
-                  T.side_of_sphere(Handles[c], point(o), true) == CGAL::ON_BOUNDED_SIDE))
+              // The filter answers where the sign is certain (and so not
+              // zero); near the sphere the exact predicate decides as before.
+              bool fails = inverted[c] || inverted[across[i]];
+              if (!fails)
+              {
+                const int certain = filter.sideOfSphere(coordinates(o));
+                if (certain != 0)
+                {
+                  fails = certain > 0;
+                }
+                else
+                {
+                  const CGAL::Oriented_side side = CGAL::side_of_oriented_sphere(
+                    point(v[0]), point(v[1]), point(v[2]), point(v[3]), point(o));
+                  fails = side == CGAL::ON_POSITIVE_SIDE ||
+                    (side == CGAL::ON_ORIENTED_BOUNDARY &&
+                      T.side_of_sphere(Handles[c], point(o), true) == CGAL::ON_BOUNDED_SIDE);
+                }
+              }
+              if (fails)
               {
                 const int five[5] = { v[0], v[1], v[2], v[3], o };
                 blame(five, 5);
@@ -765,16 +792,26 @@ struct Delaunay3D::Impl
       }
       failing.push_back(worst);
     };
+    // A CGAL point's coordinates (Epick stores them as three doubles).
+    const auto coordinates = [](const CPoint& p) { return &*p.cartesian_begin(); };
+    CircumsphereFilter filter;
     for (CellHandle c : cells)
     {
       const VertexHandle v[4] = { c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3) };
       const bool finite = !T.is_infinite(c);
-      if (finite &&
-        CGAL::orientation(v[0]->point(), v[1]->point(), v[2]->point(), v[3]->point()) !=
-          CGAL::POSITIVE)
+      if (finite)
       {
-        blame(v, 4);
-        continue;
+        filter.set(coordinates(v[0]->point()), coordinates(v[1]->point()),
+          coordinates(v[2]->point()), coordinates(v[3]->point()));
+        const int sign = filter.orientation();
+        if (sign < 0 ||
+          (sign == 0 &&
+            CGAL::orientation(v[0]->point(), v[1]->point(), v[2]->point(), v[3]->point()) !=
+              CGAL::POSITIVE))
+        {
+          blame(v, 4);
+          continue;
+        }
       }
       for (int i = 0; i < 4; ++i)
       {
@@ -784,7 +821,12 @@ struct Delaunay3D::Impl
         {
           continue; // a hull facet: the orientation of its finite cell covers it
         }
-        if (T.side_of_sphere(c, opposite->point(), true) == CGAL::ON_BOUNDED_SIDE)
+        // A finite cell, positively oriented: the filter answers where the
+        // sign is certain, the exact (perturbed) predicate elsewhere.
+        const int certain = finite ? filter.sideOfSphere(coordinates(opposite->point())) : 0;
+        if (certain > 0 ||
+          (certain == 0 &&
+            T.side_of_sphere(c, opposite->point(), true) == CGAL::ON_BOUNDED_SIDE))
         {
           const VertexHandle five[5] = { v[0], v[1], v[2], v[3], opposite };
           blame(five, 5);
