@@ -50,23 +50,41 @@ public:
     Origin[0] = p0[0];
     Origin[1] = p0[1];
     Origin[2] = p0[2];
-    double r[3][4];
-    const double* q[3] = { p1, p2, p3 };
-    for (int i = 0; i < 3; ++i)
+    // Rows b, c, d = p1 - p0, p2 - p0, p3 - p0 with their lifts (column 3).
+    const double b[3] = { p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
+    const double c[3] = { p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2] };
+    const double d[3] = { p3[0] - p0[0], p3[1] - p0[1], p3[2] - p0[2] };
+    const double bl = b[0] * b[0] + b[1] * b[1] + b[2] * b[2];
+    const double cl = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+    const double dl = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    // The 2x2 minors of rows c, d for the column pairs (j, k), and the sums
+    // of their terms' magnitudes; every 3x3 minor of the three rows is
+    // b_i m_jk - b_j m_ik + b_k m_ij over them.
+    const auto pair = [](double cj, double ck, double dj, double dk, double& m, double& a)
     {
-      r[i][0] = q[i][0] - p0[0];
-      r[i][1] = q[i][1] - p0[1];
-      r[i][2] = q[i][2] - p0[2];
-      r[i][3] = r[i][0] * r[i][0] + r[i][1] * r[i][1] + r[i][2] * r[i][2];
-    }
+      const double u = cj * dk, v = ck * dj;
+      m = u - v;
+      a = std::abs(u) + std::abs(v);
+    };
+    double m01, m02, m03, m12, m13, m23, a01, a02, a03, a12, a13, a23;
+    pair(c[0], c[1], d[0], d[1], m01, a01);
+    pair(c[0], c[2], d[0], d[2], m02, a02);
+    pair(c[0], cl, d[0], dl, m03, a03);
+    pair(c[1], c[2], d[1], d[2], m12, a12);
+    pair(c[1], cl, d[1], dl, m13, a13);
+    pair(c[2], cl, d[2], dl, m23, a23);
+    const double b0 = b[0], b1 = b[1], b2 = b[2], b3 = bl;
+    const double e0 = std::abs(b0), e1 = std::abs(b1), e2 = std::abs(b2), e3 = bl;
     // Cofactor of column j in the last row: (-1)^(4 + j) times the minor
     // of the other three columns (columns 0..3 = x, y, z, lift).
-    minor(r, 1, 2, 3, Cofactors[0], Permanents[0]);
-    minor(r, 0, 2, 3, Cofactors[1], Permanents[1]);
-    minor(r, 0, 1, 3, Cofactors[2], Permanents[2]);
-    minor(r, 0, 1, 2, Cofactors[3], Permanents[3]);
-    Cofactors[0] = -Cofactors[0];
-    Cofactors[2] = -Cofactors[2];
+    Cofactors[0] = -(b1 * m23 - b2 * m13 + b3 * m12);
+    Permanents[0] = e1 * a23 + e2 * a13 + e3 * a12;
+    Cofactors[1] = b0 * m23 - b2 * m03 + b3 * m02;
+    Permanents[1] = e0 * a23 + e2 * a03 + e3 * a02;
+    Cofactors[2] = -(b0 * m13 - b1 * m03 + b3 * m01);
+    Permanents[2] = e0 * a13 + e1 * a03 + e3 * a01;
+    Cofactors[3] = b0 * m12 - b1 * m02 + b2 * m01;
+    Permanents[3] = e0 * a12 + e1 * a02 + e2 * a01;
   }
 
   /// The sign of det(p1 - p0, p2 - p0, p3 - p0) (CGAL::orientation(p0, p1,
@@ -99,20 +117,6 @@ private:
       return 0; // also for NaN or infinite values
     }
     return det > 0.0 ? 1 : -1;
-  }
-
-  // The 3x3 determinant of columns (i, j, k) of the rows r, and the sum of
-  // its terms' magnitudes.
-  static void minor(const double (&r)[3][4], int i, int j, int k, double& det, double& permanent)
-  {
-    const double m0 = r[1][j] * r[2][k] - r[1][k] * r[2][j];
-    const double m1 = r[0][j] * r[2][k] - r[0][k] * r[2][j];
-    const double m2 = r[0][j] * r[1][k] - r[0][k] * r[1][j];
-    det = r[0][i] * m0 - r[1][i] * m1 + r[2][i] * m2;
-    const double a0 = std::abs(r[1][j] * r[2][k]) + std::abs(r[1][k] * r[2][j]);
-    const double a1 = std::abs(r[0][j] * r[2][k]) + std::abs(r[0][k] * r[2][j]);
-    const double a2 = std::abs(r[0][j] * r[1][k]) + std::abs(r[0][k] * r[1][j]);
-    permanent = std::abs(r[0][i]) * a0 + std::abs(r[1][i]) * a1 + std::abs(r[2][i]) * a2;
   }
 
   double Origin[3];

@@ -146,9 +146,11 @@ struct Delaunay3D::Impl
   };
   std::vector<int> VertexXors, AllRings, Degree, RingTotal;
   std::vector<EdgeRing> AllEdges;
-  // failingSites(): each finite cell's filter (from the orientation pass,
-  // reused by the sphere pass); whether each site is blamed.
-  std::vector<CircumsphereFilter> Filters;
+  // exportTouched(): scratch.
+  std::vector<CellHandle> IncidentScratch;
+  std::vector<int> RereadScratch, CandidateScratch, RingScratch;
+  std::vector<std::vector<int>> ListScratch;
+  // failingSites(): whether each site is blamed.
   std::unique_ptr<std::atomic<unsigned char>[]> Blamed;
   std::size_t BlamedSize = 0;
 
@@ -499,9 +501,21 @@ struct Delaunay3D::Impl
   bool exportTouched(const std::vector<int>& touched)
   {
     ++Stamp;
-    std::vector<CellHandle> incident;
-    std::vector<int> reread, candidates;
-    std::vector<std::vector<int>> lists(touched.size());
+    // Scratch kept between repairs (the lists swap storage with SiteCells).
+    std::vector<CellHandle>& incident = IncidentScratch;
+    std::vector<int>& reread = RereadScratch;
+    std::vector<int>& candidates = CandidateScratch;
+    std::vector<std::vector<int>>& lists = ListScratch;
+    reread.clear();
+    candidates.clear();
+    if (lists.size() < touched.size())
+    {
+      lists.resize(touched.size());
+    }
+    for (std::size_t t = 0; t < touched.size(); ++t)
+    {
+      lists[t].clear();
+    }
     for (std::size_t t = 0; t < touched.size(); ++t)
     {
       const int s = touched[t];
@@ -543,7 +557,7 @@ struct Delaunay3D::Impl
       std::sort(lists[t].begin(), lists[t].end());
       SiteCells[touched[t]].swap(lists[t]);
     }
-    std::vector<int> ring;
+    std::vector<int>& ring = RingScratch;
     for (int u : touched)
     {
       Delaunay3D::SiteStar& star = Stars[u];
@@ -616,39 +630,20 @@ struct Delaunay3D::Impl
     const auto point = [&](int s) { return site(sites, s); };
     const auto coordinates = [&](int s) { return sites.data() + 3 * static_cast<Eigen::Index>(s); };
     const int count = static_cast<int>(Handles.size());
-    std::vector<char> inverted(count, 0);
-    if (Filters.size() < static_cast<std::size_t>(count))
-    {
-      Filters.resize(count);
-    }
+    // One pass over the cells (so that a check bound for a rebuild stops
+    // after the first `maximum` blamed sites, wherever they fail). A finite
+    // cell tests its orientation; an inverted one fails, and so does each
+    // of its facets between finite cells (the sphere test would be
+    // meaningless), blamed as if tested from the lower-numbered side, i.e.
+    // with that side's five sites in that order (ties in the displacement
+    // go to the first). A positively oriented cell tests its facets towards
+    // higher-numbered finite cells; a failure there next to an inverted
+    // neighbour blames the same five sites as the neighbour does. So the
+    // blamed sites are those of a check that tests every orientation first.
     tbb::parallel_for(tbb::blocked_range<int>(0, count, 4096),
       [&](const tbb::blocked_range<int>& range)
       {
-        for (int c = range.begin(); c < range.end() && !stopped(); ++c)
-        {
-          if (Alive[c] && isFinite(Keys[c]))
-          {
-            const Quadruple& v = CellVertices[c];
-            CircumsphereFilter& filter = Filters[c];
-            filter.set(coordinates(v[0]), coordinates(v[1]), coordinates(v[2]), coordinates(v[3]));
-            const int sign = filter.orientation();
-            inverted[c] = sign != 0 ? sign < 0
-                                    : CGAL::orientation(point(v[0]), point(v[1]), point(v[2]),
-                                        point(v[3])) != CGAL::POSITIVE;
-            if (inverted[c])
-            {
-              blame(v.data(), 4);
-            }
-          }
-        }
-      });
-    if (stopped())
-    {
-      return false;
-    }
-    tbb::parallel_for(tbb::blocked_range<int>(0, count, 4096),
-      [&](const tbb::blocked_range<int>& range)
-      {
+        CircumsphereFilter filter;
         for (int c = range.begin(); c < range.end() && !stopped(); ++c)
         {
           if (!Alive[c])
@@ -659,43 +654,67 @@ struct Delaunay3D::Impl
           const Quadruple& across = CellNeighbors[c];
           if (isFinite(Keys[c]))
           {
-            const CircumsphereFilter& filter = Filters[c];
+            filter.set(coordinates(v[0]), coordinates(v[1]), coordinates(v[2]), coordinates(v[3]));
+            const int sign = filter.orientation();
+            const bool inverted = sign != 0 ? sign < 0
+                                            : CGAL::orientation(point(v[0]), point(v[1]),
+                                                point(v[2]), point(v[3])) != CGAL::POSITIVE;
+            if (inverted)
+            {
+              blame(v.data(), 4);
+              for (int i = 0; i < 4; ++i)
+              {
+                const int o = Opposite[c][i];
+                if (o < 0)
+                {
+                  continue;
+                }
+                const int a = across[i];
+                if (a > c)
+                {
+                  const int five[5] = { v[0], v[1], v[2], v[3], o };
+                  blame(five, 5);
+                }
+                else
+                {
+                  const Quadruple& w = CellVertices[a];
+                  const Quadruple& back = CellNeighbors[a];
+                  const int j = back[0] == c ? 0 : back[1] == c ? 1 : back[2] == c ? 2 : 3;
+                  const int five[5] = { w[0], w[1], w[2], w[3], Opposite[a][j] };
+                  blame(five, 5);
+                }
+              }
+              continue;
+            }
             for (int i = 0; i < 4; ++i)
             {
               const int o = Opposite[c][i];
               // Each facet between finite cells once; finite-infinite pairs
-              // are covered by the orientation of the finite cell. A facet
-              // of an inverted cell fails (the sphere test would be
-              // meaningless), so the blamed sites do not depend on which
-              // side, i.e. on the numbering, tests the facet.
+              // are covered by the orientation of the finite cell.
               if (o < 0 || across[i] < c)
               {
                 continue;
               }
               // For a positively oriented cell the positive side is the inside.
-              // Co-spherical: CGAL's symbolic perturbation decides, as in its
-              // insertions and removals, which assume a Delaunay
+              // The filter answers where the sign is certain (and so not
+              // zero). Co-spherical: CGAL's symbolic perturbation decides,
+              // as in its insertions and removals, which assume a Delaunay
               // triangulation in that sense (a removal from one that is
               // Delaunay only without it fails: CGAL's hole retriangulation
               // does not match).
-              // The filter answers where the sign is certain (and so not
-              // zero); near the sphere the exact predicate decides as before.
-              bool fails = inverted[c] || inverted[across[i]];
-              if (!fails)
+              const int certain = filter.sideOfSphere(coordinates(o));
+              bool fails;
+              if (certain != 0)
               {
-                const int certain = filter.sideOfSphere(coordinates(o));
-                if (certain != 0)
-                {
-                  fails = certain > 0;
-                }
-                else
-                {
-                  const CGAL::Oriented_side side = CGAL::side_of_oriented_sphere(
-                    point(v[0]), point(v[1]), point(v[2]), point(v[3]), point(o));
-                  fails = side == CGAL::ON_POSITIVE_SIDE ||
-                    (side == CGAL::ON_ORIENTED_BOUNDARY &&
-                      T.side_of_sphere(Handles[c], point(o), true) == CGAL::ON_BOUNDED_SIDE);
-                }
+                fails = certain > 0;
+              }
+              else
+              {
+                const CGAL::Oriented_side side = CGAL::side_of_oriented_sphere(
+                  point(v[0]), point(v[1]), point(v[2]), point(v[3]), point(o));
+                fails = side == CGAL::ON_POSITIVE_SIDE ||
+                  (side == CGAL::ON_ORIENTED_BOUNDARY &&
+                    T.side_of_sphere(Handles[c], point(o), true) == CGAL::ON_BOUNDED_SIDE);
               }
               if (fails)
               {
