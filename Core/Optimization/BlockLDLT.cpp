@@ -53,12 +53,12 @@ bool pivotsArePositive(const Eigen::Matrix<double, D, D>& m, double tolerance)
 // Sizes a buffer whose contents need not survive, with room to grow: the
 // factor's size changes a little at every refresh, and on virtual machines
 // the page faults of a fresh allocation cost as much as the factorisation.
-template <typename T>
-void resizeKeepingCapacity(std::vector<T>& buffer, std::size_t size)
+template <typename Vector>
+void resizeKeepingCapacity(Vector& buffer, std::size_t size)
 {
   if (buffer.capacity() < size)
   {
-    std::vector<T>().swap(buffer); // no copy of the old contents
+    Vector().swap(buffer); // no copy of the old contents
     buffer.reserve(2 * size);
   }
   buffer.resize(size);

@@ -18,6 +18,8 @@
 #ifndef CVT_OPTIMIZATION_BLOCKLDLT_H
 #define CVT_OPTIMIZATION_BLOCKLDLT_H
 
+#include "Common/HugePageAllocator.h"
+
 #include <Eigen/Core>
 
 #include <vector>
@@ -62,8 +64,10 @@ private:
   std::vector<int> Parent;                  // elimination tree
   std::vector<int> Start;                   // L's column starts (counts from the analysis)
   std::vector<int> Count;                   // blocks filled in each column of L
-  std::vector<int> Row;                     // L's row indices
-  std::vector<double> Value;                // L's blocks, d*d each
+  // The factor's megabytes in huge pages where possible: their first touch
+  // in a run otherwise costs as much as the factorisation (page faults).
+  HugePageVector<int> Row;                  // L's row indices
+  HugePageVector<double> Value;             // L's blocks, d*d each
   std::vector<double> InverseD;             // D_k^-1, d*d each
   // Workspace of factorize().
   std::vector<double> Accumulator;

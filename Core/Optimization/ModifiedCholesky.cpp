@@ -1,6 +1,7 @@
 #include "Optimization/ModifiedCholesky.h"
 
 #include "Common/Errors.h"
+#include "Common/HugePageAllocator.h"
 #include "Optimization/BlockLDLT.h"
 
 #include <Eigen/IterativeLinearSolvers>
@@ -38,15 +39,18 @@ struct ModifiedCholesky::Impl
   // ShiftedLDLT: P B P^T, upper block triangle, factored in natural order
   // after our block ordering.
   BlockLDLT LDLT;
-  std::vector<int> PatternOuter, PatternInner; // pattern of h last analysed
+  std::vector<int> PatternOuter;        // pattern of h last analysed
+  // The buffers of nnz(h) entries in huge pages where possible (first-touch
+  // page faults, see Common/HugePageAllocator.h).
+  HugePageVector<int> PatternInner;
   bool Analysed = false;
   std::vector<int> Permutation;         // scalar unknown i -> position P[i]
   // int like h's own indices (a value slot is below nnz(h) + n): half the
   // memory of Eigen::Index, whose first touch costs page faults.
-  std::vector<int> Slot;                // entry k of h -> value of B at (P[r], P[c]), or -1
-  std::vector<int> MirrorSlot;          // ... at (P[c], P[r]), or -1
+  HugePageVector<int> Slot;             // entry k of h -> value of B at (P[r], P[c]), or -1
+  HugePageVector<int> MirrorSlot;       // ... at (P[c], P[r]), or -1
   std::vector<Eigen::Index> DiagonalSlot; // unknown i -> value of B(P[i], P[i])
-  std::vector<double> Values;           // blocks of P B P^T (BlockLDLT's layout)
+  HugePageVector<double> Values;        // blocks of P B P^T (BlockLDLT's layout)
   Eigen::VectorXd Scaling;              // S = diag(w_i)^(-1/2)
   double LastShift = 0.0;
   Eigen::VectorXd SolveBuffer;          // solve()'s permuted right-hand side
@@ -72,7 +76,13 @@ struct ModifiedCholesky::Impl
   // upper block pattern of P B P^T, the entries of h bucketed by the block
   // column they go to.
   std::vector<int> GraphStart, GraphRows, UpperStart, UpperRows, Marker, BucketStart;
-  std::vector<int> BucketEntries, BucketColumns; // entry k of h, permuted column P[c]
+  HugePageVector<int> BucketEntries, BucketColumns; // entry k of h, permuted column P[c]
+  // order()'s copy of the block graph, which Eigen's AMD overwrites (with
+  // its elbow room of a fifth): kept so that its capacity is reused.
+  SparseMatrix AmdGraph;
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> AmdOrder;
+  // factorize()'s per-unknown sums: column norms and Gershgorin sums.
+  Eigen::VectorXd Weight, OffDiagonalSum;
   void analyse(const SparseMatrix& h, int blockSize);
   void order(int blocks);                   // AMD of the block graph -> BlockPosition
   void analyseOrdered(int blocks, int bs);  // upper pattern + BlockLDLT::analyze
@@ -118,12 +128,18 @@ void ModifiedCholesky::Impl::order(int blocks)
 {
   OrderedStart = GraphStart;
   OrderedRows = GraphRows;
-  SparseMatrix graph(blocks, blocks);
-  graph.resizeNonZeros(static_cast<Eigen::Index>(GraphRows.size()));
+  // A kept matrix: Eigen's AMD grows it by a fifth plus 2 blocks per
+  // column for its work, which a fresh matrix would allocate (and first
+  // touch: page faults) at every new ordering.
+  SparseMatrix& graph = AmdGraph;
+  const Eigen::Index entries = static_cast<Eigen::Index>(GraphRows.size());
+  graph.resize(blocks, blocks); // keeps the entries' storage
+  graph.reserve(entries + entries / 5 + 2 * static_cast<Eigen::Index>(blocks));
+  graph.resizeNonZeros(entries);
   std::copy(GraphStart.begin(), GraphStart.end(), graph.outerIndexPtr());
   std::copy(GraphRows.begin(), GraphRows.end(), graph.innerIndexPtr());
   std::fill(graph.valuePtr(), graph.valuePtr() + graph.nonZeros(), 1.0);
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> order;
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>& order = AmdOrder;
   // Eigen's orderings return the elimination order: indices()[new] = old.
   // The block graph is symmetric already (h is), so the AMD kernel is
   // called directly: AMDOrdering would first form G + G^T.
@@ -270,7 +286,7 @@ void ModifiedCholesky::Impl::analyse(const SparseMatrix& h, int blockSize)
   // `marker` (block row -> stored block), so that every look-up is O(1).
   const std::size_t entries = static_cast<std::size_t>(h.nonZeros());
   // Headroom: the pattern grows and shrinks by a few flips between calls.
-  for (std::vector<int>* slots : { &Slot, &MirrorSlot })
+  for (HugePageVector<int>* slots : { &Slot, &MirrorSlot })
   {
     if (slots->capacity() < entries)
     {
@@ -298,8 +314,8 @@ void ModifiedCholesky::Impl::analyse(const SparseMatrix& h, int blockSize)
   {
     bucketStart[static_cast<std::size_t>(b) + 2] += bucketStart[static_cast<std::size_t>(b) + 1];
   }
-  std::vector<int>& bucketEntries = BucketEntries;
-  std::vector<int>& bucketColumns = BucketColumns;
+  HugePageVector<int>& bucketEntries = BucketEntries;
+  HugePageVector<int>& bucketColumns = BucketColumns;
   bucketEntries.resize(static_cast<std::size_t>(bucketStart[static_cast<std::size_t>(blocks) + 1]));
   bucketColumns.resize(bucketEntries.size());
   for (Eigen::Index c = 0; c < n; ++c)
@@ -452,7 +468,8 @@ void ModifiedCholesky::factorize(const SparseMatrix& h)
   {
     d.analyse(h, Params.BlockSize);
   }
-  Eigen::VectorXd weight = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd& weight = d.Weight;
+  weight.setZero(n);
   for (Eigen::Index c = 0; c < n; ++c)
   {
     for (SparseMatrix::InnerIterator it(h, c); it; ++it)
@@ -468,9 +485,10 @@ void ModifiedCholesky::factorize(const SparseMatrix& h)
 
   // Values of P B P^T, and the Gershgorin bound from the lower triangle
   // of h (each off-diagonal entry counts in its row and its column).
-  std::vector<double>& values = d.Values;
+  HugePageVector<double>& values = d.Values;
   std::fill(values.begin(), values.end(), 0.0);
-  Eigen::VectorXd offDiagonalSum = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd& offDiagonalSum = d.OffDiagonalSum;
+  offDiagonalSum.setZero(n);
   for (Eigen::Index c = 0; c < n; ++c)
   {
     for (Eigen::Index k = h.outerIndexPtr()[c]; k < h.outerIndexPtr()[c + 1]; ++k)

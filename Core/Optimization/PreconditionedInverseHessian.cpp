@@ -27,8 +27,7 @@ bool PreconditionedInverseHessian::needsHessian(int k, Eigen::Index n) const
 
 void PreconditionedInverseHessian::offerHessian(Eigen::SparseMatrix<double>& h)
 {
-  Hessian.swap(h);
-  HessianOffered = true;
+  OfferedHessian = &h;
 }
 
 int PreconditionedInverseHessian::prepare(Objective& objective, int k, const Eigen::VectorXd& x,
@@ -43,8 +42,9 @@ int PreconditionedInverseHessian::prepare(Objective& objective, int k, const Eig
   // so apply() never runs without a factor).
   const bool refresh = Period == 0 || k % Period == 0 || !Cholesky.isFactorized() ||
     Cholesky.rows() != x.size();
-  const bool offered = HessianOffered && Hessian.rows() == x.size() && Hessian.cols() == x.size();
-  HessianOffered = false; // an offer is for this call only
+  const Eigen::SparseMatrix<double>* const offer = OfferedHessian;
+  OfferedHessian = nullptr; // an offer is for this call only
+  const bool offered = offer && offer->rows() == x.size() && offer->cols() == x.size();
   if (!refresh)
   {
     return 0;
@@ -66,7 +66,7 @@ int PreconditionedInverseHessian::prepare(Objective& objective, int k, const Eig
   {
     objective.evaluate(x, Gradient, &Hessian);
   }
-  Cholesky.factorize(Hessian);
+  Cholesky.factorize(offered ? *offer : Hessian);
   ++Refreshes;
   if (Cholesky.statistics().Shift != 0.0)
   {

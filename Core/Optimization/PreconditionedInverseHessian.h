@@ -45,8 +45,13 @@ public:
   /// True at the iterations that refresh (k mod T = 0, or no factor of
   /// size n yet).
   bool needsHessian(int k, Eigen::Index n) const override;
-  /// Kept for the next prepare(), which then factors it instead of
-  /// evaluating the objective again (and counts no extra evaluation).
+  /// Read by the next prepare(), which then factors it instead of
+  /// evaluating the objective again (and counts no extra evaluation). h is
+  /// not copied or taken: it must stay unchanged until that prepare() (as
+  /// in LBFGSOptimizer, which calls prepare() right after), and it keeps its
+  /// storage, so the optimizer's one Hessian buffer serves every refresh
+  /// (a second buffer would be first touched at the second refresh: page
+  /// faults of ~20 us per 4 KB on virtual machines).
   void offerHessian(Eigen::SparseMatrix<double>& h) override;
 
   /// d = Ĥ^-1 r with the Ĥ of the last refresh.
@@ -71,7 +76,9 @@ private:
   Eigen::SparseMatrix<double> Hessian;
   int Refreshes = 0;
   int ShiftedRefreshes = 0;
-  bool HessianOffered = false; // Hessian holds the one at the next prepare()'s x
+  // The Hessian at the next prepare()'s x, from offerHessian(); Hessian is
+  // used only by a refresh without an offer.
+  const Eigen::SparseMatrix<double>* OfferedHessian = nullptr;
 };
 
 } // namespace cvt
