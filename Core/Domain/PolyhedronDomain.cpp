@@ -3,6 +3,7 @@
 #include "Common/Errors.h"
 #include "Domain/SurfaceProjection.h"
 #include "Domain/SurfaceSelfIntersection.h"
+#include "Domain/SurfaceShells.h"
 #include "Domain/SurfaceTetrahedralization.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <numeric>
@@ -517,6 +519,131 @@ void checkIndices(const std::vector<std::array<int, N>>& elements, std::size_t n
   }
 }
 
+// The volume bounded by a single closed shell, by the divergence theorem
+// about its box centre (the terms stay small); its triangles are flipped
+// if needed so that they face outward and the volume is positive.
+double orientSingleShell(const std::vector<Point3>& points, std::vector<Triangle>& boundary)
+{
+  Point3 lo = points[boundary[0][0]], hi = lo;
+  for (const Triangle& t : boundary)
+  {
+    for (int v : t)
+    {
+      lo = lo.cwiseMin(points[v]);
+      hi = hi.cwiseMax(points[v]);
+    }
+  }
+  const Point3 origin = 0.5 * (lo + hi);
+  double volume = 0.0;
+  for (const Triangle& t : boundary)
+  {
+    volume += (points[t[0]] - origin).dot((points[t[1]] - origin).cross(points[t[2]] - origin));
+  }
+  volume /= 6.0;
+  const double scale = (hi - lo).norm();
+  if (!(std::abs(volume) > 1e-12 * scale * scale * scale))
+  {
+    std::ostringstream msg;
+    msg << "the surface encloses zero volume (" << volume << ")";
+    fail(msg.str());
+  }
+  if (volume < 0.0)
+  {
+    for (Triangle& t : boundary)
+    {
+      std::swap(t[1], t[2]);
+    }
+    volume = -volume;
+  }
+  return volume;
+}
+
+// CGAL's self-intersection test over the whole surface: it also finds
+// triangles of different shells that meet (parts that overlap or touch, a
+// cavity that pokes through its outer wall), which are named as such.
+void checkNoSelfIntersection(const std::vector<Point3>& points,
+  const std::vector<Triangle>& boundary, const detail::SurfaceShells* shells)
+{
+  std::pair<int, int> first;
+  const std::size_t count = detail::countSelfIntersections(points, boundary, first);
+  if (count == 0)
+  {
+    return;
+  }
+  std::ostringstream msg;
+  const int a = shells ? shells->shellOf(first.first) : 0;
+  const int b = shells ? shells->shellOf(first.second) : 0;
+  if (a != b)
+  {
+    msg << "connected components of the surface intersect each other: " << count
+        << " pair(s) of intersecting triangles, the first is triangles " << first.first
+        << " (component " << a << ") and " << first.second << " (component " << b
+        << "); the parts and cavities of a domain must be disjoint";
+  }
+  else
+  {
+    msg << "the surface intersects itself: " << count << " pair(s) of intersecting "
+        << "triangles, the first is triangles " << first.first << " and " << first.second;
+    if (shells)
+    {
+      msg << " (of connected component " << a << ")";
+    }
+  }
+  fail(msg.str());
+}
+
+// A surface of several shells bounds the points inside an odd number of
+// them (SurfaceShells.h). Each shell is oriented to face out of its own
+// solid, checked to bound a volume and not to meet the others; then shells
+// at odd depth (cavity walls) are turned to face into the cavity, so that
+// every triangle faces out of the domain. Returns the domain's volume, the
+// sum of the shells' signed volumes: each cavity is inside a shell of the
+// depth above and disjoint from its siblings, so the sum is positive.
+double orientNestedShells(const detail::SurfaceShells& shells, const std::vector<Point3>& points,
+  std::vector<Triangle>& boundary)
+{
+  const int count = shells.count();
+  std::vector<double> volume(count);
+  std::vector<char> reverse(count, 0);
+  for (int k = 0; k < count; ++k)
+  {
+    volume[k] = shells.signedVolume(k);
+    const double scale = shells.diameter(k);
+    if (!(std::abs(volume[k]) > 1e-12 * scale * scale * scale))
+    {
+      std::ostringstream msg;
+      msg << "connected component " << k << " of the surface (" << shells.numberOfTriangles(k)
+          << " triangles) encloses zero volume (" << volume[k] << ")";
+      fail(msg.str());
+    }
+    reverse[k] = volume[k] < 0.0;
+  }
+  checkNoSelfIntersection(points, boundary, &shells);
+  double total = 0.0;
+  for (int k = 0; k < count; ++k)
+  {
+    const bool cavity = shells.depth(k) % 2 == 1;
+    reverse[k] ^= cavity ? 1 : 0;
+    total += cavity ? -std::abs(volume[k]) : std::abs(volume[k]);
+  }
+  for (std::size_t t = 0; t < boundary.size(); ++t)
+  {
+    if (reverse[shells.shellOf(static_cast<int>(t))])
+    {
+      std::swap(boundary[t][1], boundary[t][2]);
+    }
+  }
+  if (!(total > 0.0))
+  {
+    // Cannot happen for disjoint shells; guards against a wrong nesting.
+    std::ostringstream msg;
+    msg << "the surface's " << count << " connected components bound no volume (" << total
+        << ")";
+    fail(msg.str());
+  }
+  return total;
+}
+
 } // namespace
 
 PolyhedronDomain PolyhedronDomain::fromSurface(
@@ -682,42 +809,51 @@ PolyhedronDomain PolyhedronDomain::fromSurface(
     adjacency[e.first->TriangleIndex].emplace_back(e.second->TriangleIndex, same);
     adjacency[e.second->TriangleIndex].emplace_back(e.first->TriangleIndex, same);
   }
+  // One search per connected component (shell): shellOf numbers them.
   std::vector<signed char> flip(triangles.size(), -1);
-  std::vector<int> queue{ 0 };
-  flip[0] = 0;
-  for (std::size_t q = 0; q < queue.size(); ++q)
+  std::vector<int> shellOf(triangles.size(), -1);
+  int shells = 0;
+  std::vector<int> queue;
+  queue.reserve(triangles.size());
+  for (std::size_t seed = 0; seed < triangles.size(); ++seed)
   {
-    const int t = queue[q];
-    for (const auto& [n, same] : adjacency[t])
+    if (flip[seed] >= 0)
     {
-      const signed char wanted = static_cast<signed char>(flip[t] ^ (same ? 1 : 0));
-      if (flip[n] < 0)
+      continue;
+    }
+    const std::size_t begin = queue.size();
+    queue.push_back(static_cast<int>(seed));
+    flip[seed] = 0;
+    shellOf[seed] = shells;
+    for (std::size_t q = begin; q < queue.size(); ++q)
+    {
+      const int t = queue[q];
+      for (const auto& [n, same] : adjacency[t])
       {
-        flip[n] = wanted;
-        queue.push_back(n);
-      }
-      else if (flip[n] != wanted)
-      {
-        std::ostringstream msg;
-        msg << "the surface is not orientable (triangles " << t << " and " << n
-            << " cannot be oriented consistently)";
-        fail(msg.str());
+        const signed char wanted = static_cast<signed char>(flip[t] ^ (same ? 1 : 0));
+        if (flip[n] < 0)
+        {
+          flip[n] = wanted;
+          shellOf[n] = shells;
+          queue.push_back(n);
+        }
+        else if (flip[n] != wanted)
+        {
+          std::ostringstream msg;
+          msg << "the surface is not orientable (triangles " << t << " and " << n
+              << " cannot be oriented consistently)";
+          fail(msg.str());
+        }
       }
     }
-  }
-  if (queue.size() != triangles.size())
-  {
-    std::ostringstream msg;
-    msg << "the surface has more than one connected component (triangle 0 reaches "
-        << queue.size() << " of " << triangles.size() << " triangles); a domain with cavities "
-        << "or several parts must be given as a tetrahedral mesh";
-    fail(msg.str());
+    ++shells;
   }
 
   PolyhedronDomain domain;
   Impl& d = *domain.Internals;
   d.Vertices = points;
   d.Boundary = triangles;
+  std::unique_ptr<detail::SurfaceShells> shellNesting;
   for (std::size_t t = 0; t < triangles.size(); ++t)
   {
     if (flip[t])
@@ -726,52 +862,15 @@ PolyhedronDomain PolyhedronDomain::fromSurface(
     }
   }
 
-  // Volume by the divergence theorem, about a point near the surface so
-  // that the terms stay small; outward normals give a positive volume.
-  Point3 origin = Point3::Zero();
-  Point3 lo = points[triangles[0][0]], hi = lo;
-  for (const Triangle& t : triangles)
+  if (shells == 1)
   {
-    for (int v : t)
-    {
-      lo = lo.cwiseMin(points[v]);
-      hi = hi.cwiseMax(points[v]);
-    }
+    d.Volume = orientSingleShell(points, d.Boundary);
+    checkNoSelfIntersection(points, d.Boundary, nullptr);
   }
-  origin = 0.5 * (lo + hi);
-  double volume = 0.0;
-  for (const Triangle& t : d.Boundary)
+  else
   {
-    volume += (points[t[0]] - origin).dot((points[t[1]] - origin).cross(points[t[2]] - origin));
-  }
-  volume /= 6.0;
-  const double scale = (hi - lo).norm();
-  if (!(std::abs(volume) > 1e-12 * scale * scale * scale))
-  {
-    std::ostringstream msg;
-    msg << "the surface encloses zero volume (" << volume << ")";
-    fail(msg.str());
-  }
-  if (volume < 0.0)
-  {
-    for (Triangle& t : d.Boundary)
-    {
-      std::swap(t[1], t[2]);
-    }
-    volume = -volume;
-  }
-  d.Volume = volume;
-
-  {
-    std::pair<int, int> first;
-    const std::size_t count = detail::countSelfIntersections(points, d.Boundary, first);
-    if (count > 0)
-    {
-      std::ostringstream msg;
-      msg << "the surface intersects itself: " << count << " pair(s) of intersecting "
-          << "triangles, the first is triangles " << first.first << " and " << first.second;
-      fail(msg.str());
-    }
+    shellNesting = std::make_unique<detail::SurfaceShells>(points, d.Boundary, shellOf, shells);
+    d.Volume = orientNestedShells(*shellNesting, points, d.Boundary);
   }
 
   d.UserTetrahedra = false;
@@ -796,7 +895,15 @@ PolyhedronDomain PolyhedronDomain::fromSurface(
     std::string error;
     std::vector<Point3> vertices;
     std::vector<Tetrahedron> tets;
-    if (!detail::tetrahedralizeSurface(points, d.Boundary, vertices, tets, error))
+    // Several shells: TetGen keeps the tetrahedra in cavities (enclosed by
+    // facets, not reached from its hull); the shells' nesting says which
+    // regions are solid.
+    std::function<bool(const Point3&)> inSolid;
+    if (shellNesting)
+    {
+      inSolid = [&](const Point3& p) { return shellNesting->inSolid(p); };
+    }
+    if (!detail::tetrahedralizeSurface(points, d.Boundary, vertices, tets, error, inSolid))
     {
       fail("cannot tetrahedralise the non-convex surface: " + error);
     }

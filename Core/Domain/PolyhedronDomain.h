@@ -2,11 +2,17 @@
 // of a tetrahedral mesh.
 //
 // Surfaces are validated (finite coordinates, no degenerate triangle, closed:
-// every edge shared by exactly two triangles, manifold vertices, a single
-// connected component, no self-intersection — CGAL Polygon_mesh_processing —
-// and non-zero volume) and their orientation is normalised: triangles are
-// made consistent across edges, then flipped if needed so that normals point
-// outward. Tetrahedral meshes are validated (finite, indices in range, no
+// every edge shared by exactly two triangles, manifold vertices, no
+// self-intersection — CGAL Polygon_mesh_processing — and non-zero volume)
+// and their orientation is normalised: triangles are made consistent across
+// edges, then flipped if needed so that normals point out of the domain.
+// A surface may have several connected components (shells): disjoint
+// parts, cavities, parts inside cavities. The domain is then the set of
+// points inside an odd number of shells (SurfaceShells.h): cavity walls are
+// oriented into the cavity. Every shell must enclose a volume, and shells
+// must not meet (the self-intersection test covers pairs of shells, and
+// the error names the components). Such a domain is not convex and is
+// tetrahedralised; the tetrahedra TetGen leaves in cavities are removed. Tetrahedral meshes are validated (finite, indices in range, no
 // zero-volume tetrahedron, every face shared by at most two tetrahedra) and
 // negatively oriented tetrahedra are re-oriented. Problems are reported by
 // InvalidDomainError with counts and the first offending element.

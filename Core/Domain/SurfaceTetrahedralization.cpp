@@ -6,6 +6,7 @@
 #endif
 
 #include <algorithm>
+#include <array>
 #include <string>
 
 namespace cvt
@@ -20,9 +21,113 @@ bool haveTetrahedralizer()
   return true;
 }
 
+namespace
+{
+
+// Keeps the regions of `tetrahedra` (separated by the surface triangles)
+// that are in the solid; see the header.
+void keepSolidRegions(const std::vector<Point3>& vertices, const std::vector<Triangle>& triangles,
+  bool surfaceKept, std::vector<Tetrahedron>& tetrahedra,
+  const std::function<bool(const Point3&)>& inSolid)
+{
+  auto centroid = [&](const Tetrahedron& t)
+  {
+    return Point3(
+      (vertices[t[0]] + vertices[t[1]] + vertices[t[2]] + vertices[t[3]]) / 4.0);
+  };
+  std::vector<char> keep(tetrahedra.size(), 0);
+  if (!surfaceKept)
+  {
+    for (std::size_t t = 0; t < tetrahedra.size(); ++t)
+    {
+      keep[t] = inSolid(centroid(tetrahedra[t])) ? 1 : 0;
+    }
+  }
+  else
+  {
+    // Faces as sorted triples; a face shared by two tetrahedra joins them
+    // unless it is a surface triangle.
+    using Key = std::array<int, 3>;
+    auto keyOf = [](int a, int b, int c)
+    {
+      Key k = { a, b, c };
+      std::sort(k.begin(), k.end());
+      return k;
+    };
+    std::vector<Key> surface;
+    surface.reserve(triangles.size());
+    for (const Triangle& t : triangles)
+    {
+      surface.push_back(keyOf(t[0], t[1], t[2]));
+    }
+    std::sort(surface.begin(), surface.end());
+    std::vector<std::pair<Key, int>> faces;
+    faces.reserve(4 * tetrahedra.size());
+    for (std::size_t t = 0; t < tetrahedra.size(); ++t)
+    {
+      const Tetrahedron& v = tetrahedra[t];
+      for (int f = 0; f < 4; ++f)
+      {
+        faces.emplace_back(
+          keyOf(v[(f + 1) % 4], v[(f + 2) % 4], v[(f + 3) % 4]), static_cast<int>(t));
+      }
+    }
+    std::sort(faces.begin(), faces.end());
+    std::vector<std::vector<int>> neighbors(tetrahedra.size());
+    for (std::size_t i = 0; i + 1 < faces.size(); ++i)
+    {
+      if (faces[i].first == faces[i + 1].first)
+      {
+        if (!std::binary_search(surface.begin(), surface.end(), faces[i].first))
+        {
+          neighbors[faces[i].second].push_back(faces[i + 1].second);
+          neighbors[faces[i + 1].second].push_back(faces[i].second);
+        }
+        ++i;
+      }
+    }
+    std::vector<char> seen(tetrahedra.size(), 0);
+    std::vector<int> queue;
+    for (std::size_t seed = 0; seed < tetrahedra.size(); ++seed)
+    {
+      if (seen[seed])
+      {
+        continue;
+      }
+      const char solid = inSolid(centroid(tetrahedra[seed])) ? 1 : 0;
+      queue.assign(1, static_cast<int>(seed));
+      seen[seed] = 1;
+      for (std::size_t q = 0; q < queue.size(); ++q)
+      {
+        keep[queue[q]] = solid;
+        for (int n : neighbors[queue[q]])
+        {
+          if (!seen[n])
+          {
+            seen[n] = 1;
+            queue.push_back(n);
+          }
+        }
+      }
+    }
+  }
+  std::size_t kept = 0;
+  for (std::size_t t = 0; t < tetrahedra.size(); ++t)
+  {
+    if (keep[t])
+    {
+      tetrahedra[kept++] = tetrahedra[t];
+    }
+  }
+  tetrahedra.resize(kept);
+}
+
+} // namespace
+
 bool tetrahedralizeSurface(const std::vector<Point3>& points,
   const std::vector<Triangle>& triangles, std::vector<Point3>& vertices,
-  std::vector<Tetrahedron>& tetrahedra, std::string& error)
+  std::vector<Tetrahedron>& tetrahedra, std::string& error,
+  const std::function<bool(const Point3&)>& inSolid)
 {
   // Only the points the surface uses go to TetGen (an unused point would be
   // inserted as a vertex); `local` maps them back.
@@ -72,7 +177,7 @@ bool tetrahedralizeSurface(const std::vector<Point3>& points,
   // are not exactly on it: the bunny lost 7e-8 of its volume), interior
   // ones only where needed; z: number from 0; Q: quiet. Without Y as a
   // fallback when the surface cannot be recovered as it is.
-  bool done = false;
+  bool done = false, surfaceKept = false;
   for (const char* attempt : { "pYzQ", "pzQ" })
   {
     std::string switches(attempt);
@@ -89,6 +194,7 @@ bool tetrahedralizeSurface(const std::vector<Point3>& points,
         std::swap(out.numberoftetrahedra, result.numberoftetrahedra);
         std::swap(out.numberofcorners, result.numberofcorners);
         done = true;
+        surfaceKept = switches.find('Y') != std::string::npos;
         break;
       }
     }
@@ -128,6 +234,15 @@ bool tetrahedralizeSurface(const std::vector<Point3>& points,
       tetrahedra[t][k] = toGlobal[out.tetrahedronlist[t * out.numberofcorners + k]];
     }
   }
+  if (inSolid)
+  {
+    keepSolidRegions(vertices, triangles, surfaceKept, tetrahedra, inSolid);
+    if (tetrahedra.empty())
+    {
+      error = "no tetrahedron of TetGen's mesh is in the solid the surface's components bound";
+      return false;
+    }
+  }
   return true;
 }
 
@@ -139,7 +254,8 @@ bool haveTetrahedralizer()
 }
 
 bool tetrahedralizeSurface(const std::vector<Point3>&, const std::vector<Triangle>&,
-  std::vector<Point3>&, std::vector<Tetrahedron>&, std::string& error)
+  std::vector<Point3>&, std::vector<Tetrahedron>&, std::string& error,
+  const std::function<bool(const Point3&)>&)
 {
   error = "this build has no tetrahedraliser (TetGen not found): a non-convex surface "
           "domain needs one; pass a tetrahedral mesh instead";

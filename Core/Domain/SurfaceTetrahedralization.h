@@ -8,6 +8,7 @@
 
 #include "Domain/PolyhedronDomain.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,9 +24,19 @@ bool haveTetrahedralizer();
 /// non-self-intersecting). On success `vertices` holds `points` in the same
 /// order followed by any Steiner points, and `tetrahedra` indexes them (any
 /// orientation). Returns false with `error` set when it fails.
+///
+/// A surface of several shells: TetGen removes only the tetrahedra reached
+/// from its convex hull without crossing the surface, so cavities stay
+/// filled. Given `inSolid` (whether a point on no shell is in the solid),
+/// the tetrahedra are grouped into the regions the surface separates
+/// (connected across faces that are not surface triangles) and a region is
+/// kept iff inSolid holds at the centroid of its first tetrahedron. When
+/// TetGen had to put Steiner points on the surface (its faces no longer
+/// match the triangles), every tetrahedron is tested instead.
 bool tetrahedralizeSurface(const std::vector<Point3>& points,
   const std::vector<Triangle>& triangles, std::vector<Point3>& vertices,
-  std::vector<Tetrahedron>& tetrahedra, std::string& error);
+  std::vector<Tetrahedron>& tetrahedra, std::string& error,
+  const std::function<bool(const Point3&)>& inSolid = {});
 
 } // namespace detail
 } // namespace cvt

@@ -302,17 +302,8 @@ TEST(PolyhedronDomain, BadSurfaces)
       { 0, 4, 5 }, { 0, 6, 4 }, { 4, 6, 5 }, { 0, 5, 6 } };
     expectDomainError([&] { PolyhedronDomain::fromSurface(p, t); }, "vertex(es) where separate sheets meet, the first is point 0");
   }
-  {
-    // Two disjoint boxes.
-    Surface s = box;
-    const Surface other = boxSurface(Point3(2, 0, 0), Point3(3, 1, 1));
-    for (auto t : other.Triangles)
-    {
-      s.Triangles.push_back({ t[0] + 8, t[1] + 8, t[2] + 8 });
-    }
-    s.Points.insert(s.Points.end(), other.Points.begin(), other.Points.end());
-    expectDomainError([&] { PolyhedronDomain::fromSurface(s.Points, s.Triangles); }, "more than one connected component");
-  }
+  // Surfaces of several components (parts, cavities) are accepted and
+  // their errors tested in TestMultiShellDomain.cpp.
   {
     // A flat double-sided triangle encloses nothing.
     const std::vector<Point3> p = { Point3(0, 0, 0), Point3(1, 0, 0), Point3(0, 1, 0) };
