@@ -5,7 +5,8 @@
 // domain's and match their Mass, with consistent sites, field data and
 // history; .vtu round trips (ascii, binary, appended); exact CVT of a grid;
 // densities (array on tetrahedra, implicit function); pipeline connections
-// and the output type following the input; progress, abort, determinism.
+// and the output type following the input; progress, abort, determinism;
+// a hollow sphere surface (two nested shells) gives the shell.
 #include "vtkCVTFilter.h"
 
 #include "CVTFilterTestUtilities.h"
@@ -615,5 +616,81 @@ TEST(CVTFilterVolume, EveryMethodReachesTheSameStableCVT)
       EXPECT_EQ(fieldNumber(cells, "IsStable"), 1.0);
       EXPECT_GT(fieldNumber(cells, "SmallestHessianEigenvalue"), 0.0);
     }
+  }
+}
+
+TEST(CVTFilterVolume, HollowSphereSurfaceGivesTheShell)
+{
+  REQUIRE_TETGEN();
+  // Two closed sphere surfaces, the inner one (radius 0.5) a cavity: both
+  // come outward from the source, the filter turns the inner one inward.
+  vtkNew<vtkSphereSource> outer, inner;
+  outer->SetThetaResolution(16);
+  outer->SetPhiResolution(12);
+  inner->SetRadius(0.25); // the source's radius is 0.5 by default
+  inner->SetThetaResolution(12);
+  inner->SetPhiResolution(8);
+  for (vtkSphereSource* s : { outer.Get(), inner.Get() })
+  {
+    s->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+    s->Update();
+  }
+  vtkPolyData* a = outer->GetOutput();
+  vtkPolyData* b = inner->GetOutput();
+  auto shell = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkIdList> ids;
+  for (vtkPolyData* part : { a, b })
+  {
+    const vtkIdType offset = points->GetNumberOfPoints();
+    for (vtkIdType i = 0; i < part->GetNumberOfPoints(); ++i)
+    {
+      points->InsertNextPoint(part->GetPoint(i));
+    }
+    for (vtkIdType c = 0; c < part->GetNumberOfCells(); ++c)
+    {
+      part->GetCellPoints(c, ids);
+      polys->InsertNextCell(ids->GetNumberOfIds());
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      {
+        polys->InsertCellPoint(ids->GetId(k) + offset);
+      }
+    }
+  }
+  shell->SetPoints(points);
+  shell->SetPolys(polys);
+  const double volume = enclosedVolume(a) - enclosedVolume(b);
+  ASSERT_GT(enclosedVolume(b), 0.0);
+  vtkSmartPointer<vtkCVTFilter> f = filterFor(shell, 80, 5);
+  run(f);
+  // Not convex: as for the bunny, the independent checks (closed, outward,
+  // convex pieces, volumes = Mass, total = the shell's volume).
+  checkPolyhedra(f, 80, volume, volume, Validator::Ignore);
+  // No piece reaches into the cavity: every piece's centroid (inside the
+  // convex piece) is outside the inner (convex) polyhedron.
+  vtkUnstructuredGrid* cells = cellsOf(f);
+  auto* centroid = vtkDoubleArray::SafeDownCast(cells->GetCellData()->GetArray("Centroid"));
+  ASSERT_NE(centroid, nullptr);
+  for (vtkIdType c = 0; c < cells->GetNumberOfCells(); ++c)
+  {
+    double p[3];
+    centroid->GetTuple(c, p);
+    bool inCavity = true;
+    for (vtkIdType t = 0; t < b->GetNumberOfCells() && inCavity; ++t)
+    {
+      b->GetCellPoints(t, ids);
+      double u[3], v[3], w[3];
+      b->GetPoint(ids->GetId(0), u);
+      b->GetPoint(ids->GetId(1), v);
+      b->GetPoint(ids->GetId(2), w);
+      const double e1[3] = { v[0] - u[0], v[1] - u[1], v[2] - u[2] };
+      const double e2[3] = { w[0] - u[0], w[1] - u[1], w[2] - u[2] };
+      const double n[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+        e1[0] * e2[1] - e1[1] * e2[0] };
+      inCavity = n[0] * (p[0] - u[0]) + n[1] * (p[1] - u[1]) + n[2] * (p[2] - u[2]) < 0.0;
+    }
+    EXPECT_FALSE(inCavity) << "cell " << c;
   }
 }
