@@ -297,8 +297,11 @@ bool isPlanarDomain(vtkPolyData* input)
   }
 }
 
-PlanarDomain convertPlanarDomain(vtkPolyData* input, bool keepTriangulation)
+PlanarDomain convertPlanarDomain(vtkPolyData* input, bool keepTriangulation, bool repairLoops)
 {
+  const cvt::PolygonDomain::LoopReading reading = repairLoops
+    ? cvt::PolygonDomain::LoopReading::EvenOdd
+    : cvt::PolygonDomain::LoopReading::Strict;
   if (!input || input->GetNumberOfPoints() == 0 ||
     input->GetNumberOfPolys() + input->GetNumberOfLines() == 0)
   {
@@ -397,7 +400,7 @@ PlanarDomain convertPlanarDomain(vtkPolyData* input, bool keepTriangulation)
     {
       addLoop(points, std::move(loop), result, loops);
     }
-    result.Domain = std::make_unique<cvt::PolygonDomain>(loops);
+    result.Domain = std::make_unique<cvt::PolygonDomain>(loops, reading);
     return result;
   }
 
@@ -440,7 +443,7 @@ PlanarDomain convertPlanarDomain(vtkPolyData* input, bool keepTriangulation)
       addLoop(points, std::move(loop), result, loops);
     }
   }
-  result.Domain = std::make_unique<cvt::PolygonDomain>(loops);
+  result.Domain = std::make_unique<cvt::PolygonDomain>(loops, reading);
   return result;
 }
 

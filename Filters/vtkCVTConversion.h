@@ -77,8 +77,11 @@ bool isPlanarDomain(vtkPolyData* input);
 /// closed polylines as boundary loops or, for a polygon mesh, its boundary.
 /// With `keepTriangulation` a triangle mesh becomes the domain's own
 /// triangulation (PolygonDomain::fromTriangulation), so that a point array
-/// can define a piecewise-linear density on it.
-PlanarDomain convertPlanarDomain(vtkPolyData* input, bool keepTriangulation);
+/// can define a piecewise-linear density on it. With `repairLoops`, loops
+/// that cross or overlap are read as the boundary of their even-odd region
+/// (PolygonDomain::LoopReading::EvenOdd) instead of refused.
+PlanarDomain convertPlanarDomain(
+  vtkPolyData* input, bool keepTriangulation, bool repairLoops = false);
 
 /// The density: rho = 1 when neither is given; the named point array of
 /// `input` as vertex values on the domain's triangulation; or the implicit

@@ -118,6 +118,7 @@ vtkCVTFilter::vtkCVTFilter()
   , ComputeStability(1)
   , DensityFunction(nullptr)
   , DensitySubdivisions(0)
+  , RepairLoops(0)
   , DensityArrayName(nullptr)
   , CurrentIteration(-1)
   , CurrentEnergy(0.0)
@@ -323,7 +324,13 @@ int vtkCVTFilter::RequestData(
     // The domain (planar or volume) with its density; everything below is
     // the same for both.
     const std::unique_ptr<vtkCVTProblem> problem = vtkCVTProblem::New(
-      input, this->DensityArrayName, this->DensityFunction, this->DensitySubdivisions);
+      input, this->DensityArrayName, this->DensityFunction, this->DensitySubdivisions,
+      this->RepairLoops != 0);
+    const std::string warning = problem->domainWarning();
+    if (!warning.empty())
+    {
+      vtkWarningMacro(<< warning);
+    }
     Eigen::VectorXd x = problem->initialSites(initialSites, this->NumberOfSites, this->RandomSeed);
     cvt::Objective& objective = problem->objective(x.size() / problem->dimension());
 
@@ -426,6 +433,7 @@ void vtkCVTFilter::PrintSelf(ostream& os, vtkIndent indent)
     os << "(none)\n";
   }
   os << indent << "DensitySubdivisions: " << this->DensitySubdivisions << "\n";
+  os << indent << "RepairLoops: " << (this->RepairLoops ? "On" : "Off") << "\n";
   os << indent << "DensityArrayName: "
      << (this->DensityArrayName ? this->DensityArrayName : "(none)") << "\n";
 }

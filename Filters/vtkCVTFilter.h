@@ -89,8 +89,9 @@
  * stops at the next iteration when AbortExecute is set (e.g. from a
  * ProgressEvent observer); the outputs then describe the sites reached.
  *
- * Bad input (an empty, degenerate or self-intersecting domain, a non-planar
- * one that is not closed, an open or non-manifold surface, wrong cell
+ * Bad input (an empty, degenerate or self-intersecting domain (but see
+ * RepairLoops), a non-planar one that is not closed, an open or
+ * non-manifold surface, wrong cell
  * types, degenerate tetrahedra, non-finite coordinates, a missing or
  * non-positive density, invalid sites or sites outside the domain,
  * out-of-range parameters) gives a vtkErrorMacro naming the problem, empty
@@ -316,6 +317,25 @@ public:
 
   ///@{
   /**
+   * How a planar domain's loops that cross themselves or each other, share
+   * an edge or touch an edge at a vertex are read (default off: refused
+   * with an error naming the edges). On: as the boundary of their even-odd
+   * region, the rule GIS tools apply to invalid rings (a point is inside
+   * when a ray from it crosses the loops an odd number of times; crossings
+   * become vertices, an edge given twice bounds nothing), with a warning
+   * saying what changed. Meant for maps whose rounded coordinates made
+   * islands share a coast or a coast cross itself; a ring that crosses the
+   * antimeridian in longitude and latitude is still a different region
+   * than the one meant. Valid loops are read the same either way. A density
+   * array cannot be placed on the vertices made at crossings (an error).
+   */
+  vtkSetMacro(RepairLoops, vtkTypeBool);
+  vtkGetMacro(RepairLoops, vtkTypeBool);
+  vtkBooleanMacro(RepairLoops, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
    * Name of a one-component point array on the domain giving rho at the
    * domain's vertices, linear in between (on each triangle of a triangle
    * mesh input; on the domain's own triangulation of its loop vertices for
@@ -385,6 +405,7 @@ protected:
   vtkTypeBool ComputeStability;
   vtkImplicitFunction* DensityFunction;
   int DensitySubdivisions;
+  vtkTypeBool RepairLoops;
   char* DensityArrayName;
 
   int CurrentIteration;

@@ -26,13 +26,15 @@ class PlanarProblem : public vtkCVTProblem
 {
 public:
   PlanarProblem(vtkPolyData* input, const char* arrayName, vtkImplicitFunction* function,
-    int subdivisions)
-    : Domain(vtkCVTConversion::convertPlanarDomain(input, wantsDensityArray(arrayName)))
+    int subdivisions, bool repairLoops)
+    : Domain(vtkCVTConversion::convertPlanarDomain(input, wantsDensityArray(arrayName), repairLoops))
     , Rho(vtkCVTConversion::convertDensity(input, Domain, arrayName, function, subdivisions))
   {
   }
 
   Kind kind() const override { return Kind::Planar; }
+
+  std::string domainWarning() const override { return Domain.Domain->repairReport(); }
 
   Eigen::VectorXd initialSites(vtkPointSet* sites, vtkIdType count, vtkTypeUInt64 seed) override
   {
@@ -141,7 +143,8 @@ const char* vtkCVTProblem::cellsTypeName(Kind kind)
 }
 
 std::unique_ptr<vtkCVTProblem> vtkCVTProblem::New(vtkDataObject* input,
-  const char* densityArrayName, vtkImplicitFunction* densityFunction, int densitySubdivisions)
+  const char* densityArrayName, vtkImplicitFunction* densityFunction, int densitySubdivisions,
+  bool repairLoops)
 {
   if (kindOf(input) == Kind::Volume)
   {
@@ -160,7 +163,7 @@ std::unique_ptr<vtkCVTProblem> vtkCVTProblem::New(vtkDataObject* input,
     // Neither planar nor closed: say both.
     try
     {
-      vtkCVTConversion::convertPlanarDomain(polyData, false);
+      vtkCVTConversion::convertPlanarDomain(polyData, false, repairLoops);
     }
     catch (const cvt::InvalidDomainError& planar)
     {
@@ -169,6 +172,14 @@ std::unique_ptr<vtkCVTProblem> vtkCVTProblem::New(vtkDataObject* input,
         vtkCVTVolumeConversion::whyNotClosed(polyData));
     }
   }
-  return std::make_unique<PlanarProblem>(
-    polyData, densityArrayName, densityFunction, densitySubdivisions);
+  try
+  {
+    return std::make_unique<PlanarProblem>(
+      polyData, densityArrayName, densityFunction, densitySubdivisions, repairLoops);
+  }
+  catch (const cvt::IntersectingLoopsError& e)
+  {
+    throw cvt::IntersectingLoopsError(std::string(e.what()) +
+      " (RepairLoops reads such loops as the boundary of their even-odd region)");
+  }
 }

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include <memory>
+#include <string>
 
 class vtkDataObject;
 class vtkImplicitFunction;
@@ -41,12 +42,17 @@ public:
   static const char* cellsTypeName(Kind kind);
 
   /// Reads the domain and the density (throws the matching cvt::Error).
+  /// `repairLoops`: see vtkCVTFilter::RepairLoops (planar domains).
   static std::unique_ptr<vtkCVTProblem> New(vtkDataObject* input, const char* densityArrayName,
-    vtkImplicitFunction* densityFunction, int densitySubdivisions);
+    vtkImplicitFunction* densityFunction, int densitySubdivisions, bool repairLoops = false);
 
   virtual ~vtkCVTProblem() = default;
 
   virtual Kind kind() const = 0;
+
+  /// What the domain's reading changed that the user should be warned of
+  /// (the even-odd repair of loops); empty when nothing.
+  virtual std::string domainWarning() const { return {}; }
 
   /// Coordinates per site: 2 (plane coordinates) or 3.
   int dimension() const { return kind() == Kind::Volume ? 3 : 2; }

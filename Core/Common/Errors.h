@@ -25,6 +25,15 @@ public:
   using Error::Error;
 };
 
+/// Polygon loops cross themselves or each other, overlap along an edge or
+/// touch an edge at a vertex; PolygonDomain::LoopReading::EvenOdd reads
+/// them as the boundary of their even-odd region instead.
+class IntersectingLoopsError : public InvalidDomainError
+{
+public:
+  using InvalidDomainError::InvalidDomainError;
+};
+
 /// Sites are duplicated, outside the domain, non-finite or too many.
 class InvalidSitesError : public Error
 {

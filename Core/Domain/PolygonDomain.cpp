@@ -5,6 +5,7 @@
 #include "Domain/PolygonDomain.h"
 
 #include "Common/Errors.h"
+#include "Domain/EvenOddBoundary.h"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -178,7 +179,7 @@ bool edgesConflict(const IndexedLoops& in, int la, int ka, int lb, int kb)
     out << in.NameLoop(lb) << " and " << in.NameLoop(la) << " intersect: ";
   }
   out << nameEdge(in, la, ka) << " " << verb << " " << nameEdge(in, lb, kb);
-  throw InvalidDomainError(out.str());
+  throw IntersectingLoopsError(out.str());
 }
 
 /// A loop that passes one point twice, split there into two loops, until
@@ -334,7 +335,7 @@ LoopTriangulation triangulateLoopsUnguarded(const IndexedLoops& in)
       }
       out << in.NameVertex(l1, k1) << " and " << in.NameVertex(l0, k0) << " are both at "
           << str(position(all[i]));
-      throw InvalidDomainError(out.str());
+      throw IntersectingLoopsError(out.str());
     }
   }
 
@@ -425,7 +426,7 @@ LoopTriangulation triangulateLoopsUnguarded(const IndexedLoops& in)
             throwIntersection(in, l, k, lb, kb, collinear ? "overlaps" : "crosses");
           }
         }
-        throw InvalidDomainError(nameEdge(in, l, k) + " intersects another edge");
+        throw IntersectingLoopsError(nameEdge(in, l, k) + " intersects another edge");
       }
       inserted.emplace_back(l, k);
     }
@@ -473,11 +474,11 @@ LoopTriangulation triangulateLoopsUnguarded(const IndexedLoops& in)
             out << in.NameLoop(l) << " and " << in.NameLoop(lv) << " touch: ";
           }
           out << in.NameVertex(lv, kv) << " at " << str(p) << " lies on " << nameEdge(in, l, k);
-          throw InvalidDomainError(out.str());
+          throw IntersectingLoopsError(out.str());
         }
       }
     }
-    throw InvalidDomainError(
+    throw IntersectingLoopsError(
       in.NameVertex(lv, kv) + " at " + str(p) + " is where loop edges meet or overlap");
   }
 
@@ -598,7 +599,7 @@ LoopTriangulation triangulateLoopsUnguarded(const IndexedLoops& in)
         out << (other < 0 ? std::string("itself") : in.NameLoop(other)) << " at "
             << in.NameVertex(l, k) << " " << str(pts[idx])
             << " (loops may touch at a shared vertex, not cross there)";
-        throw InvalidDomainError(out.str());
+        throw IntersectingLoopsError(out.str());
       }
     }
     result.Hole[l] = result.DomainOnLeft[l] != result.CounterClockwise[l];
@@ -1192,6 +1193,7 @@ struct PolygonDomain::Impl
   std::vector<Triangle> Triangles;
   std::vector<Triangle> Neighbors;
   std::vector<VertexSource> Sources;
+  std::string RepairReport;
   std::vector<std::array<int, 2>> BoundaryEdges; ///< directed, domain on the left
   PartIndex Merged;
   TriangleGrid Locator;
@@ -1323,7 +1325,56 @@ void removeSpikes(const PolygonLoop& loop, std::vector<int>& kept)
 }
 } // namespace
 
-PolygonDomain::PolygonDomain(const std::vector<PolygonLoop>& loops)
+PolygonDomain::PolygonDomain(const std::vector<PolygonLoop>& loops, LoopReading reading)
+{
+  if (reading == LoopReading::Strict)
+  {
+    Internals = buildFromLoops(loops);
+    return;
+  }
+  try
+  {
+    Internals = buildFromLoops(loops);
+    return;
+  }
+  catch (const IntersectingLoopsError& strict)
+  {
+    std::string report = std::string("the loops were read as the boundary of their even-odd region (") +
+      strict.what() + ")";
+    std::shared_ptr<Impl> impl;
+    try
+    {
+      const EvenOddBoundary boundary = evenOddBoundary(loops);
+      impl = buildFromLoops(boundary.Loops);
+      report += ": " + std::to_string(boundary.CrossingVertices) + " vertices added where edges cross, " +
+        std::to_string(boundary.CancelledEdges) + " edges covered an even number of times left out";
+    }
+    catch (const InvalidDomainError& evenOdd)
+    {
+      throw InvalidDomainError(std::string(strict.what()) +
+        "; nor can they be read as the boundary of their even-odd region: " + evenOdd.what());
+    }
+    // The vertices' sources are the given loops, not the boundary's: the
+    // first given vertex at each position; crossing vertices have none.
+    std::map<std::pair<double, double>, VertexSource> given;
+    for (int l = 0; l < static_cast<int>(loops.size()); ++l)
+    {
+      for (int k = 0; k < static_cast<int>(loops[l].size()); ++k)
+      {
+        given.emplace(std::make_pair(loops[l][k].x(), loops[l][k].y()), VertexSource{ l, k });
+      }
+    }
+    for (std::size_t v = 0; v < impl->Vertices.size(); ++v)
+    {
+      const auto it = given.find(std::make_pair(impl->Vertices[v].x(), impl->Vertices[v].y()));
+      impl->Sources[v] = it != given.end() ? it->second : VertexSource{};
+    }
+    impl->RepairReport = std::move(report);
+    Internals = std::move(impl);
+  }
+}
+
+std::shared_ptr<PolygonDomain::Impl> PolygonDomain::buildFromLoops(const std::vector<PolygonLoop>& loops)
 {
   if (loops.empty())
   {
@@ -1458,7 +1509,7 @@ PolygonDomain::PolygonDomain(const std::vector<PolygonLoop>& loops)
   }
   impl->Triangles = std::move(lt.Triangles);
   impl->finish();
-  Internals = std::move(impl);
+  return impl;
 }
 
 PolygonDomain PolygonDomain::fromTriangulation(
@@ -1605,6 +1656,11 @@ PolygonDomain PolygonDomain::fromTriangulation(
   PolygonDomain domain;
   domain.Internals = std::move(impl);
   return domain;
+}
+
+const std::string& PolygonDomain::repairReport() const
+{
+  return Internals->RepairReport;
 }
 
 const std::vector<PolygonLoop>& PolygonDomain::loops() const

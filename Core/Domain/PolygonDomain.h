@@ -15,7 +15,10 @@
 // two halves of a figure eight), but not cross there. A loop of fewer than
 // 3 distinct vertices or of zero area (all vertices on one line) is left
 // out; when all are, the domain is refused. Problems are reported by
-// InvalidDomainError naming the loop and vertex.
+// InvalidDomainError naming the loop and vertex. On request
+// (LoopReading::EvenOdd) loops that fail these checks are instead read as
+// the boundary of their even-odd region (EvenOddBoundary.h): crossings
+// become vertices, an edge covered twice bounds nothing.
 //
 // The domain keeps a constrained Delaunay triangulation of its loops (CGAL,
 // exact predicates, no Steiner points) and a partition into convex parts
@@ -31,6 +34,7 @@
 
 #include <array>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace cvt
@@ -52,7 +56,20 @@ public:
   /// edges run back along each other: the region is the same without it)
   /// and loops without area (see above); vertices of equal position are one
   /// vertex. Throws InvalidDomainError.
-  explicit PolygonDomain(const std::vector<PolygonLoop>& loops);
+  ///
+  /// Loops that cross themselves or each other, share an edge or touch an
+  /// edge at a vertex are refused (Strict), or (EvenOdd) read as the
+  /// boundary of the region a point is in when a ray from it crosses them
+  /// an odd number of times, the rule GIS tools apply to invalid rings;
+  /// repairReport() then says what changed. Valid loops are read the same
+  /// either way.
+  enum class LoopReading
+  {
+    Strict,
+    EvenOdd
+  };
+  explicit PolygonDomain(
+    const std::vector<PolygonLoop>& loops, LoopReading reading = LoopReading::Strict);
 
   /// Builds the domain covered by a triangulation (e.g. to carry a
   /// piecewise-linear density on it). Triangles must be non-degenerate and
@@ -73,6 +90,11 @@ public:
   /// clockwise, in the order given without the loops left out (for
   /// fromTriangulation: the boundary loops of the triangles).
   const std::vector<PolygonLoop>& loops() const;
+
+  /// Empty, or (LoopReading::EvenOdd) why the loops as given were refused
+  /// and how many crossing vertices and cancelled edges their even-odd
+  /// reading has: a warning for the user.
+  const std::string& repairReport() const;
 
   /// Area of the domain.
   double area() const;
@@ -175,6 +197,7 @@ public:
 private:
   PolygonDomain();
   struct Impl;
+  static std::shared_ptr<Impl> buildFromLoops(const std::vector<PolygonLoop>& loops);
   std::shared_ptr<const Impl> Internals;
 };
 

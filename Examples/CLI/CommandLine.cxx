@@ -128,6 +128,11 @@ std::string helpText(Command command)
                "      --no-stability       skip the stability test of the result (smallest Hessian\n"
                "                           eigenvalue)\n";
   }
+  if (command == Command::Polygon || command == Command::Help)
+  {
+    options += "      --repair-loops       polygon: read loops that cross or share edges as the boundary\n"
+               "                           of their even-odd region (with a warning) instead of refusing\n";
+  }
   switch (command)
   {
     case Command::Surface:
@@ -303,6 +308,8 @@ Options parseCommandLine(int argc, char* argv[])
     }
     else if (arg == "--no-stability")
       options.Stability = false;
+    else if (arg == "--repair-loops")
+      options.RepairLoops = true;
     else if (arg == "-t" || arg == "--tolerance")
     {
       options.Tolerance = parseReal(arg, value());
@@ -391,6 +398,10 @@ Options parseCommandLine(int argc, char* argv[])
   if (surface && options.Method != "lbfgs" && options.Method != "lloyd")
   {
     throw UsageError("cvt surface remeshes with --method lbfgs or lloyd, not " + options.Method);
+  }
+  if (options.RepairLoops && options.Kind != Command::Polygon)
+  {
+    throw UsageError("--repair-loops is for cvt polygon");
   }
   if (surface && options.ToleranceModeGiven)
   {

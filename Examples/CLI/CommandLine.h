@@ -34,6 +34,7 @@ struct Options
   int HessianPeriod = 20;           ///< T of P-L-BFGS(M, T)
   double SwitchTolerance = 1e-6;    ///< epsilon of Lloyd-Newton
   bool Stability = true;            ///< test the result's Hessian
+  bool RepairLoops = false;         ///< polygon: even-odd reading of invalid loops
   double Tolerance = 1e-7;          ///< polygon, volume: read by ToleranceMode
   std::string ToleranceMode = "scaled"; ///< scaled (for [-1,1]^d, rho = 1) or absolute
   bool ToleranceModeGiven = false;

@@ -210,6 +210,7 @@ void configure(vtkCVTFilter* filter, const cvtcli::Options& options)
   filter->SetHessianUpdatePeriod(options.HessianPeriod);
   filter->SetLloydNewtonSwitchTolerance(options.SwitchTolerance);
   filter->SetComputeStability(options.Stability);
+  filter->SetRepairLoops(options.RepairLoops);
   filter->SetGradientTolerance(options.Tolerance);
   if (options.ToleranceMode == "absolute")
   {

@@ -205,6 +205,19 @@
           finding takes over. Must be positive.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="RepairLoops"
+                         label="Repair Loops"
+                         command="SetRepairLoops"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Planar domains: read loops that cross themselves or each other,
+          share an edge or touch an edge at a vertex as the boundary of
+          their even-odd region (the rule GIS tools apply to invalid rings),
+          with a warning, instead of refusing them.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ComputeStability"
                          label="Compute Stability"
                          command="SetComputeStability"
