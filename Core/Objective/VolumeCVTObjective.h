@@ -7,11 +7,24 @@
 // segment. The Lloyd map sends a site to its centroid; in a non-convex
 // domain the centroid can fall outside, then the site moves to the nearest
 // domain point instead.
+//
+// The constrained CVT (as in the plane, PlanarCVTObjective): in a
+// non-convex domain the centroid of a site's cell can lie beyond a wall,
+// and the minimum holds that site on the wall with grad F pointing out.
+// stationarity() is the KKT measure, the norm of feasibleGradient(): for a
+// site within onBoundaryDistance() of the boundary only the projection of
+// -g_i onto the cone of directions the nearby walls admit,
+// {u : u . n_k <= 0}, counts (L-BFGS builds its directions from it).
+// freezeBlockedSites()
+// lets a site whose step a wall blocks slide along the walls (that
+// projection, tilted slightly inward) instead of stopping it.
 #ifndef CVT_OBJECTIVE_VOLUMECVTOBJECTIVE_H
 #define CVT_OBJECTIVE_VOLUMECVTOBJECTIVE_H
 
 #include "Optimization/Objective.h"
 #include "Voronoi/RestrictedVoronoi3D.h"
+
+#include <vector>
 
 namespace cvt
 {
@@ -34,11 +47,28 @@ public:
   double admissibleStep(
     const Eigen::VectorXd& x, const Eigen::VectorXd& d, double tMax) const override;
   int freezeBlockedSites(const Eigen::VectorXd& x, Eigen::VectorXd& d, double t) const override;
+  double stationarity(const Eigen::VectorXd& x, const Eigen::VectorXd& g) const override;
+  void feasibleGradient(
+    const Eigen::VectorXd& x, const Eigen::VectorXd& g, Eigen::VectorXd& out) const override;
   bool isAdmissible(const Eigen::VectorXd& x, Eigen::Index site) const override;
   bool hasHessian() const override { return true; }
 
   const PolyhedronDomain& domain() const { return Domain; }
   const RestrictedVoronoi3D& diagram() const { return Diagram; }
+
+  /// The outward unit normals of the boundary triangles within `radius` of
+  /// p (closed), in the order of the triangles: the walls holding a site
+  /// on or next to the boundary.
+  void wallsNear(const Point3& p, double radius, std::vector<Point3>& normals) const;
+
+  /// The Euclidean projection of v onto the cone {u : u . n_k <= 0 for
+  /// every wall normal n_k}: the directions that keep a point on those
+  /// walls inside.
+  static Point3 tangentialPart(const Point3& v, const std::vector<Point3>& normals);
+
+  /// Sites this close to the boundary are on it (1e-9 of the domain's
+  /// diameter): blocked sites come to rest on a wall geometrically.
+  double onBoundaryDistance() const;
 
 private:
   const PolyhedronDomain& Domain;

@@ -21,7 +21,6 @@
 #include <Eigen/Dense>
 
 #include <cmath>
-#include <functional>
 
 
 // Non-convex surfaces are tetrahedralised by TetGen, optional at build time.
@@ -207,28 +206,6 @@ double convexityDefect(const RestrictedVoronoi3D::CellPiece& p)
     }
   }
   return worst;
-}
-
-// The Kuhn tetrahedra of the box [lo, hi] (n^3 sub-boxes) whose sub-box
-// centre `keep` accepts: a conforming mesh of a union of sub-boxes.
-TetrahedralMesh subBoxTetrahedra(
-  const Point3& lo, const Point3& hi, int n, const std::function<bool(const Point3&)>& keep)
-{
-  TetrahedralMesh all = boxTetrahedra(lo, hi, n);
-  TetrahedralMesh m;
-  m.Points = all.Points;
-  for (std::size_t t = 0; t < all.Tetrahedra.size(); ++t)
-  {
-    // Kuhn tetrahedra come 6 per sub-box, and all six contain its centre's
-    // diagonal: the first and last corners are opposite corners of it.
-    const Point3 centre =
-      0.5 * (all.Points[all.Tetrahedra[t][0]] + all.Points[all.Tetrahedra[t][3]]);
-    if (keep(centre))
-    {
-      m.Tetrahedra.push_back(all.Tetrahedra[t]);
-    }
-  }
-  return m;
 }
 
 // The volume of cell i ∩ domain by brute force: every domain tetrahedron

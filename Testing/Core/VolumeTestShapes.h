@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -108,6 +109,28 @@ inline TetrahedralMesh boxTetrahedra(const Point3& lo, const Point3& hi, int n =
           m.Tetrahedra.push_back(t);
         } while (std::next_permutation(axes.begin(), axes.end()));
       }
+    }
+  }
+  return m;
+}
+
+/// The Kuhn tetrahedra of the box [lo, hi] (n^3 sub-boxes) whose sub-box
+/// centre `keep` accepts: a conforming mesh of a union of sub-boxes.
+inline TetrahedralMesh subBoxTetrahedra(
+  const Point3& lo, const Point3& hi, int n, const std::function<bool(const Point3&)>& keep)
+{
+  TetrahedralMesh all = boxTetrahedra(lo, hi, n);
+  TetrahedralMesh m;
+  m.Points = all.Points;
+  for (std::size_t t = 0; t < all.Tetrahedra.size(); ++t)
+  {
+    // Kuhn tetrahedra come 6 per sub-box, and all six contain its centre's
+    // diagonal: the first and last corners are opposite corners of it.
+    const Point3 centre =
+      0.5 * (all.Points[all.Tetrahedra[t][0]] + all.Points[all.Tetrahedra[t][3]]);
+    if (keep(centre))
+    {
+      m.Tetrahedra.push_back(all.Tetrahedra[t]);
     }
   }
   return m;
