@@ -120,9 +120,10 @@ Point3 VolumeCVTObjective::tangentialPart(
   return best;
 }
 
-void VolumeCVTObjective::wallsNear(const Point3& p, double radius, std::vector<Point3>& normals) const
+void VolumeCVTObjective::wallsNear(
+  const Point3& p, double radius, std::vector<NearbyWall>& walls) const
 {
-  normals.clear();
+  walls.clear();
   const Point3 reach = Point3::Constant(radius);
   std::vector<int> near;
   Domain.boundaryTrianglesOverlapping(p - reach, p + reach, near);
@@ -130,11 +131,24 @@ void VolumeCVTObjective::wallsNear(const Point3& p, double radius, std::vector<P
   for (int t : near)
   {
     const Triangle& c = Domain.boundaryTriangles()[t];
-    if ((closestPointOnTriangle(p, v[c[0]], v[c[1]], v[c[2]]) - p).norm() <= radius)
+    const double distance = (closestPointOnTriangle(p, v[c[0]], v[c[1]], v[c[2]]) - p).norm();
+    if (distance <= radius)
     {
-      normals.push_back((v[c[1]] - v[c[0]]).cross(v[c[2]] - v[c[0]]).normalized());
+      walls.push_back(
+        { Point3((v[c[1]] - v[c[0]]).cross(v[c[2]] - v[c[0]]).normalized()), distance });
     }
   }
+}
+
+Point3 VolumeCVTObjective::tangentialPart(const Point3& v, const std::vector<NearbyWall>& walls)
+{
+  std::vector<Point3> normals;
+  normals.reserve(walls.size());
+  for (const NearbyWall& w : walls)
+  {
+    normals.push_back(w.OutwardNormal);
+  }
+  return tangentialPart(v, normals);
 }
 
 double VolumeCVTObjective::onBoundaryDistance() const
@@ -148,7 +162,7 @@ int VolumeCVTObjective::freezeBlockedSites(
   const Eigen::VectorXd& x, Eigen::VectorXd& d, double t) const
 {
   int changed = 0;
-  std::vector<Point3> walls;
+  std::vector<NearbyWall> walls;
   const double reach = onBoundaryDistance();
   const Eigen::VectorXd& c = Diagram.centroids(); // of the last evaluation, near x
   for (Eigen::Index i = 0; i < Sites; ++i)
@@ -176,17 +190,33 @@ int VolumeCVTObjective::freezeBlockedSites(
       // nearly at rest along its wall does not point uphill.
       const Point3 slide = tangentialPart(di, walls);
       const double length = slide.norm();
-      next = slide;
-      for (const Point3& w : walls)
+      const double share = 1.0 / static_cast<double>(walls.size());
+      Point3 tilt = Point3::Zero(); // outward; the site moves by -t tilt
+      for (const NearbyWall& w : walls)
       {
-        const double pressing = di.dot(w);
-        double tilt = 1e-3 * length / static_cast<double>(walls.size());
+        const double pressing = di.dot(w.OutwardNormal);
+        double along = 1e-3 * length * share;
         if (pressing > 0.0)
         {
-          tilt = std::min(tilt, 0.1 * length * length / (pressing * static_cast<double>(walls.size())));
+          along = std::min(along, 0.1 * length * length * share / pressing);
         }
-        next -= tilt * w;
+        tilt += along * w.OutwardNormal;
       }
+      // ... and it may not carry the site (at the trial step t) farther
+      // from any of its walls' planes than half the reach it has left
+      // (reach - distance), or the site would leave the boundary's reach
+      // and its normal force count again: the measure would jump between
+      // |g_i| and its tangential part every other iteration.
+      double keep = 1.0;
+      for (const NearbyWall& w : walls)
+      {
+        const double away = t * tilt.dot(w.OutwardNormal);
+        if (away > 0.0)
+        {
+          keep = std::min(keep, 0.5 * (reach - w.Distance) / away);
+        }
+      }
+      next = slide - std::max(0.0, keep) * tilt;
     }
     else if (c.size() == x.size() &&
       Domain.admissibleStep(xi, Point3(c.segment<3>(3 * i)) - xi, 1.0) < 1.0)
@@ -218,7 +248,7 @@ void VolumeCVTObjective::feasibleGradient(
   out = g;
   const double reach = onBoundaryDistance();
   const Point3 margin = Point3::Constant(reach);
-  std::vector<Point3> walls;
+  std::vector<NearbyWall> walls;
   for (Eigen::Index i = 0; i < Sites; ++i)
   {
     const Point3 xi = x.segment<3>(3 * i);

@@ -15,9 +15,11 @@
 // site within onBoundaryDistance() of the boundary only the projection of
 // -g_i onto the cone of directions the nearby walls admit,
 // {u : u . n_k <= 0}, counts (L-BFGS builds its directions from it).
-// freezeBlockedSites()
-// lets a site whose step a wall blocks slide along the walls (that
-// projection, tilted slightly inward) instead of stopping it.
+// freezeBlockedSites() lets a site whose step a wall blocks slide along the
+// walls (that projection, tilted slightly inward: at most 1e-3 of it, a
+// tenth of its descent, and never farther at the trial step than half the
+// on-boundary distance the site has left), half the way when the next wall
+// stops the slide, instead of stopping it.
 #ifndef CVT_OBJECTIVE_VOLUMECVTOBJECTIVE_H
 #define CVT_OBJECTIVE_VOLUMECVTOBJECTIVE_H
 
@@ -56,18 +58,26 @@ public:
   const PolyhedronDomain& domain() const { return Domain; }
   const RestrictedVoronoi3D& diagram() const { return Diagram; }
 
-  /// The outward unit normals of the boundary triangles within `radius` of
-  /// p (closed), in the order of the triangles: the walls holding a site
-  /// on or next to the boundary.
-  void wallsNear(const Point3& p, double radius, std::vector<Point3>& normals) const;
+  /// A boundary triangle near a point: its outward unit normal and its
+  /// distance from the point.
+  struct NearbyWall
+  {
+    Point3 OutwardNormal;
+    double Distance;
+  };
+
+  /// The boundary triangles within `radius` of p (closed), in the order of
+  /// the triangles: the walls holding a site on or next to the boundary.
+  void wallsNear(const Point3& p, double radius, std::vector<NearbyWall>& walls) const;
 
   /// The Euclidean projection of v onto the cone {u : u . n_k <= 0 for
   /// every wall normal n_k}: the directions that keep a point on those
   /// walls inside.
   static Point3 tangentialPart(const Point3& v, const std::vector<Point3>& normals);
+  static Point3 tangentialPart(const Point3& v, const std::vector<NearbyWall>& walls);
 
-  /// Sites this close to the boundary are on it (1e-9 of the domain's
-  /// diameter): blocked sites come to rest on a wall geometrically.
+  /// Sites this close to the boundary are on it (1e-9 of the diagonal of the
+  /// domain's bounding box): blocked sites come to rest on a wall geometrically.
   double onBoundaryDistance() const;
 
 private:
