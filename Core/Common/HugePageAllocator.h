@@ -2,9 +2,9 @@
 // where the system offers them.
 //
 // Why: the first touch of fresh memory costs a page fault per 4 KB page,
-// and on virtual machines a fault costs 20-40 us (measured in BENCHMARKS.md,
-// "Second-order methods": 4 MB took 23-40 ms in 4 KB pages and 0.3-0.7 ms
-// in 2 MB pages). A sparse factor of a few megabytes is touched once per
+// and on virtual machines a fault costs about 13 us of CPU (measured in
+// BENCHMARKS.md, "Second-order methods": 4 MB took 23-40 ms wall in 4 KB
+// pages on the loaded machine, and 0.3-0.7 ms in 2 MB pages). A sparse factor of a few megabytes is touched once per
 // solve run, so in a short run its page faults cost as much as the
 // factorisations. An allocation of at least HugePageThreshold bytes is
 // mapped on its own (mmap), aligned to 2 MB, and marked MADV_HUGEPAGE (the

@@ -11,6 +11,7 @@
 #include "Sampling/RandomSitesInVolume.h"
 #include "Voronoi/RestrictedVoronoi3D.h"
 
+#include "VolumeTestChecks.h"
 #include "VolumeTestShapes.h"
 
 #include <gtest/gtest.h>
@@ -59,19 +60,6 @@ bool strictlyInBox(const Point3& p, double lo, double hi)
   return (p.array() > lo).all() && (p.array() < hi).all();
 }
 
-double tetrahedraVolume(const PolyhedronDomain& d)
-{
-  double sum = 0.0;
-  for (const auto& t : d.tetrahedra())
-  {
-    const auto& v = d.vertices();
-    const double volume = cvt::tetrahedronVolume(v[t[0]], v[t[1]], v[t[2]], v[t[3]]);
-    EXPECT_GT(volume, 0.0);
-    sum += volume;
-  }
-  return sum;
-}
-
 // Every boundary triangle faces out of the domain: a point just beyond its
 // centroid along the normal is outside, one just before is inside.
 void expectOutwardBoundary(const PolyhedronDomain& d)
@@ -98,28 +86,6 @@ void expectDomainError(Make&& make, const std::string& text)
   {
     EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
   }
-}
-
-double energyAt(RestrictedVoronoi3D& rvd, const Eigen::VectorXd& x)
-{
-  rvd.compute(x);
-  return rvd.energy();
-}
-
-double gradientError(RestrictedVoronoi3D& rvd, const Eigen::VectorXd& x, double h)
-{
-  rvd.compute(x);
-  Eigen::VectorXd g;
-  rvd.gradient(g);
-  Eigen::VectorXd fd(x.size());
-  for (Eigen::Index k = 0; k < x.size(); ++k)
-  {
-    Eigen::VectorXd a = x, b = x;
-    a[k] += h;
-    b[k] -= h;
-    fd[k] = (energyAt(rvd, a) - energyAt(rvd, b)) / (2.0 * h);
-  }
-  return (g - fd).norm() / g.norm();
 }
 
 } // namespace

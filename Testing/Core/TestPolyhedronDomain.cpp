@@ -10,6 +10,7 @@
 #include "Integration/TetrahedronIntegrals.h"
 #include "Sampling/RandomSitesInVolume.h"
 
+#include "VolumeTestChecks.h"
 #include "VolumeTestShapes.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -37,19 +38,6 @@ using namespace cvt::testing;
 
 namespace
 {
-
-double tetrahedraVolume(const PolyhedronDomain& d)
-{
-  double sum = 0.0;
-  for (const auto& t : d.tetrahedra())
-  {
-    const auto& v = d.vertices();
-    const double volume = cvt::tetrahedronVolume(v[t[0]], v[t[1]], v[t[2]], v[t[3]]);
-    EXPECT_GT(volume, 0.0);
-    sum += volume;
-  }
-  return sum;
-}
 
 // Expects `make` to throw InvalidDomainError whose message contains `text`.
 template <typename Make>

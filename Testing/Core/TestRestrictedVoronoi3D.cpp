@@ -12,6 +12,7 @@
 #include "Voronoi/ConvexPolytope.h"
 #include "Voronoi/RestrictedVoronoi3D.h"
 
+#include "VolumeTestChecks.h"
 #include "VolumeTestShapes.h"
 
 #include <gtest/gtest.h>
@@ -107,29 +108,6 @@ double domainMass(const PolyhedronDomain& d, const Density& rho)
     }
   }
   return m.Mass;
-}
-
-double energyAt(RestrictedVoronoi3D& rvd, const Eigen::VectorXd& x)
-{
-  rvd.compute(x);
-  return rvd.energy();
-}
-
-// Relative error of the gradient against central differences of F.
-double gradientError(RestrictedVoronoi3D& rvd, const Eigen::VectorXd& x, double h)
-{
-  rvd.compute(x);
-  Eigen::VectorXd g;
-  rvd.gradient(g);
-  Eigen::VectorXd fd(x.size());
-  for (Eigen::Index k = 0; k < x.size(); ++k)
-  {
-    Eigen::VectorXd a = x, b = x;
-    a[k] += h;
-    b[k] -= h;
-    fd[k] = (energyAt(rvd, a) - energyAt(rvd, b)) / (2.0 * h);
-  }
-  return (g - fd).norm() / g.norm();
 }
 
 // Relative Frobenius error of the Hessian against central differences of
