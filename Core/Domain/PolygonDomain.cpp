@@ -1327,18 +1327,16 @@ void removeSpikes(const PolygonLoop& loop, std::vector<int>& kept)
 
 PolygonDomain::PolygonDomain(const std::vector<PolygonLoop>& loops, LoopReading reading)
 {
-  if (reading == LoopReading::Strict)
-  {
-    Internals = buildFromLoops(loops);
-    return;
-  }
   try
   {
     Internals = buildFromLoops(loops);
-    return;
   }
   catch (const IntersectingLoopsError& strict)
   {
+    if (reading == LoopReading::Strict)
+    {
+      throw;
+    }
     std::string report = std::string("the loops were read as the boundary of their even-odd region (") +
       strict.what() + ")";
     std::shared_ptr<Impl> impl;
@@ -1346,8 +1344,9 @@ PolygonDomain::PolygonDomain(const std::vector<PolygonLoop>& loops, LoopReading 
     {
       const EvenOddBoundary boundary = evenOddBoundary(loops);
       impl = buildFromLoops(boundary.Loops);
-      report += ": " + std::to_string(boundary.CrossingVertices) + " vertices added where edges cross, " +
-        std::to_string(boundary.CancelledEdges) + " edges covered an even number of times left out";
+      report += "; vertices added where edges cross: " + std::to_string(boundary.CrossingVertices) +
+        ", edges covered an even number of times and left out: " +
+        std::to_string(boundary.CancelledEdges);
     }
     catch (const InvalidDomainError& evenOdd)
     {
