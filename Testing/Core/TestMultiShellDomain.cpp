@@ -11,6 +11,7 @@
 #include "Sampling/RandomSitesInVolume.h"
 #include "Voronoi/RestrictedVoronoi3D.h"
 
+#include "ExpectError.h"
 #include "VolumeTestChecks.h"
 #include "VolumeTestShapes.h"
 
@@ -77,15 +78,7 @@ void expectOutwardBoundary(const PolyhedronDomain& d)
 template <typename Make>
 void expectDomainError(Make&& make, const std::string& text)
 {
-  try
-  {
-    make();
-    ADD_FAILURE() << "no error, expected one containing '" << text << "'";
-  }
-  catch (const InvalidDomainError& e)
-  {
-    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
-  }
+  expectErrorContaining<InvalidDomainError>(make, text);
 }
 
 } // namespace

@@ -10,6 +10,7 @@
 #include "Integration/TetrahedronIntegrals.h"
 #include "Sampling/RandomSitesInVolume.h"
 
+#include "ExpectError.h"
 #include "VolumeTestChecks.h"
 #include "VolumeTestShapes.h"
 
@@ -43,29 +44,13 @@ namespace
 template <typename Make>
 void expectDomainError(Make&& make, const std::string& text)
 {
-  try
-  {
-    make();
-    ADD_FAILURE() << "no error, expected one containing '" << text << "'";
-  }
-  catch (const InvalidDomainError& e)
-  {
-    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
-  }
+  expectErrorContaining<InvalidDomainError>(make, text);
 }
 
 template <typename Make>
 void expectSitesError(Make&& make, const std::string& text)
 {
-  try
-  {
-    make();
-    ADD_FAILURE() << "no error, expected one containing '" << text << "'";
-  }
-  catch (const InvalidSitesError& e)
-  {
-    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
-  }
+  expectErrorContaining<InvalidSitesError>(make, text);
 }
 
 void expectOutwardNormals(const PolyhedronDomain& d, const Point3& inside)
