@@ -1028,6 +1028,9 @@ struct TriangleGrid
   std::vector<int> CellStart;
   std::vector<int> CellTriangles;
   std::vector<std::uint8_t> CellState;
+  /// Per cell: how many cells from it on, in +x along its row, are Inside
+  /// (saturating at 255), so that a box is tested in one look-up per row.
+  std::vector<std::uint8_t> InsideRun;
 
   void build(const std::vector<Point2>& V, const std::vector<Triangle>& T,
     const std::vector<std::array<int, 2>>& boundary, const Point2& lo, const Point2& hi)
@@ -1127,6 +1130,17 @@ struct TriangleGrid
             break;
           }
         }
+      }
+    }
+    InsideRun.assign(Frame.cells(), 0);
+    for (int iy = 0; iy < Frame.Ny; ++iy)
+    {
+      int run = 0;
+      for (int ix = Frame.Nx - 1; ix >= 0; --ix)
+      {
+        const std::size_t cell = Frame.index(ix, iy);
+        run = CellState[cell] == Inside ? std::min(run + 1, 255) : 0;
+        InsideRun[cell] = static_cast<std::uint8_t>(run);
       }
     }
   }
@@ -1791,22 +1805,20 @@ bool PolygonDomain::containsBox(const Point2& lo, const Point2& hi) const
     return false;
   }
   // Every point of the box maps into this range of grid cells; cells known
-  // to be entirely inside cover it.
+  // to be entirely inside cover it, row by row.
   const TriangleGrid& g = d.Locator;
   const int x0 = g.Frame.cellX(lo.x()), x1 = g.Frame.cellX(hi.x());
   const int y0 = g.Frame.cellY(lo.y()), y1 = g.Frame.cellY(hi.y());
-  if (static_cast<long long>(x1 - x0 + 1) * (y1 - y0 + 1) > 256)
+  const int width = x1 - x0 + 1;
+  if (width > 255 || y1 - y0 >= 256)
   {
     return false;
   }
   for (int iy = y0; iy <= y1; ++iy)
   {
-    for (int ix = x0; ix <= x1; ++ix)
+    if (g.InsideRun[g.Frame.index(x0, iy)] < width)
     {
-      if (g.CellState[g.Frame.index(ix, iy)] != TriangleGrid::Inside)
-      {
-        return false;
-      }
+      return false;
     }
   }
   return true;

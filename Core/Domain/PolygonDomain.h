@@ -168,8 +168,9 @@ public:
   /// true only when every point of it does; false also for some boxes that
   /// are inside but within about a grid cell (~ sqrt(area / (4 triangles)),
   /// at least 1/64 of the extent) of the boundary, or that span more than
-  /// 256 grid cells. O(1) for a box of a Voronoi cell's size: lets the
-  /// restricted Voronoi diagram skip clipping cells far from the boundary.
+  /// 255 grid cells in x or 256 in y. One look-up per grid row the box
+  /// meets (a few for a Voronoi cell's box): lets the restricted Voronoi
+  /// diagram skip clipping cells far from the boundary.
   bool containsBox(const Point2& lo, const Point2& hi) const;
 
   /// Index of a domain triangle containing p (closed), or -1 outside. `hint`
