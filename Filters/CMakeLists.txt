@@ -13,6 +13,7 @@ set(private_headers
   vtkCVTConversion.h
   vtkCVTFaceTriangulation.h
   vtkCVTInputArrays.h
+  vtkCVTOutputArrays.h
   vtkCVTProblem.h
   vtkCVTVolumeConversion.h)
 

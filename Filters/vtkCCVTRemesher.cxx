@@ -1,6 +1,7 @@
 #include "vtkCCVTRemesher.h"
 #include "vtkCVTFaceTriangulation.h"
 #include "vtkCVTInputArrays.h"
+#include "vtkCVTOutputArrays.h"
 
 #include "vtkCVTConversion.h"
 
@@ -178,19 +179,7 @@ void fillCells(const std::vector<cvt::RestrictedVoronoiSurface::CellPiece>& piec
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> polygons;
   const vtkIdType count = static_cast<vtkIdType>(pieces.size());
-  vtkNew<vtkIdTypeArray> siteId;
-  siteId->SetName("SiteId");
-  siteId->SetNumberOfTuples(count);
-  vtkNew<vtkDoubleArray> mass;
-  mass->SetName("Mass");
-  mass->SetNumberOfTuples(count);
-  vtkNew<vtkDoubleArray> centroid;
-  centroid->SetName("Centroid");
-  centroid->SetNumberOfComponents(3);
-  centroid->SetNumberOfTuples(count);
-  vtkNew<vtkDoubleArray> energy;
-  energy->SetName("Energy");
-  energy->SetNumberOfTuples(count);
+  vtkCVTOutputArrays::CellArrays arrays(count);
   std::vector<vtkIdType> ids;
   for (vtkIdType c = 0; c < count; ++c)
   {
@@ -201,17 +190,11 @@ void fillCells(const std::vector<cvt::RestrictedVoronoiSurface::CellPiece>& piec
       ids.push_back(points->InsertNextPoint(q.data()));
     }
     polygons->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-    siteId->SetValue(c, p.Site);
-    mass->SetValue(c, p.Mass);
-    centroid->SetTuple(c, p.Centroid.data());
-    energy->SetValue(c, p.Energy);
+    arrays.set(c, p.Site, p.Mass, p.Centroid, p.Energy);
   }
   output->SetPoints(points);
   output->SetPolys(polygons);
-  output->GetCellData()->AddArray(siteId);
-  output->GetCellData()->AddArray(mass);
-  output->GetCellData()->AddArray(centroid);
-  output->GetCellData()->AddArray(energy);
+  arrays.addTo(output);
 }
 } // namespace
 

@@ -1,5 +1,6 @@
 #include "vtkCVTConversion.h"
 #include "vtkCVTInputArrays.h"
+#include "vtkCVTOutputArrays.h"
 
 #include "Common/Errors.h"
 #include "Sampling/RandomSites.h"
@@ -553,19 +554,7 @@ void fillCells(const std::vector<cvt::RestrictedVoronoi2D::CellPiece>& pieces,
   polys->AllocateExact(static_cast<vtkIdType>(pieces.size()), numberOfPoints);
 
   const vtkIdType n = static_cast<vtkIdType>(pieces.size());
-  vtkNew<vtkIdTypeArray> siteIds;
-  siteIds->SetName("SiteId");
-  siteIds->SetNumberOfTuples(n);
-  vtkNew<vtkDoubleArray> masses;
-  masses->SetName("Mass");
-  masses->SetNumberOfTuples(n);
-  vtkNew<vtkDoubleArray> centroids;
-  centroids->SetName("Centroid");
-  centroids->SetNumberOfComponents(3);
-  centroids->SetNumberOfTuples(n);
-  vtkNew<vtkDoubleArray> energies;
-  energies->SetName("Energy");
-  energies->SetNumberOfTuples(n);
+  vtkCVTOutputArrays::CellArrays arrays(n);
 
   std::vector<vtkIdType> ids;
   vtkIdType next = 0;
@@ -580,52 +569,20 @@ void fillCells(const std::vector<cvt::RestrictedVoronoi2D::CellPiece>& pieces,
       ids.push_back(next++);
     }
     polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-    siteIds->SetValue(c, piece.Site);
-    masses->SetValue(c, piece.Mass);
-    const Eigen::Vector3d centroid = frame.toSpace(piece.Centroid);
-    centroids->SetTuple(c, centroid.data());
-    energies->SetValue(c, piece.Energy);
+    arrays.set(c, piece.Site, piece.Mass, frame.toSpace(piece.Centroid), piece.Energy);
   }
   cells->SetPoints(points);
   cells->SetPolys(polys);
-  cells->GetCellData()->AddArray(siteIds);
-  cells->GetCellData()->AddArray(masses);
-  cells->GetCellData()->AddArray(centroids);
-  cells->GetCellData()->AddArray(energies);
-  cells->GetCellData()->SetActiveScalars("Mass");
+  arrays.addTo(cells);
 }
 
 void fillSites(const Eigen::VectorXd& sites, const Eigen::VectorXd& masses,
   const Eigen::VectorXd& gradient, const PlaneFrame& frame, vtkPolyData* output)
 {
-  const vtkIdType n = static_cast<vtkIdType>(sites.size() / 2);
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(n);
-  vtkNew<vtkCellArray> verts;
-  verts->AllocateExact(n, n);
-  vtkNew<vtkDoubleArray> mass;
-  mass->SetName("Mass");
-  mass->SetNumberOfTuples(n);
-  vtkNew<vtkDoubleArray> grad;
-  grad->SetName("Gradient");
-  grad->SetNumberOfComponents(3);
-  grad->SetNumberOfTuples(n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const Eigen::Vector3d p = frame.toSpace(sites.segment<2>(2 * i));
-    points->SetPoint(i, p.data());
-    verts->InsertNextCell(1, &i);
-    mass->SetValue(i, masses[i]);
-    const Eigen::Vector3d g = frame.vectorToSpace(gradient.segment<2>(2 * i));
-    grad->SetTuple(i, g.data());
-  }
-  output->SetPoints(points);
-  output->SetVerts(verts);
-  output->GetPointData()->AddArray(mass);
-  output->GetPointData()->AddArray(grad);
-  output->GetPointData()->SetActiveScalars("Mass");
-  output->GetPointData()->SetActiveVectors("Gradient");
+  vtkCVTOutputArrays::fillSitePoints(
+    static_cast<vtkIdType>(sites.size() / 2),
+    [&](vtkIdType i) { return frame.toSpace(sites.segment<2>(2 * i)); }, masses,
+    [&](vtkIdType i) { return frame.vectorToSpace(gradient.segment<2>(2 * i)); }, output);
 }
 
 void fillHistory(const std::vector<cvt::IterationRecord>& history, vtkTable* table)

@@ -1,6 +1,7 @@
 #include "vtkCVTVolumeConversion.h"
 #include "vtkCVTFaceTriangulation.h"
 #include "vtkCVTInputArrays.h"
+#include "vtkCVTOutputArrays.h"
 
 #include "Common/Errors.h"
 #include "Sampling/RandomSitesInVolume.h"
@@ -385,19 +386,7 @@ void fillPolyhedra(
   vtkNew<vtkIdTypeArray> faces;
   faces->SetNumberOfTuples(faceStream);
 
-  vtkNew<vtkIdTypeArray> siteIds;
-  siteIds->SetName("SiteId");
-  siteIds->SetNumberOfTuples(n);
-  vtkNew<vtkDoubleArray> masses;
-  masses->SetName("Mass");
-  masses->SetNumberOfTuples(n);
-  vtkNew<vtkDoubleArray> centroids;
-  centroids->SetName("Centroid");
-  centroids->SetNumberOfComponents(3);
-  centroids->SetNumberOfTuples(n);
-  vtkNew<vtkDoubleArray> energies;
-  energies->SetName("Energy");
-  energies->SetNumberOfTuples(n);
+  vtkCVTOutputArrays::CellArrays arrays(n);
 
   vtkIdType nextPoint = 0, nextFace = 0;
   std::vector<vtkIdType> ids;
@@ -423,49 +412,20 @@ void fillPolyhedra(
         faces->SetValue(nextFace++, first + v);
       }
     }
-    siteIds->SetValue(c, piece.Site);
-    masses->SetValue(c, piece.Mass);
-    centroids->SetTuple(c, piece.Centroid.data());
-    energies->SetValue(c, piece.Energy);
+    arrays.set(c, piece.Site, piece.Mass, piece.Centroid, piece.Energy);
   }
   cells->SetPoints(points);
   cells->SetCells(types, connectivity, faceLocations, faces);
-  cells->GetCellData()->AddArray(siteIds);
-  cells->GetCellData()->AddArray(masses);
-  cells->GetCellData()->AddArray(centroids);
-  cells->GetCellData()->AddArray(energies);
-  cells->GetCellData()->SetActiveScalars("Mass");
+  arrays.addTo(cells);
 }
 
 void fillVolumeSites(const Eigen::VectorXd& sites, const Eigen::VectorXd& masses,
   const Eigen::VectorXd& gradient, vtkPolyData* output)
 {
-  const vtkIdType n = static_cast<vtkIdType>(sites.size() / 3);
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(n);
-  vtkNew<vtkCellArray> verts;
-  verts->AllocateExact(n, n);
-  vtkNew<vtkDoubleArray> mass;
-  mass->SetName("Mass");
-  mass->SetNumberOfTuples(n);
-  vtkNew<vtkDoubleArray> grad;
-  grad->SetName("Gradient");
-  grad->SetNumberOfComponents(3);
-  grad->SetNumberOfTuples(n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    points->SetPoint(i, sites.data() + 3 * i);
-    verts->InsertNextCell(1, &i);
-    mass->SetValue(i, masses[i]);
-    grad->SetTuple(i, gradient.data() + 3 * i);
-  }
-  output->SetPoints(points);
-  output->SetVerts(verts);
-  output->GetPointData()->AddArray(mass);
-  output->GetPointData()->AddArray(grad);
-  output->GetPointData()->SetActiveScalars("Mass");
-  output->GetPointData()->SetActiveVectors("Gradient");
+  vtkCVTOutputArrays::fillSitePoints(
+    static_cast<vtkIdType>(sites.size() / 3),
+    [&](vtkIdType i) -> Eigen::Vector3d { return sites.segment<3>(3 * i); }, masses,
+    [&](vtkIdType i) -> Eigen::Vector3d { return gradient.segment<3>(3 * i); }, output);
 }
 
 } // namespace vtkCVTVolumeConversion
