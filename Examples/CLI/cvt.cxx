@@ -121,6 +121,13 @@ int runAndWrite(Filter* filter, const cvtcli::Options& options, const char* what
   bar.finish();
   if (!ok)
   {
+    // The filter's hint names its property; here the option is the way.
+    const std::string property = "(RepairLoops reads";
+    const std::size_t at = message.find(property);
+    if (at != std::string::npos)
+    {
+      message.replace(at, property.size(), "(--repair-loops reads");
+    }
     std::cerr << "cvt: the CVT failed: " << message << "\n";
     return Failed;
   }

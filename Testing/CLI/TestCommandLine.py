@@ -482,7 +482,15 @@ class BadInput(unittest.TestCase):
         bow = path("bowtie.off")  # a self-intersecting loop with non-zero signed area
         with open(bow, "w") as f:
             f.write("OFF\n5 1 0\n0 0 0\n2 0 0\n0 1 0\n2 1 0\n1 -1 0\n5 0 4 1 2 3\n")
-        self.assertFails(run("polygon", "-q", bow), 1, "the CVT failed")
+        r = run("polygon", "-q", bow)
+        self.assertFails(r, 1, "the CVT failed")
+        self.assertIn("--repair-loops reads such loops", r.stderr)  # the way out, in CLI words
+        # Read as its even-odd region: the triangles (0,0) (1,-1) (2,0) (1,0.5)
+        # and (1,0.5) (0,1) (2,1) on either side of the crossing at (1, 0.5).
+        r = run("polygon", "-q", "-n", "20", "--repair-loops", "-o", path("bowtie_cells.vtp"), bow)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("even-odd region", r.stderr)  # the warning says what was changed
+        self.assertAlmostEqual(mass_sum(read_cells("bowtie_cells.vtp")), 2.0, delta=1e-12)
         domain = write(vtkXMLPolyDataWriter, octagon(), "octagon_out.vtp")
         self.assertFails(run("polygon", "-q", "-n", "10", "-o", "/nonexistent/folder/cells.vtp", domain),
                          1, "cannot write '/nonexistent/folder/cells.vtp'")
