@@ -29,12 +29,17 @@ double PlanarCVTObjective::evaluate(
     throw InvalidArgumentError("expected " + std::to_string(size()) + " coordinates, got " +
       std::to_string(x.size()));
   }
-  Diagram.compute(x, hessian != nullptr);
-  Diagram.gradient(gradient);
+  // The Hessian is assembled in the caller's matrix: no copy, and the
+  // caller's one buffer serves every evaluation.
   if (hessian)
   {
-    *hessian = Diagram.hessian();
+    Diagram.compute(x, *hessian);
   }
+  else
+  {
+    Diagram.compute(x);
+  }
+  Diagram.gradient(gradient);
   return Diagram.energy();
 }
 

@@ -1,6 +1,7 @@
 #include "Voronoi/RestrictedVoronoi2D.h"
 
 #include "Common/Errors.h"
+#include "Common/HugePageAllocator.h"
 #include "Delaunay/Delaunay2D.h"
 #include "Integration/QuadratureRules.h"
 #include "Integration/TriangleIntegrals.h"
@@ -92,26 +93,74 @@ struct Scratch
   std::vector<NeighbourBlock> Blocks;
 };
 
-// The sparse Hessian from the per-cell blocks: B_ij (i != j, rows[i], sorted
-// by j) is the facet integral that cell i computed against neighbour j, D_i
-// the diagonal block. Both sides of a facet integrate the same segment, so
+// The per-cell Hessian blocks of one compute(), in one flat buffer: site i's
+// blocks B_ij (sorted by j) at [i * Stride, i * Stride + Count[i]), or, for
+// the rare site with more than Stride facets, in Overflow[i]. One buffer
+// sized once (in huge pages, Common/HugePageAllocator.h) instead of a vector
+// per site: those were reallocated whenever a site gained a neighbour, from
+// the heaps of several threads, and their first touch cost about as many
+// page faults per refresh as a P-L-BFGS run saves evaluations.
+struct HessianBlocks
+{
+  static constexpr int Stride = 12; // facets per cell kept in place (typical: 5-7)
+  HugePageVector<NeighbourBlock> Slots;
+  std::vector<int> Count;
+  std::vector<std::vector<NeighbourBlock>> Overflow;
+  std::vector<Eigen::Matrix2d> Diagonals;
+
+  void resize(int n)
+  {
+    Slots.resize(static_cast<std::size_t>(n) * Stride);
+    Count.resize(static_cast<std::size_t>(n));
+    Overflow.resize(static_cast<std::size_t>(n));
+    Diagonals.resize(static_cast<std::size_t>(n));
+  }
+  int sites() const { return static_cast<int>(Count.size()); }
+  // Stores site i's blocks (sorted by site).
+  void set(int i, const std::vector<NeighbourBlock>& blocks)
+  {
+    const std::size_t count = blocks.size();
+    Count[static_cast<std::size_t>(i)] = static_cast<int>(count);
+    if (count <= static_cast<std::size_t>(Stride))
+    {
+      std::copy(blocks.begin(), blocks.end(), Slots.begin() + static_cast<std::ptrdiff_t>(i) * Stride);
+      Overflow[static_cast<std::size_t>(i)].clear();
+    }
+    else
+    {
+      Overflow[static_cast<std::size_t>(i)].assign(blocks.begin(), blocks.end());
+    }
+  }
+  const NeighbourBlock* begin(int i) const
+  {
+    return Count[static_cast<std::size_t>(i)] <= Stride
+      ? Slots.data() + static_cast<std::ptrdiff_t>(i) * Stride
+      : Overflow[static_cast<std::size_t>(i)].data();
+  }
+  const NeighbourBlock* end(int i) const { return begin(i) + Count[static_cast<std::size_t>(i)]; }
+  const Eigen::Matrix2d* find(int i, int j) const
+  {
+    const NeighbourBlock* const last = end(i);
+    const NeighbourBlock* const it = std::lower_bound(
+      begin(i), last, j, [](const NeighbourBlock& nb, int site) { return nb.Site < site; });
+    return it != last && it->Site == j ? &it->Block : nullptr;
+  }
+};
+
+// The sparse Hessian from the per-cell blocks: B_ij (i != j) is the facet
+// integral that cell i computed against neighbour j, D_i the diagonal
+// block. Both sides of a facet integrate the same segment, so
 // H_ij = (B_ij + B_ji^T) / 2 averages their rounding and makes H exactly
 // symmetric (a facet seen from one side only, a rounding sliver, counts
 // half). Built directly in compressed column form — column block j holds
 // the rows of {j} ∪ N(j) in increasing order — with no triplet sort: O(nnz),
-// the columns filled in parallel.
-const Eigen::Matrix2d* findBlock(const std::vector<NeighbourBlock>& row, int j)
-{
-  const auto it = std::lower_bound(
-    row.begin(), row.end(), j, [](const NeighbourBlock& nb, int site) { return nb.Site < site; });
-  return it != row.end() && it->Site == j ? &it->Block : nullptr;
-}
-
-void assembleHessian(const std::vector<std::vector<NeighbourBlock>>& rows,
-  const std::vector<Eigen::Matrix2d>& diagonals, std::vector<std::vector<int>>& extras,
+// the columns filled in parallel. h keeps its storage, with headroom: the
+// pattern grows and shrinks by a few flips between calls, and an exact-size
+// reallocation would copy and first-touch it again.
+void assembleHessian(const HessianBlocks& rows, std::vector<std::vector<int>>& extras,
   std::vector<int>& outer, Eigen::SparseMatrix<double>& h)
 {
-  const int n = static_cast<int>(diagonals.size());
+  const int n = rows.sites();
   // Sites i that list j without being listed by j (rare): extra rows of column j.
   extras.resize(n);
   for (auto& e : extras)
@@ -120,22 +169,26 @@ void assembleHessian(const std::vector<std::vector<NeighbourBlock>>& rows,
   }
   for (int i = 0; i < n; ++i)
   {
-    for (const NeighbourBlock& nb : rows[i])
+    for (const NeighbourBlock* nb = rows.begin(i); nb != rows.end(i); ++nb)
     {
-      if (!findBlock(rows[nb.Site], i))
+      if (!rows.find(nb->Site, i))
       {
-        extras[nb.Site].push_back(i);
+        extras[nb->Site].push_back(i);
       }
     }
   }
   outer.assign(2 * n + 1, 0);
   for (int j = 0; j < n; ++j)
   {
-    const int count = 2 * static_cast<int>(rows[j].size() + 1 + extras[j].size());
+    const int count = 2 * static_cast<int>(rows.Count[j] + 1 + extras[j].size());
     outer[2 * j + 1] = outer[2 * j] + count;
     outer[2 * j + 2] = outer[2 * j + 1] + count;
   }
-  h.resize(2 * n, 2 * n);
+  h.resize(2 * n, 2 * n); // keeps the entries' storage
+  if (h.data().allocatedSize() < outer[2 * n])
+  {
+    h.reserve(outer[2 * n] + outer[2 * n] / 8);
+  }
   h.resizeNonZeros(outer[2 * n]);
   std::copy(outer.begin(), outer.end(), h.outerIndexPtr());
   int* inner = h.innerIndexPtr();
@@ -147,9 +200,9 @@ void assembleHessian(const std::vector<std::vector<NeighbourBlock>>& rows,
     {
       sites.clear();
       sites.push_back(j);
-      for (const NeighbourBlock& nb : rows[j])
+      for (const NeighbourBlock* nb = rows.begin(j); nb != rows.end(j); ++nb)
       {
-        sites.push_back(nb.Site);
+        sites.push_back(nb->Site);
       }
       sites.insert(sites.end(), extras[j].begin(), extras[j].end());
       std::sort(sites.begin(), sites.end());
@@ -159,16 +212,16 @@ void assembleHessian(const std::vector<std::vector<NeighbourBlock>>& rows,
         Eigen::Matrix2d block;
         if (i == j)
         {
-          block = 0.5 * (diagonals[j] + diagonals[j].transpose());
+          block = 0.5 * (rows.Diagonals[j] + rows.Diagonals[j].transpose());
         }
         else
         {
           block.setZero();
-          if (const Eigen::Matrix2d* bij = findBlock(rows[i], j))
+          if (const Eigen::Matrix2d* bij = rows.find(i, j))
           {
             block += *bij;
           }
-          if (const Eigen::Matrix2d* bji = findBlock(rows[j], i))
+          if (const Eigen::Matrix2d* bji = rows.find(j, i))
           {
             block += bji->transpose();
           }
@@ -202,8 +255,7 @@ struct RestrictedVoronoi2D::Impl
   double TotalEnergy = 0.0;
   Eigen::SparseMatrix<double> Hessian;
   // Hessian assembly storage, kept between calls (no allocation storms).
-  std::vector<std::vector<NeighbourBlock>> HessianRows;
-  std::vector<Eigen::Matrix2d> HessianDiagonals;
+  HessianBlocks HessianRows;
   std::vector<std::vector<int>> HessianExtras;
   std::vector<int> HessianOuter;
 
@@ -432,7 +484,20 @@ RestrictedVoronoi2D::~RestrictedVoronoi2D() = default;
 
 void RestrictedVoronoi2D::compute(const Eigen::VectorXd& sites, bool withHessian)
 {
+  computeInto(sites, withHessian ? &Internals->Hessian : nullptr);
+}
+
+void RestrictedVoronoi2D::compute(const Eigen::VectorXd& sites, Eigen::SparseMatrix<double>& hessian)
+{
+  // The diagram's own matrix is not filled: hessian() stays empty.
+  Internals->Hessian.resize(0, 0);
+  computeInto(sites, &hessian);
+}
+
+void RestrictedVoronoi2D::computeInto(const Eigen::VectorXd& sites, Eigen::SparseMatrix<double>* hessian)
+{
   Impl& d = *Internals;
+  const bool withHessian = hessian != nullptr;
   const int n = static_cast<int>(sites.size() / 2);
   if (n < 1)
   {
@@ -444,12 +509,10 @@ void RestrictedVoronoi2D::compute(const Eigen::VectorXd& sites, bool withHessian
   d.Centroids.resize(2 * n);
   d.Energies.resize(n);
 
-  std::vector<std::vector<NeighbourBlock>>& rows = d.HessianRows;
-  std::vector<Eigen::Matrix2d>& diagonals = d.HessianDiagonals;
+  HessianBlocks& rows = d.HessianRows;
   if (withHessian)
   {
     rows.resize(n);
-    diagonals.resize(n);
   }
 
   const std::vector<int>& order = d.Delaunay.spatialOrder();
@@ -476,10 +539,10 @@ void RestrictedVoronoi2D::compute(const Eigen::VectorXd& sites, bool withHessian
       d.Centroids[2 * i + 1] = c.y();
       if (withHessian)
       {
-        diagonals[i] = diagonal + 2.0 * moments.Mass * Eigen::Matrix2d::Identity();
+        rows.Diagonals[i] = diagonal + 2.0 * moments.Mass * Eigen::Matrix2d::Identity();
         std::sort(s.Blocks.begin(), s.Blocks.end(),
           [](const NeighbourBlock& a, const NeighbourBlock& b) { return a.Site < b.Site; });
-        rows[i].assign(s.Blocks.begin(), s.Blocks.end());
+        rows.set(i, s.Blocks);
       }
     }
   };
@@ -504,7 +567,7 @@ void RestrictedVoronoi2D::compute(const Eigen::VectorXd& sites, bool withHessian
 
   if (withHessian)
   {
-    assembleHessian(rows, diagonals, d.HessianExtras, d.HessianOuter, d.Hessian);
+    assembleHessian(rows, d.HessianExtras, d.HessianOuter, *hessian);
   }
 }
 

@@ -36,6 +36,11 @@ public:
   /// Computes the diagram of `sites` (stacked x_0, y_0, x_1, ...). Throws
   /// InvalidSitesError for non-finite or coincident sites.
   void compute(const Eigen::VectorXd& sites, bool withHessian = false);
+  /// As compute(sites, true), but the exact Hessian is assembled into
+  /// `hessian` (its storage reused) instead of the diagram's own matrix,
+  /// which is left empty: an objective hands the Hessian to its caller with
+  /// no copy and no second buffer.
+  void compute(const Eigen::VectorXd& sites, Eigen::SparseMatrix<double>& hessian);
 
   Eigen::Index numberOfSites() const;
 
@@ -78,6 +83,7 @@ public:
   Statistics statistics() const;
 
 private:
+  void computeInto(const Eigen::VectorXd& sites, Eigen::SparseMatrix<double>* hessian);
   struct Impl;
   std::unique_ptr<Impl> Internals;
 };
