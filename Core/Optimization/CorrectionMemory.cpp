@@ -2,6 +2,7 @@
 
 #include "Common/Errors.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -12,50 +13,34 @@ CorrectionMemory::CorrectionMemory(int capacity, Eigen::Index n)
   : Capacity(capacity)
   , N(n)
   , Newest(capacity - 1)
+  , Stride((static_cast<std::size_t>(std::max<Eigen::Index>(n, 0)) + 7) / 8 * 8)
 {
   if (capacity < 1)
   {
     throw InvalidArgumentError(
       "L-BFGS memory (number of correction pairs) must be >= 1, got " + std::to_string(capacity));
   }
-  S.reserve(static_cast<std::size_t>(capacity));
-  Y.reserve(static_cast<std::size_t>(capacity));
+  Storage.resize(2 * static_cast<std::size_t>(capacity) * Stride);
   Rho.assign(static_cast<std::size_t>(capacity), 0.0);
   Gamma.assign(static_cast<std::size_t>(capacity), 0.0);
   R.resize(n);
 }
 
-Eigen::VectorXd& CorrectionMemory::slotVector(std::vector<Eigen::VectorXd>& v)
+CorrectionMemory::Vector CorrectionMemory::nextS()
 {
-  // Slots fill in the order 0, 1, 2, ...: the next one exists already or is
-  // the first one not yet allocated.
-  const auto index = static_cast<std::size_t>(nextSlot());
-  if (index == v.size())
-  {
-    v.emplace_back(N);
-  }
-  return v[index];
+  return Vector(vector(2 * static_cast<std::size_t>(nextSlot())), N);
 }
 
-Eigen::VectorXd& CorrectionMemory::nextS()
+CorrectionMemory::Vector CorrectionMemory::nextY()
 {
-  return slotVector(S);
-}
-
-Eigen::VectorXd& CorrectionMemory::nextY()
-{
-  return slotVector(Y);
+  return Vector(vector(2 * static_cast<std::size_t>(nextSlot()) + 1), N);
 }
 
 bool CorrectionMemory::commit()
 {
   const auto index = static_cast<std::size_t>(nextSlot());
-  if (index >= S.size() || index >= Y.size())
-  {
-    return false;
-  }
-  const Eigen::VectorXd& s = S[index];
-  const Eigen::VectorXd& y = Y[index];
+  const ConstVector s(vector(2 * index), N);
+  const ConstVector y(vector(2 * index + 1), N);
   const double sy = s.dot(y);
   if (!(sy > CurvatureTolerance * s.norm() * y.norm()) || !std::isfinite(sy))
   {
@@ -72,14 +57,14 @@ std::size_t CorrectionMemory::slot(int age) const
   return static_cast<std::size_t>((Newest - age + Capacity) % Capacity);
 }
 
-const Eigen::VectorXd& CorrectionMemory::s(int age) const
+CorrectionMemory::ConstVector CorrectionMemory::s(int age) const
 {
-  return S[slot(age)];
+  return ConstVector(vector(2 * slot(age)), N);
 }
 
-const Eigen::VectorXd& CorrectionMemory::y(int age) const
+CorrectionMemory::ConstVector CorrectionMemory::y(int age) const
 {
-  return Y[slot(age)];
+  return ConstVector(vector(2 * slot(age) + 1), N);
 }
 
 void CorrectionMemory::direction(
@@ -89,15 +74,15 @@ void CorrectionMemory::direction(
   for (int age = 0; age < Count; ++age)
   {
     const std::size_t i = slot(age);
-    Gamma[i] = Rho[i] * S[i].dot(R);
-    R.noalias() -= Gamma[i] * Y[i];
+    Gamma[i] = Rho[i] * ConstVector(vector(2 * i), N).dot(R);
+    R.noalias() -= Gamma[i] * ConstVector(vector(2 * i + 1), N);
   }
   h0.apply(R, d);
   for (int age = Count - 1; age >= 0; --age)
   {
     const std::size_t i = slot(age);
-    const double beta = Rho[i] * Y[i].dot(d);
-    d.noalias() += (Gamma[i] - beta) * S[i];
+    const double beta = Rho[i] * ConstVector(vector(2 * i + 1), N).dot(d);
+    d.noalias() += (Gamma[i] - beta) * ConstVector(vector(2 * i), N);
   }
 }
 

@@ -5,11 +5,15 @@
 // V_i = I - rho_i y_i s_i^T, the inverse-Hessian estimate is
 //   H = V_k^T ... V_{k-m+1}^T H0 V_{k-m+1} ... V_k + (terms rho_i s_i s_i^T),
 // applied to a vector in O(M n) without forming H. Pairs live in a ring
-// buffer: the vectors are allocated on first use and then reused, so an
-// iteration allocates nothing once M pairs exist.
+// buffer of 2 M vectors in one allocation, made at construction and reused:
+// an iteration allocates nothing. The allocation is in huge pages when it is
+// large (Common/HugePageAllocator.h): 2 M vectors of 32 KB each (M = 20,
+// 2000 planar sites) first touched in 4 KB pages cost ~320 page faults, at
+// ~13 us each on a virtual machine as much as the two-loop of 40 iterations.
 #ifndef CVT_OPTIMIZATION_CORRECTIONMEMORY_H
 #define CVT_OPTIMIZATION_CORRECTIONMEMORY_H
 
+#include "Common/HugePageAllocator.h"
 #include "Optimization/InitialInverseHessian.h"
 
 #include <Eigen/Core>
@@ -40,11 +44,15 @@ public:
     Newest = Capacity - 1;
   }
 
+  /// A vector of the ring (size n, a view into the memory's storage).
+  using Vector = Eigen::Map<Eigen::VectorXd>;
+  using ConstVector = Eigen::Map<const Eigen::VectorXd>;
+
   /// Storage for the next pair, to be filled by the caller; it overwrites
   /// the oldest pair once the memory is full, and joins the memory only
   /// through commit().
-  Eigen::VectorXd& nextS();
-  Eigen::VectorXd& nextY();
+  Vector nextS();
+  Vector nextY();
 
   /// Stores the pair written to nextS()/nextY() if it carries curvature,
   /// s^T y > CurvatureTolerance |s| |y|; else drops it (returns false). Below
@@ -54,8 +62,8 @@ public:
   static constexpr double CurvatureTolerance = 1e-10;
 
   /// Pair by age, 0 = newest, size() - 1 = oldest.
-  const Eigen::VectorXd& s(int age) const;
-  const Eigen::VectorXd& y(int age) const;
+  ConstVector s(int age) const;
+  ConstVector y(int age) const;
 
   /// d = -H g by the two-loop recursion (paper §4.2, which numbers the pairs
   /// from the oldest, i = 0): r = -g; from newest to oldest gamma_i =
@@ -66,14 +74,17 @@ public:
 private:
   int nextSlot() const { return (Newest + 1) % Capacity; }
   std::size_t slot(int age) const;
-  Eigen::VectorXd& slotVector(std::vector<Eigen::VectorXd>& v);
+  // Vector `index` of the storage: s of slot i is 2 i, y is 2 i + 1.
+  double* vector(std::size_t index) { return Storage.data() + index * Stride; }
+  const double* vector(std::size_t index) const { return Storage.data() + index * Stride; }
 
   int Capacity;
   Eigen::Index N;
   int Count = 0;
   int Newest;
-  std::vector<Eigen::VectorXd> S;
-  std::vector<Eigen::VectorXd> Y;
+  // Distance between vectors: n rounded up to whole cache lines.
+  std::size_t Stride;
+  HugePageVector<double> Storage;
   std::vector<double> Rho;
   std::vector<double> Gamma;
   Eigen::VectorXd R;

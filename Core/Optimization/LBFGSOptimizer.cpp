@@ -76,6 +76,9 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
     Pairs.emplace(Memory, n);
   }
   CorrectionMemory& pairs = *Pairs;
+  // The newest pair as vectors of their own, for H0->prepare(); equal to
+  // pairs.s(0), pairs.y(0) whenever the memory is not empty.
+  Eigen::VectorXd newestS(n), newestY(n);
 
   // An H0 that refreshes from the exact Hessian at x_k (P-L-BFGS) gets it
   // from the evaluation that produced x_k — the start point's, or every
@@ -168,8 +171,8 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
       H0->offerHessian(hessianAtX);
       hessianAtXValid = false;
     }
-    evaluations += H0->prepare(objective, k, x, g, pairs.empty() ? nullptr : &pairs.s(0),
-      pairs.empty() ? nullptr : &pairs.y(0));
+    evaluations += H0->prepare(objective, k, x, g, pairs.empty() ? nullptr : &newestS,
+      pairs.empty() ? nullptr : &newestY);
     trialWithHessian = objectiveHasHessian && H0->needsHessian(k + 1, n);
 
     // Search direction; if it does not descend (rounding, or an H0 that is
@@ -311,12 +314,17 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
 
     // The line search's last call was at the accepted step: xTrial, gTrial
     // and the objective's state belong to it. New pair s = x+ - x, y = g+ - g.
-    Eigen::VectorXd& s = pairs.nextS();
+    CorrectionMemory::Vector s = pairs.nextS();
     s = xTrial - x;
     objective.feasibleGradient(xTrial, gTrial, gTrialFeasible);
     pairs.nextY() = gTrialFeasible - gFeasible;
     lastStepNorm = s.norm();
-    if (!pairs.commit())
+    if (pairs.commit())
+    {
+      newestS = pairs.s(0);
+      newestY = pairs.y(0);
+    }
+    else
     {
       ++skippedUpdates;
     }

@@ -37,8 +37,8 @@ void TwoLoopRecursion(benchmark::State& state)
   cvt::CorrectionMemory pairs(memory, n);
   for (int k = 0; k < memory; ++k)
   {
-    Eigen::VectorXd& s = pairs.nextS();
-    Eigen::VectorXd& y = pairs.nextY();
+    cvt::CorrectionMemory::Vector s = pairs.nextS();
+    cvt::CorrectionMemory::Vector y = pairs.nextY();
     for (Eigen::Index i = 0; i < n; ++i)
     {
       s[i] = random.uniform(-1.0, 1.0);
