@@ -30,7 +30,10 @@ namespace cvt
 namespace hugepages
 {
 constexpr std::size_t PageSize = std::size_t(2) << 20; // 2 MB
-constexpr std::size_t HugePageThreshold = std::size_t(256) << 10; // 256 KB
+// A huge page's fault (zeroing 2 MB) costs about 0.13 ms of CPU here, ten
+// 4 KB faults: from 64 KB on, one mapping of its own is the cheaper first
+// touch (BENCHMARKS.md, "Second-order methods").
+constexpr std::size_t HugePageThreshold = std::size_t(64) << 10; // 64 KB
 
 /// At least `bytes` of memory (a multiple of 2 MB when mapped).
 inline std::size_t mappedSize(std::size_t bytes)

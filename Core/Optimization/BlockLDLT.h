@@ -68,9 +68,9 @@ private:
   // in a run otherwise costs as much as the factorisation (page faults).
   HugePageVector<int> Row;                  // L's row indices
   HugePageVector<double> Value;             // L's blocks, d*d each
-  std::vector<double> InverseD;             // D_k^-1, d*d each
+  HugePageVector<double> InverseD;          // D_k^-1, d*d each
   // Workspace of factorize().
-  std::vector<double> Accumulator;
+  HugePageVector<double> Accumulator;
   std::vector<int> Flag, Pattern;
 };
 

@@ -316,8 +316,15 @@ void ModifiedCholesky::Impl::analyse(const SparseMatrix& h, int blockSize)
   }
   HugePageVector<int>& bucketEntries = BucketEntries;
   HugePageVector<int>& bucketColumns = BucketColumns;
-  bucketEntries.resize(static_cast<std::size_t>(bucketStart[static_cast<std::size_t>(blocks) + 1]));
-  bucketColumns.resize(bucketEntries.size());
+  const std::size_t bucketed = static_cast<std::size_t>(bucketStart[static_cast<std::size_t>(blocks) + 1]);
+  for (HugePageVector<int>* bucket : { &bucketEntries, &bucketColumns })
+  {
+    if (bucket->capacity() < bucketed)
+    {
+      bucket->reserve(bucketed + bucketed / 4);
+    }
+    bucket->resize(bucketed);
+  }
   for (Eigen::Index c = 0; c < n; ++c)
   {
     for (Eigen::Index k = h.outerIndexPtr()[c]; k < h.outerIndexPtr()[c + 1]; ++k)

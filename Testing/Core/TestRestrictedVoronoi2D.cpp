@@ -11,6 +11,8 @@
 
 #include <Eigen/Dense>
 
+#include <cmath>
+
 namespace
 {
 using namespace cvt;
@@ -180,6 +182,72 @@ TEST(RestrictedVoronoi2D, HessianMatchesFiniteDifferencesOfTheGradient)
       EXPECT_LT((h - h.transpose()).norm(), 1e-12 * h.norm());
     }
   }
+}
+
+TEST(RestrictedVoronoi2D, HessianIntoTheCallersMatrixWithACellOfManyFacets)
+{
+  // A site surrounded by 16 others: its cell has more facets than the
+  // diagram keeps in place per site (12), so its blocks take the overflow
+  // path. compute(x, h) must give the very matrix of compute(x, true), into
+  // a matrix that already holds other contents, and match finite
+  // differences of the gradient.
+  const PolygonDomain domain = exampleThreeOctagon();
+  const int ring = 16;
+  Eigen::VectorXd x(2 * (1 + 2 * ring));
+  x[0] = 0.013;
+  x[1] = -0.021;
+  for (int k = 0; k < ring; ++k)
+  {
+    const double angle = 2.0 * 3.14159265358979 * (k + 0.1 * std::sin(3.0 * k)) / ring;
+    const double inner = 0.6 + 0.02 * std::cos(5.0 * k);
+    x[2 + 2 * k] = inner * std::cos(angle);
+    x[3 + 2 * k] = inner * std::sin(angle);
+    x[2 + 2 * (ring + k)] = 1.3 * std::cos(angle + 0.2);
+    x[3 + 2 * (ring + k)] = 1.3 * std::sin(angle + 0.2);
+  }
+  RestrictedVoronoi2D rvd(domain, Density());
+  rvd.compute(x);
+  for (const auto& piece : rvd.cellPieces())
+  {
+    if (piece.Site == 0)
+    {
+      ASSERT_GT(piece.Vertices.size(), 12u); // the overflow path is exercised
+    }
+  }
+  rvd.compute(x, true);
+  const Eigen::SparseMatrix<double> reference = rvd.hessian();
+  Eigen::SparseMatrix<double> h(3, 3);
+  h.insert(1, 2) = 7.0;
+  rvd.compute(x, h);
+  EXPECT_EQ(rvd.hessian().nonZeros(), 0);
+  ASSERT_EQ(h.rows(), reference.rows());
+  ASSERT_EQ(h.nonZeros(), reference.nonZeros());
+  EXPECT_EQ(Eigen::MatrixXd(h - reference).cwiseAbs().maxCoeff(), 0.0);
+
+  const double step = 1e-6 * (domain.upperCorner() - domain.lowerCorner()).norm();
+  Eigen::MatrixXd fd(x.size(), x.size());
+  Eigen::VectorXd gp, gm;
+  for (Eigen::Index k = 0; k < x.size(); ++k)
+  {
+    const double xk = x[k];
+    x[k] = xk + step;
+    rvd.compute(x);
+    rvd.gradient(gp);
+    x[k] = xk - step;
+    rvd.compute(x);
+    rvd.gradient(gm);
+    x[k] = xk;
+    fd.col(k) = (gp - gm) / (2.0 * step);
+  }
+  const Eigen::MatrixXd dense(h);
+  EXPECT_LT((dense - fd).norm() / dense.norm(), 1e-5);
+  // The centre's row holds all 16 neighbours.
+  int centreNeighbours = 0;
+  for (int j = 1; j <= ring; ++j)
+  {
+    centreNeighbours += dense.block(0, 2 * j, 2, 2).norm() > 0.0 ? 1 : 0;
+  }
+  EXPECT_EQ(centreNeighbours, ring);
 }
 
 TEST(RestrictedVoronoi2D, PiecesCoverTheDomainAndAreRejoined)
