@@ -46,6 +46,23 @@ struct Loop
   std::vector<CSegment> Segments;
   SegmentTree Tree;
 };
+
+/// The primitive of `tree` (over `primitives`) closest to `query` and the
+/// closest point on it. A valid `hint` primitive starts the search with its
+/// own distance, which prunes the tree when the query moved little.
+template <typename Tree, typename Primitives>
+typename Tree::Point_and_primitive_id closestWithHint(
+  const Tree& tree, const Primitives& primitives, int hint, const CPoint& query)
+{
+  if (hint < 0 || hint >= static_cast<int>(primitives.size()))
+  {
+    return tree.closest_point_and_primitive(query);
+  }
+  const auto start = primitives.cbegin() + hint;
+  const CPoint onHint = Kernel::Construct_projected_point_3()(*start, query);
+  return tree.closest_point_and_primitive(query, typename Tree::Point_and_primitive_id(onHint, start));
+}
+
 } // namespace
 
 struct SurfaceProjection::Impl
@@ -92,18 +109,7 @@ SurfaceProjection::~SurfaceProjection() = default;
 SurfacePoint SurfaceProjection::closestPoint(const Point3& p, int hintFace) const
 {
   const Impl& d = *Internals;
-  const CPoint query = toCgal(p);
-  TriangleTree::Point_and_primitive_id best;
-  if (hintFace >= 0 && hintFace < static_cast<int>(d.Triangles.size()))
-  {
-    const TriangleIterator hint = d.Triangles.cbegin() + hintFace;
-    const CPoint onHint = Kernel::Construct_projected_point_3()(*hint, query);
-    best = d.Tree.closest_point_and_primitive(query, TriangleTree::Point_and_primitive_id(onHint, hint));
-  }
-  else
-  {
-    best = d.Tree.closest_point_and_primitive(query);
-  }
+  const auto best = closestWithHint(d.Tree, d.Triangles, hintFace, toCgal(p));
   SurfacePoint result;
   result.Position = fromCgal(best.first);
   result.Face = static_cast<int>(best.second - d.Triangles.cbegin());
@@ -119,18 +125,7 @@ BoundaryPoint SurfaceProjection::closestBoundaryPoint(
     throw InvalidArgumentError("no boundary loop " + std::to_string(loop));
   }
   const Loop& l = *d.Loops[static_cast<std::size_t>(loop)];
-  const CPoint query = toCgal(p);
-  SegmentTree::Point_and_primitive_id best;
-  if (hintSegment >= 0 && hintSegment < static_cast<int>(l.Segments.size()))
-  {
-    const SegmentIterator hint = l.Segments.cbegin() + hintSegment;
-    const CPoint onHint = Kernel::Construct_projected_point_3()(*hint, query);
-    best = l.Tree.closest_point_and_primitive(query, SegmentTree::Point_and_primitive_id(onHint, hint));
-  }
-  else
-  {
-    best = l.Tree.closest_point_and_primitive(query);
-  }
+  const auto best = closestWithHint(l.Tree, l.Segments, hintSegment, toCgal(p));
   BoundaryPoint result;
   result.Position = fromCgal(best.first);
   result.Loop = loop;
