@@ -13,8 +13,11 @@
 #include "vtkCellTypes.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkGenericCell.h"
+#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImplicitFunction.h"
+#include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
@@ -157,23 +160,44 @@ VolumeDomain convertSurface(vtkPolyData* input)
   return result;
 }
 
-VolumeDomain convertTetrahedra(vtkUnstructuredGrid* input)
+// The cells of `input` of the given dimension (0 points, 1 lines, 2
+// faces, 3 solids), by id.
+std::vector<vtkIdType> cellsOfDimension(vtkUnstructuredGrid* input, int dimension)
 {
-  const vtkIdType numberOfCells = input->GetNumberOfCells();
+  std::vector<vtkIdType> cells;
+  vtkNew<vtkGenericCell> cell; // VTK 9.1 has no vtkCellTypes::GetDimension
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    input->GetCell(c, cell);
+    if (cell->GetCellDimension() == dimension)
+    {
+      cells.push_back(c);
+    }
+  }
+  return cells;
+}
+
+// The solid cells `solids` of `input`, which must be tetrahedra. Cells of
+// lower dimension are not part of it: mesh generators (Gmsh, Netgen, ...)
+// write their boundary triangles, edges and corner points beside the
+// tetrahedra, and these bound or subdivide the solid without adding to it.
+VolumeDomain convertTetrahedra(vtkUnstructuredGrid* input, const std::vector<vtkIdType>& solids)
+{
   const vtkIdType numberOfPoints = input->GetNumberOfPoints();
-  if (numberOfCells == 0 || numberOfPoints == 0)
+  if (solids.empty() || numberOfPoints == 0)
   {
     throw cvt::InvalidDomainError("the domain is empty: a tetrahedral mesh needs VTK_TETRA cells");
   }
   std::vector<char> used(static_cast<std::size_t>(numberOfPoints), 0);
-  for (vtkIdType c = 0; c < numberOfCells; ++c)
+  for (vtkIdType c : solids)
   {
     const int type = input->GetCellType(c);
     if (type != VTK_TETRA)
     {
       std::ostringstream msg;
-      msg << "a tetrahedral mesh domain may only have tetrahedra (VTK_TETRA), but cell " << c
-          << " is a " << vtkCellTypes::GetClassNameFromTypeId(type)
+      msg << "a tetrahedral mesh domain may only have tetrahedra (VTK_TETRA) as 3D cells, but "
+             "cell "
+          << c << " is a " << vtkCellTypes::GetClassNameFromTypeId(type)
           << " (vtkDataSetTriangleFilter tetrahedralises other 3D cells)";
       throw cvt::InvalidDomainError(msg.str());
     }
@@ -196,20 +220,61 @@ VolumeDomain convertTetrahedra(vtkUnstructuredGrid* input)
   std::vector<cvt::Point3> vertices;
   std::vector<int> index;
   selectPoints(input->GetPoints(), used, result, vertices, index);
-  std::vector<cvt::Tetrahedron> tetrahedra(static_cast<std::size_t>(numberOfCells));
-  for (vtkIdType c = 0; c < numberOfCells; ++c)
+  std::vector<cvt::Tetrahedron> tetrahedra(solids.size());
+  for (std::size_t t = 0; t < solids.size(); ++t)
   {
     vtkIdType n;
     const vtkIdType* ids;
-    input->GetCellPoints(c, n, ids);
+    input->GetCellPoints(solids[t], n, ids);
     for (int k = 0; k < 4; ++k)
     {
-      tetrahedra[static_cast<std::size_t>(c)][k] = index[static_cast<std::size_t>(ids[k])];
+      tetrahedra[t][k] = index[static_cast<std::size_t>(ids[k])];
     }
   }
-  result.Domain = std::make_unique<cvt::PolyhedronDomain>(
-    cvt::PolyhedronDomain::fromTetrahedra(vertices, tetrahedra));
+  const vtkIdType skipped = input->GetNumberOfCells() - static_cast<vtkIdType>(solids.size());
+  try
+  {
+    result.Domain = std::make_unique<cvt::PolyhedronDomain>(
+      cvt::PolyhedronDomain::fromTetrahedra(vertices, tetrahedra));
+  }
+  catch (const cvt::InvalidDomainError& e)
+  {
+    if (skipped == 0)
+    {
+      throw;
+    }
+    // The Core numbers the tetrahedra it was given; say how to find them.
+    throw cvt::InvalidDomainError(std::string(e.what()) + " (tetrahedra numbered among the " +
+      std::to_string(solids.size()) + " tetrahedra only, without the grid's " +
+      std::to_string(skipped) + " lower-dimensional cells)");
+  }
   return result;
+}
+
+// A grid without solid cells whose faces may close a surface: its 2D cells
+// as a vtkPolyData on the same points (so point ids stay the grid's).
+vtkSmartPointer<vtkPolyData> facesOf(vtkUnstructuredGrid* input, const std::vector<vtkIdType>& faces)
+{
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->SetPoints(input->GetPoints());
+  vtkNew<vtkCellArray> polygons;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c : faces)
+  {
+    const int type = input->GetCellType(c);
+    if (type != VTK_TRIANGLE && type != VTK_QUAD && type != VTK_POLYGON)
+    {
+      std::ostringstream msg;
+      msg << "a surface given as a vtkUnstructuredGrid may only have triangles, quads or "
+             "polygons as 2D cells, but cell "
+          << c << " is a " << vtkCellTypes::GetClassNameFromTypeId(type);
+      throw cvt::InvalidDomainError(msg.str());
+    }
+    input->GetCellPoints(c, ids);
+    polygons->InsertNextCell(ids);
+  }
+  surface->SetPolys(polygons);
+  return surface;
 }
 
 } // namespace
@@ -287,7 +352,21 @@ VolumeDomain convertVolumeDomain(vtkDataObject* input)
 {
   if (auto* grid = vtkUnstructuredGrid::SafeDownCast(input))
   {
-    return convertTetrahedra(grid);
+    // The cells of the highest dimension are the domain: tetrahedra, else
+    // faces closing a surface; lower-dimensional ones (a mesher's boundary
+    // faces, edges, points) are left out.
+    const std::vector<vtkIdType> solids = cellsOfDimension(grid, 3);
+    if (!solids.empty() || grid->GetNumberOfCells() == 0)
+    {
+      return convertTetrahedra(grid, solids);
+    }
+    const std::vector<vtkIdType> faces = cellsOfDimension(grid, 2);
+    if (faces.empty())
+    {
+      throw cvt::InvalidDomainError("the domain grid has neither 3D cells (tetrahedra) nor 2D "
+                                    "cells (a closed surface), only lines or points");
+    }
+    return convertSurface(facesOf(grid, faces));
   }
   if (auto* surface = vtkPolyData::SafeDownCast(input))
   {

@@ -50,7 +50,10 @@ struct VolumeDomain
 };
 
 /// Reads a closed surface (vtkPolyData) or a tetrahedral mesh
-/// (vtkUnstructuredGrid whose cells are all VTK_TETRA).
+/// (vtkUnstructuredGrid whose 3D cells are all VTK_TETRA; its cells of lower
+/// dimension, boundary faces, edges and points as mesh generators write
+/// them, are left out; a grid without 3D cells is read as the closed
+/// surface of its 2D cells).
 VolumeDomain convertVolumeDomain(vtkDataObject* input);
 
 /// The density: rho = 1 when neither is given; the named point array of a

@@ -19,6 +19,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
+#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkPointData.h"
 #include "vtkSphere.h"
@@ -378,6 +379,56 @@ TEST(CVTFilterVolume, TetrahedralMeshWithInvertedTetrahedra)
   {
     EXPECT_EQ(p.second, 1) << "the cube is convex, site " << p.first;
   }
+}
+
+// A mesh generator's grid (Gmsh's VTK export, Netgen, ...) lists points,
+// edges and boundary triangles before the tetrahedra: the domain is the
+// tetrahedra, the same CVT as from the tetrahedra alone.
+TEST(CVTFilterVolume, LowerDimensionalCellsBesideTetrahedraAreLeftOut)
+{
+  vtkSmartPointer<vtkUnstructuredGrid> tetrahedra = boxTetrahedra(2);
+  auto annotated = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  annotated->SetPoints(tetrahedra->GetPoints());
+  const vtkIdType corner[1] = { 0 }, edge[2] = { 0, 1 }, face[3] = { 0, 1, 3 };
+  annotated->InsertNextCell(VTK_VERTEX, 1, corner);
+  annotated->InsertNextCell(VTK_LINE, 2, edge);
+  annotated->InsertNextCell(VTK_TRIANGLE, 3, face);
+  for (vtkIdType c = 0; c < tetrahedra->GetNumberOfCells(); ++c)
+  {
+    vtkNew<vtkIdList> ids;
+    tetrahedra->GetCellPoints(c, ids);
+    annotated->InsertNextCell(VTK_TETRA, ids);
+  }
+  vtkSmartPointer<vtkCVTFilter> plain = filterFor(tetrahedra, 30, 20);
+  vtkSmartPointer<vtkCVTFilter> mixed = filterFor(annotated, 30, 20);
+  run(plain);
+  run(mixed);
+  checkPolyhedra(mixed, 30, 1.0, 1.0, Validator::Ignore); // axis-aligned
+  vtkDataObject* a = plain->GetOutputDataObject(0);
+  vtkDataObject* b = mixed->GetOutputDataObject(0);
+  EXPECT_NEAR(sum(vtkDataSet::SafeDownCast(b)->GetCellData()->GetArray("Mass")), 1.0, 1e-12);
+  EXPECT_EQ(a->GetFieldData()->GetArray("Energy")->GetTuple1(0),
+    b->GetFieldData()->GetArray("Energy")->GetTuple1(0));
+}
+
+// A grid of only faces and lines (a mesher's surface mesh) is the closed
+// surface of its faces.
+TEST(CVTFilterVolume, GridOfBoundaryFacesIsAClosedSurface)
+{
+  vtkSmartPointer<vtkPolyData> box = boxSurface();
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  grid->SetPoints(box->GetPoints());
+  const vtkIdType edge[2] = { 0, 1 };
+  grid->InsertNextCell(VTK_LINE, 2, edge);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < box->GetNumberOfCells(); ++c)
+  {
+    box->GetCellPoints(c, ids);
+    grid->InsertNextCell(ids->GetNumberOfIds() == 4 ? VTK_QUAD : VTK_POLYGON, ids);
+  }
+  vtkSmartPointer<vtkCVTFilter> f = filterFor(grid, 30, 20);
+  run(f);
+  checkPolyhedra(f, 30, 1.0, 1.0, Validator::Ignore); // axis-aligned
 }
 
 TEST(CVTFilterVolume, DensityArrayOnTetrahedra)

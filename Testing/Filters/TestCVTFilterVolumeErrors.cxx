@@ -205,11 +205,26 @@ TEST(CVTFilterVolumeErrors, OtherCellTypes)
   vtkSmartPointer<vtkUnstructuredGrid> hexahedron =
     mesh(cubeCorners, { { 0, 1, 3, 2, 4, 5, 7, 6 } }, { VTK_HEXAHEDRON });
   expectFailure(filterFor(hexahedron), { "VTK_TETRA", "cell 0", "Hexahedron" });
-  // Tetrahedra with a boundary triangle, as mesh files often carry.
-  vtkSmartPointer<vtkUnstructuredGrid> mixed = mesh(
-    { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } }, { { 0, 1, 2, 3 }, { 0, 1, 2 } },
-    { VTK_TETRA, VTK_TRIANGLE });
-  expectFailure(filterFor(mixed), { "VTK_TETRA", "cell 1", "Triangle" });
+  // Boundary cells beside the 3D cells are left out; a hexahedron among
+  // them is still named, by its cell id.
+  vtkSmartPointer<vtkUnstructuredGrid> mixed = mesh(cubeCorners,
+    { { 0, 1, 2 }, { 0, 1, 3, 2, 4, 5, 7, 6 } }, { VTK_TRIANGLE, VTK_HEXAHEDRON });
+  expectFailure(filterFor(mixed), { "VTK_TETRA", "cell 1", "Hexahedron" });
+  // Only lines and points: nothing bounds a volume.
+  vtkSmartPointer<vtkUnstructuredGrid> wires =
+    mesh(cubeCorners, { { 0 }, { 0, 1 }, { 1, 3 } }, { VTK_VERTEX, VTK_LINE, VTK_LINE });
+  expectFailure(filterFor(wires), { "neither 3D cells", "only lines or points" });
+}
+
+TEST(CVTFilterVolumeErrors, DegenerateTetrahedronBesideBoundaryCells)
+{
+  // The Core numbers the tetrahedra without the lower-dimensional cells
+  // before them; the message says so.
+  vtkSmartPointer<vtkUnstructuredGrid> grid = mesh(
+    { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, 1, 0 } },
+    { { 0, 1 }, { 0, 1, 2, 3 }, { 0, 1, 4, 2 } }, { VTK_LINE, VTK_TETRA, VTK_TETRA });
+  expectFailure(filterFor(grid), { "degenerate", "tetrahedron 1", "among the 2 tetrahedra only",
+                                   "1 lower-dimensional cells" });
 }
 
 TEST(CVTFilterVolumeErrors, EmptyTetrahedralMesh)
