@@ -347,10 +347,26 @@ PlanarDomain convertPlanarDomain(vtkPolyData* input, bool keepTriangulation, boo
 
   if (result.FromMesh)
   {
-    if (input->GetNumberOfLines() > 0)
+    // Lines along the mesh's own edges (a mesher's boundary and interface
+    // curves, as Gmsh writes them beside the triangles) add nothing to the
+    // region and are left out; a line off the mesh would be a loop of its own.
+    auto lineIt = vtk::TakeSmartPointer(input->GetLines()->NewIterator());
+    for (lineIt->GoToFirstCell(); !lineIt->IsDoneWithTraversal(); lineIt->GoToNextCell())
     {
-      throw cvt::InvalidDomainError(
-        "the domain mixes a polygon mesh with line loops; give one or the other");
+      vtkIdType n;
+      const vtkIdType* cell;
+      lineIt->GetCurrentCell(n, cell);
+      for (vtkIdType k = 0; k + 1 < n; ++k)
+      {
+        if (cell[k] != cell[k + 1] && !edgeUse.count(makeEdge(cell[k], cell[k + 1])))
+        {
+          std::ostringstream msg;
+          msg << "the domain mixes a polygon mesh with line loops (line cell "
+              << lineIt->GetCurrentCellId() << "'s segment (" << cell[k] << ", " << cell[k + 1]
+              << ") is not an edge of the mesh); give one or the other";
+          throw cvt::InvalidDomainError(msg.str());
+        }
+      }
     }
     std::vector<Edge> boundary;
     for (const auto& e : edgeUse)

@@ -426,6 +426,46 @@ TEST(CVTFilter, TriangleMeshDomain)
   checkConsistentOutputs(f, 25, 1.0);
 }
 
+// A mesher's 2D mesh (Gmsh's VTK export) carries its boundary curves as
+// lines and its corners as vertices beside the triangles: they lie on the
+// mesh's edges, so the domain and the CVT are those of the triangles alone,
+// with or without a density array.
+TEST(CVTFilter, TriangleMeshWithItsBoundaryLinesIsTheSameDomain)
+{
+  const int m = 4;
+  vtkSmartPointer<vtkPolyData> plain = squareMesh(m);
+  auto annotated = vtkSmartPointer<vtkPolyData>::New();
+  annotated->DeepCopy(plain);
+  vtkNew<vtkCellArray> lines, verts;
+  std::vector<vtkIdType> bottom; // the bottom side as one polyline
+  for (int i = 0; i <= m; ++i)
+  {
+    bottom.push_back(i);
+  }
+  lines->InsertNextCell(static_cast<vtkIdType>(bottom.size()), bottom.data());
+  const vtkIdType diagonal[2] = { 0, m + 2 }, corner[1] = { 0 }; // an inner edge, a corner
+  lines->InsertNextCell(2, diagonal);
+  verts->InsertNextCell(1, corner);
+  annotated->SetLines(lines);
+  annotated->SetVerts(verts);
+  for (const char* density : { "", "rho" })
+  {
+    vtkNew<vtkCVTFilter> a, b;
+    for (vtkCVTFilter* f : { a.Get(), b.Get() })
+    {
+      f->SetNumberOfSites(12);
+      f->SetMaximumNumberOfIterations(10);
+      f->SetDensityArrayName(density);
+    }
+    a->SetInputData(plain);
+    b->SetInputData(annotated);
+    run(a);
+    run(b);
+    checkConsistentOutputs(b, 12, *density ? 1.5 : 1.0);
+    EXPECT_EQ(fieldNumber(cellsOf(a), "Energy"), fieldNumber(cellsOf(b), "Energy")) << density;
+  }
+}
+
 TEST(CVTFilter, DensityArrayOnATriangleMesh)
 {
   // rho = 1 + x on [0,1]^2: total mass 1.5 exactly.

@@ -306,3 +306,19 @@ TEST(CVTFilterErrors, CellReferringToAMissingPoint)
   domain->SetPolys(polys);
   expectFailure(filterFor(domain), { "point 7" });
 }
+
+TEST(CVTFilterErrors, PolygonMeshWithALineOffItsEdges)
+{
+  // Two triangles of a square mesh and a line that is no edge of theirs
+  // (a loop of its own, or a mistake): refused, naming the line.
+  vtkSmartPointer<vtkPolyData> domain =
+    points({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0.5, 0.2, 0 } });
+  vtkNew<vtkCellArray> polys, lines;
+  const vtkIdType t1[3] = { 0, 1, 2 }, t2[3] = { 0, 2, 3 }, line[3] = { 0, 1, 4 };
+  polys->InsertNextCell(3, t1);
+  polys->InsertNextCell(3, t2);
+  lines->InsertNextCell(3, line);
+  domain->SetPolys(polys);
+  domain->SetLines(lines);
+  expectFailure(filterFor(domain), { "segment (1, 4) is not an edge of the mesh" });
+}
