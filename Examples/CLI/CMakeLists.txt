@@ -12,6 +12,7 @@ add_executable(cvt
   PLYHeader.cxx
   ProgressBar.cxx
   VTKMessages.cxx
+  vtkCVTMSHReader.cxx
   vtkCVTOFFReader.cxx)
 target_link_libraries(cvt PRIVATE
   vtkCVT::FiltersCVT VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel

@@ -206,9 +206,9 @@ std::string helpText(Command command)
     case Command::Polygon:
       return "cvt polygon: centroidal Voronoi tessellation of a planar domain\n\n"
              "Usage: cvt polygon [options] DOMAIN\n\n"
-             "DOMAIN is a file (.vtp .vtu .vtk .stl .obj .ply .off) holding polygons or closed\n"
-             "polylines in one plane (a loop inside another is a hole), or a triangle mesh in\n"
-             "one plane. The cells are written as polygons (.vtp) with the cell arrays\n"
+             "DOMAIN is a file (.vtp .vtu .vtk .stl .obj .ply .off .msh) holding polygons or\n"
+             "closed polylines in one plane (a loop inside another is a hole), or a triangle\n"
+             "mesh in one plane (a mesher's boundary lines on its edges are left out). The cells are written as polygons (.vtp) with the cell arrays\n"
              "SiteId, Mass, Centroid and Energy.\n\n" +
         options +
         "\nExample:\n  cvt polygon -n 2000 -o cells.vtp --history history.csv octagon.vtp\n";
@@ -216,12 +216,13 @@ std::string helpText(Command command)
       return "cvt volume: centroidal Voronoi tessellation of a 3D volume\n\n"
              "Usage: cvt volume [options] DOMAIN\n\n"
              "DOMAIN is a closed triangle surface (.stl .obj .ply .off .vtp) or a tetrahedral\n"
-             "mesh (.vtu). The cells are written as polyhedra (.vtu).\n\n" +
+             "mesh (.vtu .vtk .msh; boundary faces, lines and points beside the tetrahedra\n"
+             "are left out). The cells are written as polyhedra (.vtu).\n\n" +
         options + "\nExample:\n  cvt volume -n 500 -o cells.vtu bunny.off\n";
     case Command::Surface:
       return "cvt surface: remesh a triangle surface by a constrained CVT\n\n"
              "Usage: cvt surface [options] SURFACE\n\n"
-             "SURFACE is a triangle mesh (.stl .obj .ply .off .vtp .vtu .vtk). The sites move on\n"
+             "SURFACE is a triangle mesh (.stl .obj .ply .off .vtp .vtu .vtk .msh). The sites move on\n"
              "the surface; the output (.vtp) is the remeshed surface: triangles on the sites,\n"
              "point data Mass. Boundary loops keep sites (holes survive).\n\n" +
         options + "\nExample:\n  cvt surface -n 2000 -o remesh.vtp bunny.off\n";
@@ -239,7 +240,8 @@ std::string helpText(Command command)
          "  cvt volume  [options] DOMAIN    a 3D volume (closed surface or tetrahedral mesh)\n"
          "  cvt surface [options] SURFACE   remesh a triangle surface\n"
          "  cvt COMMAND --help              the options of a command\n\n"
-         "Input files: .vtp .vtu (VTK XML), .vtk (legacy VTK), .stl, .obj, .ply, .off.\n\n" +
+         "Input files: .vtp .vtu (VTK XML), .vtk (legacy VTK), .stl, .obj, .ply, .off,\n"
+         "                  .msh (Gmsh, ASCII 2.2 and 4.1).\n\n" +
     options +
     "\nExit status: 0 done (also when the iteration budget ran out: see the summary),\n"
     "1 the computation or writing failed, 2 a bad command line or an unreadable input\n"

@@ -2,6 +2,7 @@
 
 #include "PLYHeader.h"
 #include "VTKMessages.h"
+#include "vtkCVTMSHReader.h"
 #include "vtkCVTOFFReader.h"
 
 #include "vtkAlgorithm.h"
@@ -94,6 +95,12 @@ vtkSmartPointer<vtkAlgorithm> makeReader(const std::string& path, const std::str
     reader->SetFileName(path.c_str());
     return reader;
   }
+  if (extension == ".msh")
+  {
+    auto reader = vtkSmartPointer<vtkCVTMSHReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
   return nullptr;
 }
 
@@ -155,7 +162,7 @@ vtkSmartPointer<vtkPointSet> readPointSet(const std::string& path)
   if (!reader)
   {
     throw InputError("cannot read '" + path + "': unknown file kind '" + extension +
-      "' (cvt reads .vtp .vtu .vtk .stl .obj .ply .off)");
+      "' (cvt reads .vtp .vtu .vtk .stl .obj .ply .off .msh)");
   }
   if (extension == ".ply")
   {

@@ -21,7 +21,8 @@ from vtkmodules.vtkFiltersCore import vtkMassProperties
 from vtkmodules.vtkIOGeometry import vtkOBJWriter, vtkSTLWriter
 from vtkmodules.vtkIOLegacy import vtkPolyDataWriter, vtkUnstructuredGridWriter
 from vtkmodules.vtkIOPLY import vtkPLYWriter
-from vtkmodules.vtkCommonDataModel import VTK_POLYHEDRON, VTK_TETRA, vtkUnstructuredGrid
+from vtkmodules.vtkCommonDataModel import (VTK_LINE, VTK_POLYHEDRON, VTK_TETRA, VTK_TRIANGLE,
+                                           VTK_VERTEX, vtkUnstructuredGrid)
 from vtkmodules.vtkIOXML import (vtkXMLPolyDataReader, vtkXMLPolyDataWriter,
                                  vtkXMLUnstructuredGridReader)
 
@@ -374,6 +375,119 @@ class Runs(unittest.TestCase):
                 self.assertEqual(triangles_off_the_faces(remesh), 0)
             else:
                 self.assertGreater(triangles_off_the_faces(remesh), 0)
+
+
+def read_grid(name):
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName(path(name))
+    reader.Update()
+    return reader.GetOutput()
+
+
+# The unit cube as 5 tetrahedra on corners k = (x, y, z) = (k & 1, k >> 1 & 1, k >> 2 & 1).
+CUBE_TETS = ((0, 1, 2, 4), (1, 3, 2, 7), (1, 4, 5, 7), (2, 4, 7, 6), (1, 2, 4, 7))
+
+
+class MeshGeneratorFiles(unittest.TestCase):
+    """Meshes as Gmsh writes them: its .msh format (ASCII 2.2 and 4.1) and
+    its legacy .vtk export, which list corner points, boundary lines and
+    boundary triangles beside the triangles or tetrahedra of the domain."""
+
+    def cube_msh41(self, name):
+        # Gmsh's layout: $Entities (skipped), nodes in blocks with sparse
+        # tags, elements in blocks per entity and type (points, a line, a
+        # boundary triangle, then the tetrahedra).
+        tag = lambda k: 10 + 3 * k
+        lines = ["$MeshFormat", "4.1 0 8", "$EndMeshFormat",
+                 "$Entities", "1 0 0 1", "1 0 0 0 0", "1 0 0 0 1 1 1 0 0", "$EndEntities",
+                 "$Nodes", "2 8 10 31", "0 1 0 3"] + [str(tag(k)) for k in range(3)] + \
+                ["%d %d %d" % (k & 1, k >> 1 & 1, k >> 2 & 1) for k in range(3)] + \
+                ["3 1 0 5"] + [str(tag(k)) for k in range(3, 8)] + \
+                ["%d %d %d" % (k & 1, k >> 1 & 1, k >> 2 & 1) for k in range(3, 8)] + \
+                ["$EndNodes", "$Elements", "4 9 1 9",
+                 "0 1 15 2", "1 %d" % tag(0), "2 %d" % tag(1),
+                 "1 1 1 1", "3 %d %d" % (tag(0), tag(1)),
+                 "2 1 2 1", "4 %d %d %d" % (tag(0), tag(1), tag(2)),
+                 "3 1 4 5"] + ["%d %s" % (5 + i, " ".join(str(tag(k)) for k in t))
+                               for i, t in enumerate(CUBE_TETS)] + ["$EndElements"]
+        with open(path(name), "w") as f:
+            f.write("\n".join(lines) + "\n")
+        return path(name)
+
+    def test_msh41_tetrahedra(self):
+        cube = self.cube_msh41("cube41.msh")
+        r = run("volume", "-q", "-n", "20", "-i", "10", "-o", path("cube41.vtu"), cube)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertAlmostEqual(mass_sum(read_grid("cube41.vtu")), 1.0, delta=1e-9)
+
+    def test_msh22_planar_triangles(self):
+        # The unit square: 2 triangles, its 4 sides as lines, a physical name.
+        square = path("square22.msh")
+        with open(square, "w") as f:
+            f.write("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n"
+                    "$PhysicalNames\n1\n2 1 \"plate\"\n$EndPhysicalNames\n"
+                    "$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n$EndNodes\n"
+                    "$Elements\n6\n1 1 2 0 1 1 2\n2 1 2 0 2 2 3\n3 1 2 0 3 3 4\n"
+                    "4 1 2 0 4 4 1\n5 2 2 1 1 1 2 3\n6 2 2 1 1 1 3 4\n$EndElements\n")
+        r = run("polygon", "-q", "-n", "12", "-i", "20", "-o", path("square22.vtp"), square)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertAlmostEqual(mass_sum(read_cells("square22.vtp")), 1.0, delta=1e-12)
+
+    def test_vtk_export_with_boundary_cells(self):
+        # Gmsh's .vtk export: points, lines and triangles before the tetrahedra.
+        grid = vtkUnstructuredGrid()
+        corners = vtkPoints()
+        for k in range(8):
+            corners.InsertNextPoint(k & 1, (k >> 1) & 1, (k >> 2) & 1)
+        grid.SetPoints(corners)
+        grid.InsertNextCell(VTK_VERTEX, 1, (0,))
+        grid.InsertNextCell(VTK_LINE, 2, (0, 1))
+        grid.InsertNextCell(VTK_TRIANGLE, 3, (0, 1, 2))
+        for tet in CUBE_TETS:
+            grid.InsertNextCell(VTK_TETRA, 4, tet)
+        tets = write(vtkUnstructuredGridWriter, grid, "gmsh_like_cube.vtk")
+        r = run("volume", "-q", "-n", "20", "-i", "10", "-o", path("gmsh_like_cube.vtu"), tets)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertAlmostEqual(mass_sum(read_grid("gmsh_like_cube.vtu")), 1.0, delta=1e-9)
+        # The planar analogue: the unit square's triangles with its sides as lines.
+        square = vtkUnstructuredGrid()
+        square.SetPoints(corners)
+        for line in ((0, 1), (1, 3), (3, 2), (2, 0)):
+            square.InsertNextCell(VTK_LINE, 2, line)
+        for tri in ((0, 1, 3), (0, 3, 2)):
+            square.InsertNextCell(VTK_TRIANGLE, 3, tri)
+        plate = write(vtkUnstructuredGridWriter, square, "gmsh_like_square.vtk")
+        r = run("polygon", "-q", "-n", "12", "-i", "20", "-o", path("gmsh_like_square.vtp"), plate)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertAlmostEqual(mass_sum(read_cells("gmsh_like_square.vtp")), 1.0, delta=1e-12)
+
+    def test_unreadable_msh(self):
+        def msh(name, text):
+            with open(path(name), "w") as f:
+                f.write(text)
+            return path(name)
+        fmt = "$MeshFormat\n%s\n$EndMeshFormat\n"
+        nodes = "$Nodes\n4\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n$EndNodes\n"
+        cases = [
+            (msh("binary.msh", fmt % "4.1 1 8"), "binary .msh"),
+            (msh("v40.msh", fmt % "4 0 8"), "version 4 is not supported"),
+            (msh("nota.msh", "solid cube\n"), "line 1", "not a Gmsh .msh file"),
+            (msh("order2.msh", fmt % "2.2 0 8" + nodes +
+                 "$Elements\n1\n1 11 0 1 2 3 4 1 2 3 4 1 2\n$EndElements\n"),
+             "line 13", "element type 11 (a 10-node second-order tetrahedron)", "-order 1"),
+            (msh("unknown_node.msh", fmt % "2.2 0 8" + nodes +
+                 "$Elements\n1\n1 4 0 1 2 3 9\n$EndElements\n"),
+             "element 1 uses node 9"),
+            (msh("short_nodes.msh", fmt % "2.2 0 8" + "$Nodes\n5\n1 0 0 0\n2 1 0 0\n$EndNodes\n"),
+             "line 8", "expected a node line"),
+            (msh("no_elements.msh", fmt % "2.2 0 8" + nodes), "no $Elements section"),
+        ]
+        for file, *words in cases:
+            r = run("volume", "-q", "-n", "5", "-o", path("bad.vtu"), file)
+            self.assertEqual(r.returncode, 2, file + ": " + r.stdout + r.stderr)
+            for w in words:
+                self.assertIn(w, r.stderr, file)
+            self.assertIn(os.path.basename(file), r.stderr)
 
 
 class BadInput(unittest.TestCase):
