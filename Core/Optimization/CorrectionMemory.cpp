@@ -8,6 +8,8 @@
 
 namespace cvt
 {
+static_assert(__STDCPP_DEFAULT_NEW_ALIGNMENT__ >= 16,
+  "CorrectionMemory's aligned vector views need 16-byte aligned operator new");
 
 CorrectionMemory::CorrectionMemory(int capacity, Eigen::Index n)
   : Capacity(capacity)

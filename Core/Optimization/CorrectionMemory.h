@@ -44,9 +44,10 @@ public:
     Newest = Capacity - 1;
   }
 
-  /// A vector of the ring (size n, a view into the memory's storage).
-  using Vector = Eigen::Map<Eigen::VectorXd>;
-  using ConstVector = Eigen::Map<const Eigen::VectorXd>;
+  /// A vector of the ring (size n, a view into the memory's storage; 16-byte
+  /// aligned, as an Eigen::VectorXd, so that the two-loop's loads are too).
+  using Vector = Eigen::Map<Eigen::VectorXd, Eigen::Aligned16>;
+  using ConstVector = Eigen::Map<const Eigen::VectorXd, Eigen::Aligned16>;
 
   /// Storage for the next pair, to be filled by the caller; it overwrites
   /// the oldest pair once the memory is full, and joins the memory only
@@ -82,7 +83,8 @@ private:
   Eigen::Index N;
   int Count = 0;
   int Newest;
-  // Distance between vectors: n rounded up to whole cache lines.
+  // Distance between vectors: n rounded up to whole cache lines (the
+  // storage starts 16-byte aligned: operator new, or a 2 MB mapping).
   std::size_t Stride;
   HugePageVector<double> Storage;
   std::vector<double> Rho;
