@@ -39,9 +39,10 @@ if (VTKCVT_BUILD_FILTERS)
   endif ()
   find_package(VTK 9.1 REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel
+    FiltersGeneral # the module's vtkDataSetTriangleFilter; tests' vtkCellValidator
     WrappingPythonCore Python
     OPTIONAL_COMPONENTS
-    FiltersGeneral FiltersSources # tests (vtkCellValidator, vtkSphereSource)
+    FiltersSources # tests (vtkSphereSource)
     IOXML IOLegacy IOImage IOGeometry IOPLY FiltersGeometry RenderingCore RenderingOpenGL2 RenderingAnnotation
     RenderingFreeType InteractionStyle)
   vtk_module_scan(

@@ -11,6 +11,7 @@
 #include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkCellTypes.h"
+#include "vtkDataSetTriangleFilter.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkGenericCell.h"
@@ -27,6 +28,7 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <numeric>
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -251,6 +253,61 @@ VolumeDomain convertTetrahedra(vtkUnstructuredGrid* input, const std::vector<vtk
   return result;
 }
 
+bool allTetrahedra(vtkUnstructuredGrid* input, const std::vector<vtkIdType>& solids)
+{
+  return std::all_of(solids.begin(), solids.end(),
+    [input](vtkIdType c) { return input->GetCellType(c) == VTK_TETRA; });
+}
+
+// The solid cells `solids` of `input` cut into tetrahedra on the same
+// points, when all are linear (hexahedra, voxels, wedges, pyramids,
+// pentagonal and hexagonal prisms, tetrahedra). vtkDataSetTriangleFilter's
+// ordered triangulation splits each cell by its point ids, so the two cells
+// beside a shared quadrilateral face split it along the same diagonal and
+// the tetrahedra conform. Other 3D cells (quadratic, polyhedra) are named.
+vtkSmartPointer<vtkUnstructuredGrid> tetrahedralise(
+  vtkUnstructuredGrid* input, const std::vector<vtkIdType>& solids)
+{
+  auto cells = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  cells->SetPoints(input->GetPoints());
+  cells->Allocate(static_cast<vtkIdType>(solids.size()));
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c : solids)
+  {
+    const int type = input->GetCellType(c);
+    if (type != VTK_TETRA && type != VTK_HEXAHEDRON && type != VTK_VOXEL && type != VTK_WEDGE &&
+      type != VTK_PYRAMID && type != VTK_PENTAGONAL_PRISM && type != VTK_HEXAGONAL_PRISM)
+    {
+      std::ostringstream msg;
+      msg << "a volume mesh domain may only have linear 3D cells (tetrahedra, hexahedra, "
+             "wedges, pyramids, prisms), but cell "
+          << c << " is a " << vtkCellTypes::GetClassNameFromTypeId(type)
+          << " (vtkDataSetTriangleFilter tetrahedralises other 3D cells)";
+      throw cvt::InvalidDomainError(msg.str());
+    }
+    input->GetCellPoints(c, ids);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      checkPointId(ids->GetId(k), input->GetNumberOfPoints(), c);
+    }
+    cells->InsertNextCell(type, ids);
+  }
+  vtkNew<vtkDataSetTriangleFilter> split;
+  split->SetInputData(cells);
+  split->TetrahedraOnlyOn();
+  split->Update();
+  vtkUnstructuredGrid* tetrahedra = split->GetOutput();
+  if (tetrahedra->GetNumberOfPoints() != input->GetNumberOfPoints())
+  {
+    throw cvt::InvalidDomainError("the 3D cells could not be cut into tetrahedra on their own "
+                                  "points");
+  }
+  // The same points: VolumeDomain::PointIds and a density array keep their ids.
+  auto result = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  result->ShallowCopy(tetrahedra);
+  return result;
+}
+
 // A grid without solid cells whose faces may close a surface: its 2D cells
 // as a vtkPolyData on the same points (so point ids stay the grid's).
 vtkSmartPointer<vtkPolyData> facesOf(vtkUnstructuredGrid* input, const std::vector<vtkIdType>& faces)
@@ -356,6 +413,13 @@ VolumeDomain convertVolumeDomain(vtkDataObject* input)
     // faces closing a surface; lower-dimensional ones (a mesher's boundary
     // faces, edges, points) are left out.
     const std::vector<vtkIdType> solids = cellsOfDimension(grid, 3);
+    if (!solids.empty() && !allTetrahedra(grid, solids))
+    {
+      vtkSmartPointer<vtkUnstructuredGrid> tetrahedra = tetrahedralise(grid, solids);
+      std::vector<vtkIdType> all(static_cast<std::size_t>(tetrahedra->GetNumberOfCells()));
+      std::iota(all.begin(), all.end(), vtkIdType(0));
+      return convertTetrahedra(tetrahedra, all);
+    }
     if (!solids.empty() || grid->GetNumberOfCells() == 0)
     {
       return convertTetrahedra(grid, solids);

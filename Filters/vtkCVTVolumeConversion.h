@@ -50,7 +50,8 @@ struct VolumeDomain
 };
 
 /// Reads a closed surface (vtkPolyData) or a tetrahedral mesh
-/// (vtkUnstructuredGrid whose 3D cells are all VTK_TETRA; its cells of lower
+/// (vtkUnstructuredGrid of linear 3D cells, other than tetrahedra cut into
+/// conforming tetrahedra by vtkDataSetTriangleFilter; its cells of lower
 /// dimension, boundary faces, edges and points as mesh generators write
 /// them, are left out; a grid without 3D cells is read as the closed
 /// surface of its 2D cells).

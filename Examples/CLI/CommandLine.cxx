@@ -216,8 +216,9 @@ std::string helpText(Command command)
       return "cvt volume: centroidal Voronoi tessellation of a 3D volume\n\n"
              "Usage: cvt volume [options] DOMAIN\n\n"
              "DOMAIN is a closed triangle surface (.stl .obj .ply .off .vtp) or a tetrahedral\n"
-             "mesh (.vtu .vtk .msh; boundary faces, lines and points beside the tetrahedra\n"
-             "are left out). The cells are written as polyhedra (.vtu).\n\n" +
+             "mesh (.vtu .vtk .msh; hexahedra, wedges and pyramids are cut into tetrahedra,\n"
+             "boundary faces, lines and points beside them left out). The cells are\n"
+             "written as polyhedra (.vtu).\n\n" +
         options + "\nExample:\n  cvt volume -n 500 -o cells.vtu bunny.off\n";
     case Command::Surface:
       return "cvt surface: remesh a triangle surface by a constrained CVT\n\n"

@@ -433,6 +433,18 @@ class MeshGeneratorFiles(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertAlmostEqual(mass_sum(read_cells("square22.vtp")), 1.0, delta=1e-12)
 
+    def test_msh22_hexahedron(self):
+        # Gmsh orders a hexahedron's nodes as VTK does; it is cut into tetrahedra.
+        cube = path("hex22.msh")
+        with open(cube, "w") as f:
+            f.write("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n8\n" +
+                    "".join("%d %d %d %d\n" % (k + 1, k & 1, k >> 1 & 1, k >> 2 & 1)
+                            for k in range(8)) +
+                    "$EndNodes\n$Elements\n1\n1 5 2 0 1 1 2 4 3 5 6 8 7\n$EndElements\n")
+        r = run("volume", "-q", "-n", "20", "-i", "10", "-o", path("hex22.vtu"), cube)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertAlmostEqual(mass_sum(read_grid("hex22.vtu")), 1.0, delta=1e-9)
+
     def test_vtk_export_with_boundary_cells(self):
         # Gmsh's .vtk export: points, lines and triangles before the tetrahedra.
         grid = vtkUnstructuredGrid()

@@ -411,6 +411,39 @@ TEST(CVTFilterVolume, LowerDimensionalCellsBesideTetrahedraAreLeftOut)
     b->GetFieldData()->GetArray("Energy")->GetTuple1(0));
 }
 
+// Hexahedra and wedges (extruded and structured meshes) are cut into
+// tetrahedra that conform across their shared faces: the box [0,2]x[0,1]^2
+// as a hexahedron beside two wedges, a quadrilateral face shared by the
+// hexahedron and a wedge; every polyhedron is checked, and the masses add
+// up to the box's volume 2.
+TEST(CVTFilterVolume, HexahedraAndWedgesAreCutIntoTetrahedra)
+{
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (int z = 0; z <= 1; ++z) // id = 6 z + 3 y + x
+  {
+    for (int y = 0; y <= 1; ++y)
+    {
+      for (int x = 0; x <= 2; ++x)
+      {
+        points->InsertNextPoint(x, y, z);
+      }
+    }
+  }
+  grid->SetPoints(points);
+  const vtkIdType hexahedron[8] = { 0, 1, 4, 3, 6, 7, 10, 9 };
+  const vtkIdType wedge1[6] = { 1, 5, 2, 7, 11, 8 }, wedge2[6] = { 1, 4, 5, 7, 10, 11 };
+  const vtkIdType face[4] = { 0, 1, 4, 3 };
+  grid->InsertNextCell(VTK_QUAD, 4, face); // a boundary face, left out
+  grid->InsertNextCell(VTK_HEXAHEDRON, 8, hexahedron);
+  grid->InsertNextCell(VTK_WEDGE, 6, wedge1);
+  grid->InsertNextCell(VTK_WEDGE, 6, wedge2);
+  vtkSmartPointer<vtkCVTFilter> f = filterFor(grid, 30, 20);
+  run(f);
+  checkPolyhedra(f, 30, 2.0, 2.0, Validator::Ignore); // axis-aligned
+}
+
 // A grid of only faces and lines (a mesher's surface mesh) is the closed
 // surface of its faces.
 TEST(CVTFilterVolume, GridOfBoundaryFacesIsAClosedSurface)

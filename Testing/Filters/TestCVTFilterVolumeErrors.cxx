@@ -202,14 +202,14 @@ TEST(CVTFilterVolumeErrors, DegenerateTetrahedron)
 
 TEST(CVTFilterVolumeErrors, OtherCellTypes)
 {
-  vtkSmartPointer<vtkUnstructuredGrid> hexahedron =
-    mesh(cubeCorners, { { 0, 1, 3, 2, 4, 5, 7, 6 } }, { VTK_HEXAHEDRON });
-  expectFailure(filterFor(hexahedron), { "VTK_TETRA", "cell 0", "Hexahedron" });
-  // Boundary cells beside the 3D cells are left out; a hexahedron among
-  // them is still named, by its cell id.
-  vtkSmartPointer<vtkUnstructuredGrid> mixed = mesh(cubeCorners,
-    { { 0, 1, 2 }, { 0, 1, 3, 2, 4, 5, 7, 6 } }, { VTK_TRIANGLE, VTK_HEXAHEDRON });
-  expectFailure(filterFor(mixed), { "VTK_TETRA", "cell 1", "Hexahedron" });
+  // Linear 3D cells are cut into tetrahedra (TestCVTFilterVolume); others,
+  // here a quadratic tetrahedron after a boundary triangle, are named by id.
+  std::vector<std::array<double, 3>> nodes = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 },
+    { 0.5, 0, 0 }, { 0.5, 0.5, 0 }, { 0, 0.5, 0 }, { 0, 0, 0.5 }, { 0.5, 0, 0.5 }, { 0, 0.5, 0.5 } };
+  vtkSmartPointer<vtkUnstructuredGrid> quadratic =
+    mesh(nodes, { { 0, 1, 2 }, { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9 } },
+      { VTK_TRIANGLE, VTK_QUADRATIC_TETRA });
+  expectFailure(filterFor(quadratic), { "linear 3D cells", "cell 1", "QuadraticTetra" });
   // Only lines and points: nothing bounds a volume.
   vtkSmartPointer<vtkUnstructuredGrid> wires =
     mesh(cubeCorners, { { 0 }, { 0, 1 }, { 1, 3 } }, { VTK_VERTEX, VTK_LINE, VTK_LINE });
