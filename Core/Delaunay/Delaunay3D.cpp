@@ -1038,6 +1038,18 @@ bool Delaunay3D::isValid() const
   return Internals->Valid && Internals->T.is_valid(false);
 }
 
+// Measured (BENCHMARKS.md, "The repair limit"; cvt_benchmark_volumecvt 2000
+// --case threshold, best CPU time of 7, every site offset by a random
+// fraction of the spacing, from random and from optimized sites): the
+// Delaunay update rebuilt costs 10-11 ms, repaired 6.6 ms at 8 blamed
+// sites, 10.2-11.2 ms at 14-16, 18-21 ms at 34-46, 33-41 ms at 140: the
+// costs cross at ~15 blamed sites of 2000, n / 128 (it was n / 20). The
+// floor of 8 keeps repairs of a few jumps in small diagrams (a few ms).
+std::size_t Delaunay3D::defaultRepairLimit(Eigen::Index sites)
+{
+  return std::max<std::size_t>(8, static_cast<std::size_t>(sites / 128));
+}
+
 Delaunay3D::Update Delaunay3D::update(const Eigen::VectorXd& sites)
 {
   if (sites.size() % 3 != 0 || sites.size() == 0)
@@ -1067,19 +1079,20 @@ Delaunay3D::Update Delaunay3D::update(const Eigen::VectorXd& sites)
     return rebuild();
   }
 
-  // Repairing more than a twentieth of the sites costs more than a
-  // rebuild: a CGAL move is a removal and an insertion, and the moves
-  // cascade (2000 sites, the first L-BFGS step from random sites: 748
-  // blamed, 1846 moves; repairing all of the first 50 iterations'
-  // evaluations instead of rebuilding them took 3.3x the time).
-  const std::size_t limit = std::max<std::size_t>(8, static_cast<std::size_t>(n / 20));
+  // Past RepairLimit blamed sites the triangulation is rebuilt: a CGAL
+  // move is a removal and an insertion, the moves cascade (2.5-3 per
+  // blamed site), and each touches ~30 stars, so a repair costs ~0.5 ms
+  // per blamed site where a rebuild costs ~5 us per site (2000 sites).
+  const std::size_t limit = RepairLimit > 0 ? RepairLimit : defaultRepairLimit(n);
   const Eigen::VectorXd previous = d.Sites;
   d.setPoints(sites);
   std::vector<int> failing;
   if (!d.failingSites(sites, previous, limit, failing))
   {
+    Stats.Blamed = -1;
     return rebuild();
   }
+  Stats.Blamed = static_cast<long long>(failing.size());
   if (failing.empty())
   {
     d.Sites = sites;

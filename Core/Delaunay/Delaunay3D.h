@@ -108,8 +108,14 @@ public:
     long long Kept = 0;    ///< updates that kept the topology
     long long Repairs = 0; ///< updates that re-inserted some vertices
     long long Moves = 0;   ///< vertices re-inserted in repairs
+    long long Blamed = 0;  ///< sites the last update's check blamed (-1: stopped, over the limit)
   };
   const Statistics& statistics() const { return Stats; }
+
+  /// The most blamed sites a repair is tried for (more: rebuilt); the
+  /// default is measured (Delaunay3D.cpp). For measurements.
+  void setRepairLimit(std::size_t sites) { RepairLimit = sites; }
+  static std::size_t defaultRepairLimit(Eigen::Index sites);
 
 private:
   void flattenStars() const;
@@ -117,6 +123,7 @@ private:
   struct Impl;
   std::unique_ptr<Impl> Internals;
   Statistics Stats;
+  std::size_t RepairLimit = 0; // 0: defaultRepairLimit()
   mutable bool FlatIsCurrent = false;
   mutable std::vector<int> EdgeOffsets, EdgeNeighbors, RingOffsets, RingCells;
 };

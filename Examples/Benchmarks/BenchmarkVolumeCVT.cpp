@@ -5,13 +5,19 @@
 //   moved    - every site moved by 1e-3 of the mean spacing (near
 //              convergence: the check passes or a few vertices are repaired);
 //   lbfgs    - the mean cost per evaluation over an L-BFGS(7) run of 50
-//              iterations from the random sites (includes the optimizer).
+//              iterations from the random sites (includes the optimizer);
+//   threshold - (only when asked for) the Delaunay update alone after
+//              moving every site by a random offset of a given fraction
+//              of the spacing: rebuilt against repaired (however many sites
+//              the check blames), best CPU time of R, with the blamed count:
+//              where repairing stops paying sets the repair limit.
 // Usage: cvt_benchmark_volumecvt [sites...] [--threads T] [--repeat R] [--case C]
 // (--case runs only case C, e.g. under callgrind; may be repeated).
 // Prints a table: sites, threads, case, wall and CPU milliseconds per
 // evaluation (medians over R repetitions; CPU time is the process's, summed
 // over threads, which stays meaningful when other jobs share the cores),
 // and the Delaunay update counts.
+#include "Delaunay/Delaunay3D.h"
 #include "Domain/PolyhedronDomain.h"
 #include "Objective/VolumeCVTObjective.h"
 #include "Optimization/LBFGSOptimizer.h"
@@ -27,6 +33,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -103,7 +110,7 @@ int main(int argc, char** argv)
     }
     else
     {
-      std::fprintf(stderr, "usage: %s [SITES ...] [--threads T] [--repeat R] [--case scratch|same|moved|lbfgs]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [SITES ...] [--threads T] [--repeat R] [--case scratch|same|moved|lbfgs|threshold]\n", argv[0]);
       return 2;
     }
   }
@@ -111,8 +118,9 @@ int main(int argc, char** argv)
   {
     sizes = { 2000, 100000 };
   }
-  const auto wanted = [&](const char* name)
-  { return cases.empty() || std::find(cases.begin(), cases.end(), name) != cases.end(); };
+  const auto asked = [&](const char* name)
+  { return std::find(cases.begin(), cases.end(), name) != cases.end(); };
+  const auto wanted = [&](const char* name) { return cases.empty() || asked(name); };
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   const cvt::PolyhedronDomain cube = unitCube();
 
@@ -195,6 +203,59 @@ int main(int argc, char** argv)
       const double evaluations = static_cast<double>(result.final().Evaluations);
       row(n, threads, "lbfgs", total / evaluations, totalCpu / evaluations,
         objective.diagram().statistics(), result.final().Energy);
+    }
+
+    if (asked("threshold"))
+    {
+      // From the random sites and from sites after 200 L-BFGS(7) iterations
+      // (well spaced, as where repairs happen).
+      cvt::VolumeCVTObjective objective(cube, cvt::Density(), n);
+      cvt::LBFGSOptimizer lbfgs(7);
+      lbfgs.setMaximumIterations(200);
+      Eigen::VectorXd optimized = x;
+      lbfgs.minimize(objective, optimized);
+      std::printf("\n| sites | start | offset / spacing | blamed | blamed %% | moves | rebuild cpu ms | repair cpu ms | repair result |\n");
+      std::printf("|---|---|---|---|---|---|---|---|---|\n");
+      const double spacing = std::cbrt(1.0 / static_cast<double>(n));
+      for (int start = 0; start < 2; ++start)
+      for (double offset : { 0.0002, 0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05 })
+      {
+        const Eigen::VectorXd& from = start == 0 ? x : optimized;
+        std::mt19937_64 random(7);
+        std::uniform_real_distribution<double> unit(-1.0, 1.0);
+        Eigen::VectorXd moved = from;
+        for (Eigen::Index k = 0; k < moved.size(); ++k)
+        {
+          moved[k] += offset * spacing * unit(random);
+        }
+        double rebuild = 1e300, repair = 1e300;
+        long long blamed = 0, moves = 0;
+        const char* result = "";
+        for (int k = 0; k < r; ++k)
+        {
+          cvt::Delaunay3D a;
+          a.update(from);
+          a.reset();
+          double c0 = cpuMilliseconds();
+          a.update(moved);
+          rebuild = std::min(rebuild, cpuMilliseconds() - c0);
+          cvt::Delaunay3D b;
+          b.setRepairLimit(static_cast<std::size_t>(n));
+          b.update(from);
+          c0 = cpuMilliseconds();
+          const cvt::Delaunay3D::Update u = b.update(moved);
+          repair = std::min(repair, cpuMilliseconds() - c0);
+          blamed = b.statistics().Blamed;
+          moves = b.statistics().Moves;
+          result = u == cvt::Delaunay3D::Update::Repaired ? "repaired"
+            : u == cvt::Delaunay3D::Update::Kept          ? "kept"
+                                                          : "rebuilt (repair gave up)";
+        }
+        std::printf("| %ld | %s | %.4f | %lld | %.1f | %lld | %.3f | %.3f | %s |\n", n,
+          start == 0 ? "random" : "L-BFGS 200 it.", offset, blamed,
+          100.0 * static_cast<double>(blamed) / static_cast<double>(n), moves, rebuild, repair,
+          result);
+      }
     }
   }
   return 0;

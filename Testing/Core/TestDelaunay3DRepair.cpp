@@ -116,6 +116,9 @@ TEST(Delaunay3DRepair, RandomMovesMatchAFreshTriangulation)
     x[3 * i + 2] = 1e-3 * random.uniform();
   }
   Delaunay3D dt;
+  // Repairs of up to 20 blamed sites (n / 20; the default limit is lower
+  // now, n / 128 but at least 8), so that large repairs are exercised.
+  dt.setRepairLimit(20);
   dt.update(x);
   for (int step = 0; step < 60; ++step)
   {
