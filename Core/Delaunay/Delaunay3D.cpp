@@ -1038,7 +1038,7 @@ bool Delaunay3D::isValid() const
   return Internals->Valid && Internals->T.is_valid(false);
 }
 
-// Measured (BENCHMARKS.md, "The repair limit"; cvt_benchmark_volumecvt 2000
+// Measured (BENCHMARKS.md, "... the repair limit measured"; cvt_benchmark_volumecvt 2000
 // --case threshold, best CPU time of 7, every site offset by a random
 // fraction of the spacing, from random and from optimized sites): the
 // Delaunay update rebuilt costs 10-11 ms, repaired 6.6 ms at 8 blamed
