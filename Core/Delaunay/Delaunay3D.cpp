@@ -45,37 +45,6 @@ using Quadruple = std::array<int, 4>;
 
 constexpr Quadruple NoCell = { -1, -1, -1, -1 };
 
-// The six edges of a cell as pairs of vertex positions; edge s is bit s of
-// a cell's edge set.
-constexpr int EdgeEnds[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
-
-// The position of site s in a cell that has it.
-inline int position(const std::array<int, 4>& q, int s)
-{
-  return q[0] == s ? 0 : q[1] == s ? 1 : q[2] == s ? 2 : 3;
-}
-
-// By the mask of positions `taken`: the edges (bits) with neither end in
-// it; with two positions taken, that is the one opposite edge.
-struct EdgesAvoidingTable
-{
-  unsigned char Bits[16] = {};
-  constexpr EdgesAvoidingTable()
-  {
-    for (unsigned taken = 0; taken < 16; ++taken)
-    {
-      for (int e = 0; e < 6; ++e)
-      {
-        if (!(taken >> EdgeEnds[e][0] & 1) && !(taken >> EdgeEnds[e][1] & 1))
-        {
-          Bits[taken] |= static_cast<unsigned char>(1u << e);
-        }
-      }
-    }
-  }
-};
-constexpr EdgesAvoidingTable EdgesAvoiding;
-
 // A cell's sorted site quadruple packed into two 64-bit words (sites are
 // non-negative ints), so that the lexicographic order of quadruples, the
 // hot comparison of the ring export, is two integer comparisons. Infinite
@@ -173,13 +142,10 @@ struct Delaunay3D::Impl
   // per site the number of edges and of ring cells (then: edges written).
   struct EdgeRing
   {
-    int U, V, Begin, Length; // u < v; ring [Begin, Begin + Length) of AllRings
+    int U, V, Begin; // u < v; ring from Begin to the next edge's Begin
   };
-  std::vector<int> VertexXors, AllRings, Degree, RingTotal, Bucket;
-  std::vector<EdgeRing> AllEdges, SortedEdges;
-  // Per cell, bit s: edge EdgeEnds[s] already walked (exportAll).
-  std::vector<unsigned char> EdgeMarks;
-  bool SiteCellsCurrent = false;
+  std::vector<int> VertexXors, AllRings, Degree, RingTotal;
+  std::vector<EdgeRing> AllEdges;
   // exportTouched(): scratch.
   std::vector<CellHandle> IncidentScratch;
   std::vector<int> RereadScratch, CandidateScratch, RingScratch;
@@ -300,8 +266,12 @@ struct Delaunay3D::Impl
   {
     const int n = static_cast<int>(Vertices.size());
     FreeNumbers.clear();
-    SiteCellsCurrent = false; // listed on demand (siteCellsFromCells)
+    SiteCells.resize(n);
     Stars.resize(n);
+    for (int i = 0; i < n; ++i)
+    {
+      SiteCells[i].clear();
+    }
     if (T.dimension() < 3)
     {
       // Degenerate sites: no cells; every site neighbours every other.
@@ -330,9 +300,10 @@ struct Delaunay3D::Impl
       return;
     }
     // The per-cell arrays sized once (finite and infinite cells), filled
-    // in two passes: the vertices, then the neighbours, whose opposite
-    // vertex is the xor of their four vertices with the three shared ones
-    // (the infinite vertex, -1, included: xor is its own inverse).
+    // in two passes: the vertices (and the cells incident to each site),
+    // then the neighbours, whose opposite vertex is the xor of their four
+    // vertices with the three shared ones (the infinite vertex, -1,
+    // included: xor is its own inverse).
     const int count = static_cast<int>(T.tds().number_of_cells());
     Handles.resize(count);
     CellVertices.resize(count);
@@ -352,6 +323,10 @@ struct Delaunay3D::Impl
       for (int i = 0; i < 4; ++i)
       {
         v[i] = siteOf(c->vertex(i));
+        if (v[i] >= 0)
+        {
+          SiteCells[v[i]].push_back(k);
+        }
       }
       VertexXors[k] = v[0] ^ v[1] ^ v[2] ^ v[3];
       setKey(k);
@@ -367,62 +342,30 @@ struct Delaunay3D::Impl
         Opposite[k][i] = VertexXors[across] ^ VertexXors[k] ^ CellVertices[k][i];
       }
     }
-    // Each edge walked once, from the lowest-numbered cell on it (the
-    // cells in number order; a walk marks the edge in every cell of its
-    // ring, so later cells skip it), its ring kept in one buffer. The
-    // walk from the first cell on the edge is the one the per-site listing
-    // (edgesOf) starts, and the ring's canonical order does not depend on
-    // the start anyway. The edges are then put in (u, v) order by two
-    // stable counting sorts (by v, then by u), and each star is sized and
-    // filled: every site gets its lower neighbours first (ascending), then
+    // Each edge (u, v), u < v, walked once, in order of u then v, its ring
+    // kept in one buffer; then each star is sized and filled. In that
+    // order every site gets its lower neighbours first (ascending), then
     // its higher: the neighbours ascend.
-    EdgeMarks.assign(count, 0);
     AllRings.clear();
     AllRings.reserve(6 * static_cast<std::size_t>(count)); // each cell is on 6 rings at most
     AllEdges.clear();
     Degree.assign(n, 0);
     RingTotal.assign(n, 0);
-    for (k = 0; k < count; ++k)
+    for (int u = 0; u < n; ++u)
     {
-      // The edges of cell k between finite vertices not walked yet.
-      const Quadruple& q = CellVertices[k];
-      const unsigned infinite = (q[0] | q[1] | q[2] | q[3]) < 0 ? 1u << position(q, -1) : 0u;
-      unsigned pending = EdgesAvoiding.Bits[infinite] & ~unsigned(EdgeMarks[k]);
-      for (; pending != 0; pending &= pending - 1)
+      edgesOf(u, u);
+      for (const auto& [v, start] : Edges)
       {
-        const int e = __builtin_ctz(pending);
-        const int a = q[EdgeEnds[e][0]], b = q[EdgeEnds[e][1]];
-        const int u = std::min(a, b), v = std::max(a, b);
         const int begin = static_cast<int>(AllRings.size());
-        walkRing(u, v, k, AllRings, true);
+        walkRing(u, v, start, AllRings);
         const int m = static_cast<int>(AllRings.size()) - begin;
-        AllEdges.push_back({ u, v, begin, m });
+        AllEdges.push_back({ u, v, begin });
         ++Degree[u];
         ++Degree[v];
         RingTotal[u] += m;
         RingTotal[v] += m;
       }
     }
-    const auto countingSort = [&](const std::vector<EdgeRing>& from, std::vector<EdgeRing>& to,
-                                int EdgeRing::*field)
-    {
-      Bucket.assign(n + 1, 0);
-      for (const EdgeRing& e : from)
-      {
-        ++Bucket[e.*field + 1];
-      }
-      for (int i = 0; i < n; ++i)
-      {
-        Bucket[i + 1] += Bucket[i];
-      }
-      to.resize(from.size());
-      for (const EdgeRing& e : from)
-      {
-        to[Bucket[e.*field]++] = e;
-      }
-    };
-    countingSort(AllEdges, SortedEdges, &EdgeRing::V);
-    countingSort(SortedEdges, AllEdges, &EdgeRing::U);
     for (int i = 0; i < n; ++i)
     {
       Delaunay3D::SiteStar& star = Stars[i];
@@ -441,43 +384,15 @@ struct Delaunay3D::Impl
       std::copy(ring, ring + m, star.RingCells.data() + begin);
       star.RingOffsets[e + 1] = begin + m;
     };
-    for (const EdgeRing& edge : AllEdges)
+    for (std::size_t e = 0; e < AllEdges.size(); ++e)
     {
+      const EdgeRing& edge = AllEdges[e];
+      const int end =
+        e + 1 < AllEdges.size() ? AllEdges[e + 1].Begin : static_cast<int>(AllRings.size());
       const int* ring = AllRings.data() + edge.Begin;
-      write(edge.U, edge.V, ring, edge.Length);
-      write(edge.V, edge.U, ring, edge.Length);
+      write(edge.U, edge.V, ring, end - edge.Begin);
+      write(edge.V, edge.U, ring, end - edge.Begin);
     }
-  }
-
-  // SiteCells from the numbered cells (after a build they are not listed
-  // until a repair needs them): ascending numbers per site.
-  void siteCellsFromCells()
-  {
-    if (SiteCellsCurrent)
-    {
-      return;
-    }
-    const int n = static_cast<int>(Vertices.size());
-    SiteCells.resize(n);
-    for (int i = 0; i < n; ++i)
-    {
-      SiteCells[i].clear();
-    }
-    for (int k = 0; k < static_cast<int>(CellVertices.size()); ++k)
-    {
-      if (!Alive[k])
-      {
-        continue;
-      }
-      for (int s : CellVertices[k])
-      {
-        if (s >= 0)
-        {
-          SiteCells[s].push_back(k);
-        }
-      }
-    }
-    SiteCellsCurrent = true;
   }
 
   // Edges: the neighbours v > above of site u (ascending), each with a
@@ -509,9 +424,13 @@ struct Delaunay3D::Impl
   // towards the smaller of its two ring neighbours (infinite cells count
   // as the largest, and are written as -1), so that it depends neither on
   // CGAL nor on the numbering; written once for the stars of both ends.
-  // With `mark`, the edge is marked in each cell's EdgeMarks.
-  void walkRing(int u, int v, int start, std::vector<int>& ring, bool mark = false)
+  void walkRing(int u, int v, int start, std::vector<int>& ring) const
   {
+    const auto position = [&](int c, int s)
+    {
+      const auto& q = CellVertices[c];
+      return q[0] == s ? 0 : q[1] == s ? 1 : q[2] == s ? 2 : 3;
+    };
     // Leave the current cell through the facet opposite w (it holds u, v
     // and z); in the next cell the new vertex w' is opposite the facet we
     // came through; continue with (w, z) = (z, w').
@@ -529,14 +448,7 @@ struct Delaunay3D::Impl
     for (int guard = 0; guard < 100000; ++guard)
     {
       ring.push_back(isFinite(Keys[current]) ? current : -1);
-      const Quadruple& here = CellVertices[current];
-      const int atW = position(here, w);
-      if (mark)
-      {
-        // (u, v) is the edge avoiding the positions of w and z.
-        EdgeMarks[current] |= EdgesAvoiding.Bits[1u << atW | 1u << position(here, z)];
-      }
-      const int next = CellNeighbors[current][atW];
+      const int next = CellNeighbors[current][position(current, w)];
       if (next == start)
       {
         break;
@@ -588,7 +500,6 @@ struct Delaunay3D::Impl
   // has no number (the touched set was too small; the caller re-exports).
   bool exportTouched(const std::vector<int>& touched)
   {
-    siteCellsFromCells(); // before the new cells get numbers
     ++Stamp;
     // Scratch kept between repairs (the lists swap storage with SiteCells).
     std::vector<CellHandle>& incident = IncidentScratch;
