@@ -14,6 +14,7 @@ set(private_headers
   vtkCVTFaceTriangulation.h
   vtkCVTInputArrays.h
   vtkCVTOutputArrays.h
+  vtkCVTPointSpread.h
   vtkCVTProblem.h
   vtkCVTVolumeConversion.h)
 

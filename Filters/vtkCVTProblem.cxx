@@ -1,6 +1,7 @@
 #include "vtkCVTProblem.h"
 
 #include "vtkCVTConversion.h"
+#include "vtkCVTPointSpread.h"
 #include "vtkCVTVolumeConversion.h"
 
 #include "Common/Errors.h"
@@ -160,16 +161,23 @@ std::unique_ptr<vtkCVTProblem> vtkCVTProblem::New(vtkDataObject* input,
   }
   if (!vtkCVTConversion::isPlanarDomain(polyData))
   {
-    // Neither planar nor closed: say both.
+    // Neither planar nor closed: say both, first what a surface that is
+    // clearly not flat was probably meant to be, a closed one.
     try
     {
       vtkCVTConversion::convertPlanarDomain(polyData, false, repairLoops);
     }
     catch (const cvt::InvalidDomainError& planar)
     {
+      const std::string notClosed = vtkCVTVolumeConversion::whyNotClosed(polyData);
+      if (vtkCVTPointSpread::relativeThickness(polyData) > 1e-3)
+      {
+        throw cvt::InvalidDomainError(
+          "the domain is not a closed surface (a volume domain): " + notClosed +
+          "; nor is it planar: " + planar.what());
+      }
       throw cvt::InvalidDomainError(std::string(planar.what()) +
-        "; nor is it a closed surface (a volume domain): " +
-        vtkCVTVolumeConversion::whyNotClosed(polyData));
+        "; nor is it a closed surface (a volume domain): " + notClosed);
     }
   }
   try

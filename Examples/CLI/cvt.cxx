@@ -12,12 +12,12 @@
 
 #include "vtkCCVTRemesher.h"
 #include "vtkCVTFilter.h"
+#include "vtkCVTPointSpread.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
-#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -251,38 +251,7 @@ void checkDensityArray(vtkPointSet* domain, const cvtcli::Options& options)
   }
 }
 
-// The smallest principal extent of the points relative to the largest
-// (square roots of the covariance's eigenvalues): 0 for points in one plane.
-double relativeThickness(vtkPointSet* domain)
-{
-  const vtkIdType n = domain->GetNumberOfPoints();
-  double mean[3] = { 0, 0, 0 };
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const double* p = domain->GetPoint(i);
-    for (int a = 0; a < 3; ++a)
-    {
-      mean[a] += p[a] / static_cast<double>(n);
-    }
-  }
-  double row0[3] = { 0, 0, 0 }, row1[3] = { 0, 0, 0 }, row2[3] = { 0, 0, 0 };
-  double* covariance[3] = { row0, row1, row2 };
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const double* p = domain->GetPoint(i);
-    for (int a = 0; a < 3; ++a)
-    {
-      for (int b = 0; b < 3; ++b)
-      {
-        covariance[a][b] += (p[a] - mean[a]) * (p[b] - mean[b]);
-      }
-    }
-  }
-  double eigenvalues[3], v0[3], v1[3], v2[3];
-  double* eigenvectors[3] = { v0, v1, v2 };
-  vtkMath::Jacobi(covariance, eigenvalues, eigenvectors); // sorted, largest first
-  return eigenvalues[0] > 0.0 ? std::sqrt(std::max(eigenvalues[2], 0.0) / eigenvalues[0]) : 0.0;
-}
+using vtkCVTPointSpread::relativeThickness;
 
 // True when all points lie in one plane (the smallest principal extent is
 // rounding): vtkCVTFilter would compute a planar CVT, not the volume asked for.

@@ -146,6 +146,51 @@ TEST(CVTFilterVolumeErrors, OpenSurface)
   expectFailure(filterFor(box), { "not planar", "closed surface", "only one polygon" });
 }
 
+// Neither planar nor closed: a clearly three-dimensional surface is told
+// first why it is not closed, a slightly bent one first why it is not flat.
+TEST(CVTFilterVolumeErrors, NeitherPlanarNorClosedLeadsWithTheLikelyIntent)
+{
+  const auto firstError = [](vtkPolyData* domain)
+  {
+    vtkSmartPointer<vtkCVTFilter> f = filterFor(domain);
+    vtkNew<ErrorObserver> errors;
+    errors->observe(f);
+    errors->observe(f->GetExecutive());
+    EXPECT_EQ(f->GetExecutive()->Update(), 0);
+    return errors->errorText();
+  };
+  vtkSmartPointer<vtkPolyData> box = boxSurface();
+  vtkNew<vtkCellArray> five;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 1; c < 6; ++c)
+  {
+    box->GetCellPoints(c, ids);
+    five->InsertNextCell(ids);
+  }
+  box->SetPolys(five);
+  const std::string open = firstError(box);
+  ASSERT_NE(open.find("not planar"), std::string::npos) << open;
+  EXPECT_LT(open.find("not a closed surface"), open.find("not planar")) << open;
+
+  // Two triangles of the unit square, one corner lifted by 1e-4: off the
+  // plane beyond the planar tolerance (1e-6 of the diagonal), flat to the eye.
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  points->InsertNextPoint(1, 0, 0);
+  points->InsertNextPoint(1, 1, 1e-4);
+  points->InsertNextPoint(0, 1, 0);
+  vtkNew<vtkCellArray> triangles;
+  const vtkIdType t0[3] = { 0, 1, 2 }, t1[3] = { 0, 2, 3 };
+  triangles->InsertNextCell(3, t0);
+  triangles->InsertNextCell(3, t1);
+  vtkNew<vtkPolyData> bent;
+  bent->SetPoints(points);
+  bent->SetPolys(triangles);
+  const std::string flat = firstError(bent);
+  ASSERT_NE(flat.find("closed surface"), std::string::npos) << flat;
+  EXPECT_LT(flat.find("not planar"), flat.find("closed surface")) << flat;
+}
+
 TEST(CVTFilterVolumeErrors, SelfIntersectingSurface)
 {
   // The triangulated cube with corner (1, 1, 1) pulled through the bottom to
