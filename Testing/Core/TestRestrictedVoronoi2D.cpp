@@ -41,6 +41,26 @@ Eigen::VectorXd finiteDifferenceGradient(RestrictedVoronoi2D& rvd, Eigen::Vector
   return g;
 }
 
+/// Central differences of the gradient, column by column.
+Eigen::MatrixXd finiteDifferenceHessian(RestrictedVoronoi2D& rvd, Eigen::VectorXd x, double h)
+{
+  Eigen::MatrixXd fd(x.size(), x.size());
+  Eigen::VectorXd gp, gm;
+  for (Eigen::Index k = 0; k < x.size(); ++k)
+  {
+    const double xk = x[k];
+    x[k] = xk + h;
+    rvd.compute(x);
+    rvd.gradient(gp);
+    x[k] = xk - h;
+    rvd.compute(x);
+    rvd.gradient(gm);
+    x[k] = xk;
+    fd.col(k) = (gp - gm) / (2.0 * h);
+  }
+  return fd;
+}
+
 double relativeGradientError(RestrictedVoronoi2D& rvd, const Eigen::VectorXd& x, double h)
 {
   rvd.compute(x);
@@ -164,20 +184,7 @@ TEST(RestrictedVoronoi2D, HessianMatchesFiniteDifferencesOfTheGradient)
       rvd.compute(x, true);
       const Eigen::MatrixXd h = Eigen::MatrixXd(rvd.hessian());
       const double step = 1e-6 * (domain.upperCorner() - domain.lowerCorner()).norm();
-      Eigen::MatrixXd fd(x.size(), x.size());
-      Eigen::VectorXd gp, gm;
-      for (Eigen::Index k = 0; k < x.size(); ++k)
-      {
-        const double xk = x[k];
-        x[k] = xk + step;
-        rvd.compute(x);
-        rvd.gradient(gp);
-        x[k] = xk - step;
-        rvd.compute(x);
-        rvd.gradient(gm);
-        x[k] = xk;
-        fd.col(k) = (gp - gm) / (2.0 * step);
-      }
+      const Eigen::MatrixXd fd = finiteDifferenceHessian(rvd, x, step);
       EXPECT_LT((h - fd).norm() / h.norm(), 1e-5) << name << ", " << density.Name;
       EXPECT_LT((h - h.transpose()).norm(), 1e-12 * h.norm());
     }
@@ -225,20 +232,7 @@ TEST(RestrictedVoronoi2D, HessianIntoTheCallersMatrixWithACellOfManyFacets)
   EXPECT_EQ(Eigen::MatrixXd(h - reference).cwiseAbs().maxCoeff(), 0.0);
 
   const double step = 1e-6 * (domain.upperCorner() - domain.lowerCorner()).norm();
-  Eigen::MatrixXd fd(x.size(), x.size());
-  Eigen::VectorXd gp, gm;
-  for (Eigen::Index k = 0; k < x.size(); ++k)
-  {
-    const double xk = x[k];
-    x[k] = xk + step;
-    rvd.compute(x);
-    rvd.gradient(gp);
-    x[k] = xk - step;
-    rvd.compute(x);
-    rvd.gradient(gm);
-    x[k] = xk;
-    fd.col(k) = (gp - gm) / (2.0 * step);
-  }
+  const Eigen::MatrixXd fd = finiteDifferenceHessian(rvd, x, step);
   const Eigen::MatrixXd dense(h);
   EXPECT_LT((dense - fd).norm() / dense.norm(), 1e-5);
   // The centre's row holds all 16 neighbours.
