@@ -32,7 +32,7 @@ double VolumeCVTObjective::evaluate(
   Diagram.gradient(gradient);
   if (hessian)
   {
-    *hessian = Diagram.hessian();
+    Diagram.takeHessian(*hessian); // a 3D Hessian is megabytes: no copy
   }
   return Diagram.energy();
 }

@@ -1228,6 +1228,12 @@ const Eigen::SparseMatrix<double>& RestrictedVoronoi3D::hessian() const
   return Internals->Hessian;
 }
 
+void RestrictedVoronoi3D::takeHessian(Eigen::SparseMatrix<double>& into)
+{
+  into.swap(Internals->Hessian);
+  Internals->Hessian.resize(0, 0);
+}
+
 std::vector<RestrictedVoronoi3D::CellPiece> RestrictedVoronoi3D::cellPieces() const
 {
   // Recomputes the cells with the same code, collecting their geometry

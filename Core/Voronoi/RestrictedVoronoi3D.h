@@ -65,6 +65,9 @@ public:
   void gradient(Eigen::VectorXd& g) const;
   /// Exact Hessian (paper §4.3); valid after compute(sites, true).
   const Eigen::SparseMatrix<double>& hessian() const;
+  /// Moves that Hessian into `into` without copying it (an optimizer keeps
+  /// it while the diagram goes on); hessian() is empty afterwards.
+  void takeHessian(Eigen::SparseMatrix<double>& into);
 
   /// One convex piece of a cell, as an output polyhedron. Faces are
   /// vertex cycles, counter-clockwise seen from outside; FaceNeighbors[f] is

@@ -92,3 +92,32 @@ TEST(SecondOrderVolume, LloydMapJacobianMatchesFiniteDifferences)
   }
   EXPECT_LT((jg - fd).norm() / fd.norm(), 1e-5);
 }
+
+TEST(SecondOrderVolume, ObjectiveHandsOverTheDiagramsHessian)
+{
+  // evaluate(x, g, &H) moves the diagram's Hessian into H (no copy); H
+  // must be the very matrix of RestrictedVoronoi3D::compute(x, true), also
+  // when H held another matrix and on the second evaluation.
+  const PolyhedronDomain cube = unitCube();
+  const Eigen::VectorXd x = cvt::randomSitesInVolume(cube, Density(), 30, 3);
+  cvt::RestrictedVoronoi3D rvd(cube, Density());
+  rvd.compute(x, true);
+  const Eigen::MatrixXd reference(rvd.hessian());
+  ASSERT_GT(reference.norm(), 0.0);
+  Eigen::SparseMatrix<double> taken(2, 2);
+  taken.insert(0, 1) = 5.0;
+  rvd.takeHessian(taken);
+  EXPECT_EQ(rvd.hessian().nonZeros(), 0);
+  EXPECT_EQ((Eigen::MatrixXd(taken) - reference).cwiseAbs().maxCoeff(), 0.0);
+
+  cvt::VolumeCVTObjective objective(cube, Density(), 30);
+  Eigen::VectorXd g;
+  for (int round = 0; round < 2; ++round)
+  {
+    Eigen::SparseMatrix<double> h(3, 3);
+    h.insert(2, 2) = 1.0;
+    objective.evaluate(x, g, &h);
+    ASSERT_EQ(h.rows(), reference.rows());
+    EXPECT_EQ((Eigen::MatrixXd(h) - reference).cwiseAbs().maxCoeff(), 0.0) << "round " << round;
+  }
+}
