@@ -28,12 +28,15 @@ double VolumeCVTObjective::evaluate(
     throw InvalidArgumentError("expected " + std::to_string(size()) + " coordinates, got " +
       std::to_string(x.size()));
   }
-  Diagram.compute(x, hessian != nullptr);
-  Diagram.gradient(gradient);
   if (hessian)
   {
-    Diagram.takeHessian(*hessian); // a 3D Hessian is megabytes: no copy
+    Diagram.compute(x, *hessian); // a 3D Hessian is megabytes: no copy
   }
+  else
+  {
+    Diagram.compute(x);
+  }
+  Diagram.gradient(gradient);
   return Diagram.energy();
 }
 

@@ -1228,9 +1228,10 @@ const Eigen::SparseMatrix<double>& RestrictedVoronoi3D::hessian() const
   return Internals->Hessian;
 }
 
-void RestrictedVoronoi3D::takeHessian(Eigen::SparseMatrix<double>& into)
+void RestrictedVoronoi3D::compute(const Eigen::VectorXd& sites, Eigen::SparseMatrix<double>& hessian)
 {
-  into.swap(Internals->Hessian);
+  compute(sites, true);
+  hessian.swap(Internals->Hessian);
   Internals->Hessian.resize(0, 0);
 }
 

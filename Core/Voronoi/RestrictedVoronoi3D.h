@@ -52,6 +52,10 @@ public:
   /// Computes the diagram of `sites` (stacked x_0, y_0, z_0, x_1, ...).
   /// Throws InvalidSitesError for non-finite or coincident sites.
   void compute(const Eigen::VectorXd& sites, bool withHessian = false);
+  /// As compute(sites, true), but the exact Hessian ends in `hessian`
+  /// (moved there, not copied; the diagram's own matrix is left empty), as
+  /// RestrictedVoronoi2D's: an objective hands it to its caller.
+  void compute(const Eigen::VectorXd& sites, Eigen::SparseMatrix<double>& hessian);
 
   Eigen::Index numberOfSites() const;
 
@@ -65,9 +69,6 @@ public:
   void gradient(Eigen::VectorXd& g) const;
   /// Exact Hessian (paper §4.3); valid after compute(sites, true).
   const Eigen::SparseMatrix<double>& hessian() const;
-  /// Moves that Hessian into `into` without copying it (an optimizer keeps
-  /// it while the diagram goes on); hessian() is empty afterwards.
-  void takeHessian(Eigen::SparseMatrix<double>& into);
 
   /// One convex piece of a cell, as an output polyhedron. Faces are
   /// vertex cycles, counter-clockwise seen from outside; FaceNeighbors[f] is

@@ -95,9 +95,9 @@ TEST(SecondOrderVolume, LloydMapJacobianMatchesFiniteDifferences)
 
 TEST(SecondOrderVolume, ObjectiveHandsOverTheDiagramsHessian)
 {
-  // evaluate(x, g, &H) moves the diagram's Hessian into H (no copy); H
-  // must be the very matrix of RestrictedVoronoi3D::compute(x, true), also
-  // when H held another matrix and on the second evaluation.
+  // compute(x, H) and evaluate(x, g, &H) move the diagram's Hessian into H
+  // (no copy); H must be the very matrix of compute(x, true), also when H
+  // held another matrix and on the second evaluation.
   const PolyhedronDomain cube = unitCube();
   const Eigen::VectorXd x = cvt::randomSitesInVolume(cube, Density(), 30, 3);
   cvt::RestrictedVoronoi3D rvd(cube, Density());
@@ -106,7 +106,7 @@ TEST(SecondOrderVolume, ObjectiveHandsOverTheDiagramsHessian)
   ASSERT_GT(reference.norm(), 0.0);
   Eigen::SparseMatrix<double> taken(2, 2);
   taken.insert(0, 1) = 5.0;
-  rvd.takeHessian(taken);
+  rvd.compute(x, taken);
   EXPECT_EQ(rvd.hessian().nonZeros(), 0);
   EXPECT_EQ((Eigen::MatrixXd(taken) - reference).cwiseAbs().maxCoeff(), 0.0);
 
