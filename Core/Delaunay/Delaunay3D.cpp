@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <atomic>
 #include <climits>
+#include <numeric>
 #include <cstdint>
 #include <sstream>
 
@@ -138,13 +139,18 @@ struct Delaunay3D::Impl
   std::vector<unsigned> Listed;
   unsigned ListStamp = 0;
   std::vector<std::pair<int, int>> Edges; // (neighbour, a cell on the edge)
-  // exportAll(): the xor of each cell's vertices; every edge's ring, once;
-  // per site the number of edges and of ring cells (then: edges written).
+  // exportAll(): the xor of each cell's vertices; the sites in CGAL's
+  // order and each one's place in it; per cell in CGAL's order its number
+  // (first: its first site's place); where each place's cells start.
+  std::vector<int> VertexXors, WalkOrder, SiteRank, CellNumbers, RankBegin;
+  // Every edge's ring, once; the edges (u < v; grouped by u) and each
+  // u's first; per site the number of edges and of ring cells (then: the
+  // edges written).
   struct EdgeRing
   {
-    int U, V, Begin; // u < v; ring from Begin to the next edge's Begin
+    int U, V, Begin; // ring from Begin to the next edge's Begin
   };
-  std::vector<int> VertexXors, AllRings, Degree, RingTotal;
+  std::vector<int> AllRings, FirstEdge, Degree, RingTotal;
   std::vector<EdgeRing> AllEdges;
   // exportTouched(): scratch.
   std::vector<CellHandle> IncidentScratch;
@@ -299,13 +305,54 @@ struct Delaunay3D::Impl
       }
       return;
     }
-    // The per-cell arrays sized once (finite and infinite cells), filled
-    // in two passes: the vertices (and the cells incident to each site),
-    // then the neighbours, whose opposite vertex is the xor of their four
-    // vertices with the three shared ones (the infinite vertex, -1,
-    // included: xor is its own inverse).
+    // The sites in CGAL's vertex order, which is the spatially sorted
+    // insertion order, and the cells numbered in the order of their first
+    // site in it (a counting sort): the star walks below, and the
+    // restricted Voronoi diagram after them, read the cells around a site
+    // and its neighbours, which then have nearby numbers. In CGAL's cell
+    // order they are scattered over arrays larger than the L2 cache, and
+    // the walks wait on memory at every cell.
     const int count = static_cast<int>(T.tds().number_of_cells());
+    WalkOrder.clear();
+    SiteRank.resize(n);
+    for (VertexHandle vertex : T.finite_vertex_handles())
+    {
+      SiteRank[vertex->info()] = static_cast<int>(WalkOrder.size());
+      WalkOrder.push_back(vertex->info());
+    }
+    // Two passes over CGAL's cells in its order, which reads CGAL's memory
+    // in sequence: their first site's rank, counted; their numbers. Then
+    // one in the numbers' order, where a cell's neighbours were visited
+    // shortly before: the sites (and the cells incident to each site) and
+    // the neighbours. Last, the neighbour's vertex opposite each facet:
+    // the xor of its four vertices with the three shared ones (the
+    // infinite vertex, -1, included: xor is its own inverse).
+    CellNumbers.resize(count);
+    RankBegin.assign(n + 1, 0);
+    int j = 0;
+    for (CellHandle c : T.all_cell_handles())
+    {
+      int rank = n - 1; // every cell has three finite vertices at least
+      for (int i = 0; i < 4; ++i)
+      {
+        const VertexHandle v = c->vertex(i);
+        if (!T.is_infinite(v))
+        {
+          rank = std::min(rank, SiteRank[v->info()]);
+        }
+      }
+      CellNumbers[j++] = rank;
+      ++RankBegin[rank + 1];
+    }
+    std::partial_sum(RankBegin.begin(), RankBegin.end(), RankBegin.begin());
     Handles.resize(count);
+    j = 0;
+    for (CellHandle c : T.all_cell_handles())
+    {
+      const int k = RankBegin[CellNumbers[j++]]++;
+      c->info().Value = k;
+      Handles[k] = c;
+    }
     CellVertices.resize(count);
     CellNeighbors.resize(count);
     Opposite.resize(count);
@@ -314,11 +361,9 @@ struct Delaunay3D::Impl
     Alive.assign(count, 1);
     Seen.assign(count, 0);
     VertexXors.resize(count);
-    int k = 0;
-    for (CellHandle c : T.all_cell_handles())
+    for (int k = 0; k < count; ++k)
     {
-      Handles[k] = c;
-      c->info().Value = k;
+      const CellHandle c = Handles[k];
       Quadruple& v = CellVertices[k];
       for (int i = 0; i < 4; ++i)
       {
@@ -327,32 +372,33 @@ struct Delaunay3D::Impl
         {
           SiteCells[v[i]].push_back(k);
         }
+        CellNeighbors[k][i] = c->neighbor(i)->info().Value;
       }
       VertexXors[k] = v[0] ^ v[1] ^ v[2] ^ v[3];
       setKey(k);
-      ++k;
     }
-    for (k = 0; k < count; ++k)
+    for (int k = 0; k < count; ++k)
     {
-      const CellHandle c = Handles[k];
       for (int i = 0; i < 4; ++i)
       {
-        const int across = c->neighbor(i)->info().Value;
-        CellNeighbors[k][i] = across;
-        Opposite[k][i] = VertexXors[across] ^ VertexXors[k] ^ CellVertices[k][i];
+        Opposite[k][i] = VertexXors[CellNeighbors[k][i]] ^ VertexXors[k] ^ CellVertices[k][i];
       }
     }
-    // Each edge (u, v), u < v, walked once, in order of u then v, its ring
-    // kept in one buffer; then each star is sized and filled. In that
-    // order every site gets its lower neighbours first (ascending), then
-    // its higher: the neighbours ascend.
+    // Each edge (u, v), u < v, walked once, taking u in the spatial order
+    // (consecutive sites share cells), its ring kept in one buffer; then
+    // each star is sized and filled. The edges of one u are consecutive;
+    // the stars are filled taking u in ascending order, then v: every site
+    // gets its lower neighbours first (ascending), then its higher: the
+    // neighbours ascend.
     AllRings.clear();
     AllRings.reserve(6 * static_cast<std::size_t>(count)); // each cell is on 6 rings at most
     AllEdges.clear();
+    FirstEdge.resize(n);
     Degree.assign(n, 0);
     RingTotal.assign(n, 0);
-    for (int u = 0; u < n; ++u)
+    for (int u : WalkOrder)
     {
+      FirstEdge[u] = static_cast<int>(AllEdges.size());
       edgesOf(u, u);
       for (const auto& [v, start] : Edges)
       {
@@ -366,6 +412,7 @@ struct Delaunay3D::Impl
         RingTotal[v] += m;
       }
     }
+    AllEdges.push_back({ -1, -1, static_cast<int>(AllRings.size()) }); // ends the last ring
     for (int i = 0; i < n; ++i)
     {
       Delaunay3D::SiteStar& star = Stars[i];
@@ -384,14 +431,16 @@ struct Delaunay3D::Impl
       std::copy(ring, ring + m, star.RingCells.data() + begin);
       star.RingOffsets[e + 1] = begin + m;
     };
-    for (std::size_t e = 0; e < AllEdges.size(); ++e)
+    for (int u = 0; u < n; ++u)
     {
-      const EdgeRing& edge = AllEdges[e];
-      const int end =
-        e + 1 < AllEdges.size() ? AllEdges[e + 1].Begin : static_cast<int>(AllRings.size());
-      const int* ring = AllRings.data() + edge.Begin;
-      write(edge.U, edge.V, ring, end - edge.Begin);
-      write(edge.V, edge.U, ring, end - edge.Begin);
+      for (int e = FirstEdge[u]; AllEdges[e].U == u; ++e) // the last edge is -1's
+      {
+        const EdgeRing& edge = AllEdges[e];
+        const int* ring = AllRings.data() + edge.Begin;
+        const int m = AllEdges[e + 1].Begin - edge.Begin;
+        write(edge.U, edge.V, ring, m);
+        write(edge.V, edge.U, ring, m);
+      }
     }
   }
 
