@@ -12,6 +12,7 @@ set(private_sources
 set(private_headers
   vtkCVTConversion.h
   vtkCVTFaceTriangulation.h
+  vtkCVTGridConversion.h
   vtkCVTInputArrays.h
   vtkCVTOutputArrays.h
   vtkCVTPointSpread.h

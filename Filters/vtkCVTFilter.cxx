@@ -8,6 +8,7 @@
 #include "Optimization/Stability.h"
 
 #include "vtkDataObject.h"
+#include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkImplicitFunction.h"
@@ -208,9 +209,8 @@ int vtkCVTFilter::FillInputPortInformation(int port, vtkInformation* info)
 {
   if (port == 0)
   {
-    info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
-    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
+    // vtkPolyData, vtkUnstructuredGrid, or a grid (vtkCVTGridConversion).
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
     return 1;
   }
   if (port == 1)
@@ -260,10 +260,10 @@ int vtkCVTFilter::RequestDataObject(
     }
   };
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
-  if (input && !vtkPolyData::SafeDownCast(input) && !vtkUnstructuredGrid::SafeDownCast(input))
+  if (input && !vtkDataSet::SafeDownCast(input))
   {
-    vtkErrorMacro("the domain must be a vtkPolyData (planar polygons or a closed surface) or a "
-                  "vtkUnstructuredGrid (tetrahedra), got a "
+    vtkErrorMacro("the domain must be a vtkPolyData (planar polygons or a closed surface), a "
+                  "vtkUnstructuredGrid (tetrahedra) or a grid (an image), got a "
       << input->GetClassName());
     return 0;
   }

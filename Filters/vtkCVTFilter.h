@@ -11,10 +11,19 @@
  * lives in the VTK-free vtkCVT Core, this class only converts.
  *
  * Input 0 (required): the domain, planar or a volume. The rule:
- *  - a vtkUnstructuredGrid is a volume: a tetrahedral mesh, every cell
- *    VTK_TETRA (other cell types are an error: vtkDataSetTriangleFilter
- *    makes tetrahedra). Negatively oriented tetrahedra are re-oriented;
- *    degenerate ones, non-conforming faces and non-finite points are errors.
+ *  - a vtkUnstructuredGrid is a volume: a mesh of tetrahedra (hexahedra,
+ *    voxels, wedges, pyramids and prisms are cut into tetrahedra; a
+ *    mesher's boundary faces, edges and points beside them are left out;
+ *    other 3D cells are an error). Negatively oriented tetrahedra are
+ *    re-oriented; degenerate ones, non-conforming faces and non-finite
+ *    points are errors.
+ *  - an image (vtkImageData), a rectilinear or a structured grid is read
+ *    as the mesh of its cells with its point data (so an image's scalars
+ *    can be the density, see DensityArrayName): 3D cells (voxels) make a
+ *    volume cut into tetrahedra, the 2D cells of a one-layer grid (pixels)
+ *    a planar triangle mesh. Every Voronoi cell is clipped by each
+ *    tetrahedron or triangle it meets: shrink a large image first
+ *    (vtkImageShrink3D, vtkImageResample).
  *  - a vtkPolyData whose points lie in one plane (within 1e-6 of its
  *    bounding-box diagonal) is planar (2D), see below;
  *  - a vtkPolyData that is not planar is a volume when its polygons close a

@@ -1,6 +1,7 @@
 #include "vtkCVTProblem.h"
 
 #include "vtkCVTConversion.h"
+#include "vtkCVTGridConversion.h"
 #include "vtkCVTPointSpread.h"
 #include "vtkCVTVolumeConversion.h"
 
@@ -126,6 +127,11 @@ private:
 
 vtkCVTProblem::Kind vtkCVTProblem::kindOf(vtkDataObject* input)
 {
+  if (vtkCVTGridConversion::isGrid(input))
+  {
+    return vtkCVTGridConversion::cellDimension(vtkDataSet::SafeDownCast(input)) == 3 ? Kind::Volume
+                                                                                    : Kind::Planar;
+  }
   if (vtkUnstructuredGrid::SafeDownCast(input))
   {
     return Kind::Volume;
@@ -147,6 +153,18 @@ std::unique_ptr<vtkCVTProblem> vtkCVTProblem::New(vtkDataObject* input,
   const char* densityArrayName, vtkImplicitFunction* densityFunction, int densitySubdivisions,
   bool repairLoops)
 {
+  if (vtkCVTGridConversion::isGrid(input))
+  {
+    std::string problem;
+    const vtkSmartPointer<vtkPointSet> mesh =
+      vtkCVTGridConversion::meshOf(vtkDataSet::SafeDownCast(input), problem);
+    if (!mesh)
+    {
+      throw cvt::InvalidDomainError(problem);
+    }
+    // The problem converts the mesh at once and keeps nothing of it.
+    return New(mesh, densityArrayName, densityFunction, densitySubdivisions, repairLoops);
+  }
   if (kindOf(input) == Kind::Volume)
   {
     return std::make_unique<VolumeProblem>(
@@ -155,8 +173,8 @@ std::unique_ptr<vtkCVTProblem> vtkCVTProblem::New(vtkDataObject* input,
   auto* polyData = vtkPolyData::SafeDownCast(input);
   if (!polyData)
   {
-    throw cvt::InvalidDomainError(std::string("the domain must be a vtkPolyData or a "
-                                              "vtkUnstructuredGrid, got ") +
+    throw cvt::InvalidDomainError(std::string("the domain must be a vtkPolyData, a "
+                                              "vtkUnstructuredGrid or a grid, got ") +
       (input ? input->GetClassName() : "nothing"));
   }
   if (!vtkCVTConversion::isPlanarDomain(polyData))

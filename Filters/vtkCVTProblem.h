@@ -34,7 +34,8 @@ public:
   /// The rule of vtkCVTFilter's class comment: a vtkUnstructuredGrid is a
   /// volume (tetrahedra); a vtkPolyData whose points lie in one plane is
   /// planar; one that is not planar is a volume when its polygons close a
-  /// surface. Anything else (empty data, an open non-planar surface, other
+  /// surface; a grid (vtkCVTGridConversion) is a volume when its cells are
+  /// 3D. Anything else (empty data, an open non-planar surface, other
   /// types) is Planar here, and New() reports what is wrong. Never throws.
   static Kind kindOf(vtkDataObject* input);
 

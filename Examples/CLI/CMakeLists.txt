@@ -16,7 +16,7 @@ add_executable(cvt
   vtkCVTOFFReader.cxx)
 target_link_libraries(cvt PRIVATE
   vtkCVT::FiltersCVT VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  VTK::IOXML VTK::IOLegacy VTK::IOGeometry VTK::IOPLY VTK::FiltersGeometry)
+  VTK::IOXML VTK::IOLegacy VTK::IOGeometry VTK::IOPLY VTK::FiltersGeometry VTK::FiltersGeneral)
 target_include_directories(cvt PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
 set_target_properties(cvt PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 

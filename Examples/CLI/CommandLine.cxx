@@ -208,7 +208,9 @@ std::string helpText(Command command)
              "Usage: cvt polygon [options] DOMAIN\n\n"
              "DOMAIN is a file (.vtp .vtu .vtk .stl .obj .ply .off .msh) holding polygons or\n"
              "closed polylines in one plane (a loop inside another is a hole), or a triangle\n"
-             "mesh in one plane (a mesher's boundary lines on its edges are left out). The cells are written as polygons (.vtp) with the cell arrays\n"
+             "mesh in one plane (a mesher's boundary lines on its edges are left out), or a\n"
+             "one-layer image or grid (.vti .vtr .vts .vtk: its pixels; its scalars can be\n"
+             "the density). The cells are written as polygons (.vtp) with the cell arrays\n"
              "SiteId, Mass, Centroid and Energy.\n\n" +
         options +
         "\nExample:\n  cvt polygon -n 2000 -o cells.vtp --history history.csv octagon.vtp\n";
@@ -217,8 +219,9 @@ std::string helpText(Command command)
              "Usage: cvt volume [options] DOMAIN\n\n"
              "DOMAIN is a closed triangle surface (.stl .obj .ply .off .vtp) or a tetrahedral\n"
              "mesh (.vtu .vtk .msh; hexahedra, wedges and pyramids are cut into tetrahedra,\n"
-             "boundary faces, lines and points beside them left out). The cells are\n"
-             "written as polyhedra (.vtu).\n\n" +
+             "boundary faces, lines and points beside them left out), or a 3D image or\n"
+             "grid (.vti .vtr .vts .vtk: its voxels, cut into tetrahedra; its scalars can be\n"
+             "the density). The cells are written as polyhedra (.vtu).\n\n" +
         options + "\nExample:\n  cvt volume -n 500 -o cells.vtu bunny.off\n";
     case Command::Surface:
       return "cvt surface: remesh a triangle surface by a constrained CVT\n\n"
@@ -241,8 +244,8 @@ std::string helpText(Command command)
          "  cvt volume  [options] DOMAIN    a 3D volume (closed surface or tetrahedral mesh)\n"
          "  cvt surface [options] SURFACE   remesh a triangle surface\n"
          "  cvt COMMAND --help              the options of a command\n\n"
-         "Input files: .vtp .vtu (VTK XML), .vtk (legacy VTK), .stl, .obj, .ply, .off,\n"
-         "                  .msh (Gmsh, ASCII 2.2 and 4.1).\n\n" +
+         "Input files: .vtp .vtu .vti .vtr .vts (VTK XML), .vtk (legacy VTK), .stl, .obj,\n"
+         "                  .ply, .off, .msh (Gmsh, ASCII 2.2 and 4.1).\n\n" +
     options +
     "\nExit status: 0 done (also when the iteration budget ran out: see the summary),\n"
     "1 the computation or writing failed, 2 a bad command line or an unreadable input\n"

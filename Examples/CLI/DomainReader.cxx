@@ -2,6 +2,7 @@
 
 #include "PLYHeader.h"
 #include "VTKMessages.h"
+#include "vtkCVTGridConversion.h"
 #include "vtkCVTMSHReader.h"
 #include "vtkCVTOFFReader.h"
 
@@ -16,8 +17,11 @@
 #include "vtkPolyData.h"
 #include "vtkSTLReader.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkXMLImageDataReader.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
+#include "vtkXMLRectilinearGridReader.h"
+#include "vtkXMLStructuredGridReader.h"
 #include "vtkXMLUnstructuredGridReader.h"
 #include "vtkXMLUnstructuredGridWriter.h"
 
@@ -62,6 +66,24 @@ vtkSmartPointer<vtkAlgorithm> makeReader(const std::string& path, const std::str
     reader->SetFileName(path.c_str());
     return reader;
   }
+  if (extension == ".vti")
+  {
+    auto reader = vtkSmartPointer<vtkXMLImageDataReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  if (extension == ".vtr")
+  {
+    auto reader = vtkSmartPointer<vtkXMLRectilinearGridReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  if (extension == ".vts")
+  {
+    auto reader = vtkSmartPointer<vtkXMLStructuredGridReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
   if (extension == ".stl")
   {
     auto reader = vtkSmartPointer<vtkSTLReader>::New();
@@ -84,7 +106,7 @@ vtkSmartPointer<vtkAlgorithm> makeReader(const std::string& path, const std::str
   if (extension == ".vtk")
   {
     // Legacy VTK: the reader picks the dataset type the file declares
-    // (POLYDATA, UNSTRUCTURED_GRID, ...); readPointSet() refuses the rest.
+    // (POLYDATA, UNSTRUCTURED_GRID, STRUCTURED_POINTS, ...).
     auto reader = vtkSmartPointer<vtkDataSetReader>::New();
     reader->SetFileName(path.c_str());
     return reader;
@@ -162,7 +184,7 @@ vtkSmartPointer<vtkPointSet> readPointSet(const std::string& path)
   if (!reader)
   {
     throw InputError("cannot read '" + path + "': unknown file kind '" + extension +
-      "' (cvt reads .vtp .vtu .vtk .stl .obj .ply .off .msh)");
+      "' (cvt reads .vtp .vtu .vtk .vti .vtr .vts .stl .obj .ply .off .msh)");
   }
   if (extension == ".ply")
   {
@@ -177,7 +199,18 @@ vtkSmartPointer<vtkPointSet> readPointSet(const std::string& path)
   {
     throw InputError("cannot read '" + path + "': " + message);
   }
-  vtkSmartPointer<vtkPointSet> data = vtkPointSet::SafeDownCast(reader->GetOutputDataObject(0));
+  vtkDataObject* read = reader->GetOutputDataObject(0);
+  vtkSmartPointer<vtkPointSet> data = vtkPointSet::SafeDownCast(read);
+  if (vtkCVTGridConversion::isGrid(read))
+  {
+    // An image or a grid: the mesh of its cells (vtkCVTFilter's rule).
+    std::string problem;
+    data = vtkCVTGridConversion::meshOf(vtkDataSet::SafeDownCast(read), problem);
+    if (!data)
+    {
+      throw InputError("'" + path + "' is no domain: " + problem);
+    }
+  }
   if (!data || data->GetNumberOfPoints() == 0)
   {
     throw InputError("cannot read '" + path + "': it holds no points (not a valid " + extension +

@@ -33,6 +33,9 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData" />
           <DataType value="vtkUnstructuredGrid" />
+          <DataType value="vtkImageData" />
+          <DataType value="vtkRectilinearGrid" />
+          <DataType value="vtkStructuredGrid" />
         </DataTypeDomain>
         <InputArrayDomain name="density_arrays"
                           attribute_type="point"
@@ -42,7 +45,10 @@
           The domain: polygons or closed polyline loops lying in one plane
           (any plane), or a planar triangle mesh (a 2D CVT, cells as
           polygons); or a closed triangle surface or a tetrahedral mesh
-          (a 3D CVT, cells as polyhedra in an unstructured grid).
+          (a 3D CVT, cells as polyhedra in an unstructured grid); or an
+          image or structured grid, read as the mesh of its cells: one
+          layer of pixels is planar, voxels a volume, and its point scalars
+          can be the density.
         </Documentation>
       </InputProperty>
       <InputProperty name="InitialSites"

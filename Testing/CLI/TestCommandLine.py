@@ -15,16 +15,17 @@ import subprocess
 import sys
 import unittest
 
-from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList, vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList, vtkPoints, vtkUnsignedCharArray
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkImageData, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkMassProperties
 from vtkmodules.vtkIOGeometry import vtkOBJWriter, vtkSTLWriter
-from vtkmodules.vtkIOLegacy import vtkPolyDataWriter, vtkUnstructuredGridWriter
+from vtkmodules.vtkIOLegacy import (vtkPolyDataWriter, vtkStructuredPointsWriter,
+                                    vtkUnstructuredGridWriter)
 from vtkmodules.vtkIOPLY import vtkPLYWriter
 from vtkmodules.vtkCommonDataModel import (VTK_LINE, VTK_POLYHEDRON, VTK_TETRA, VTK_TRIANGLE,
                                            VTK_VERTEX, vtkUnstructuredGrid)
-from vtkmodules.vtkIOXML import (vtkXMLPolyDataReader, vtkXMLPolyDataWriter,
-                                 vtkXMLUnstructuredGridReader)
+from vtkmodules.vtkIOXML import (vtkXMLImageDataWriter, vtkXMLPolyDataReader,
+                                 vtkXMLPolyDataWriter, vtkXMLUnstructuredGridReader)
 
 CVT, DATA, OUT = sys.argv[1], sys.argv[2], sys.argv[3]
 os.makedirs(OUT, exist_ok=True)
@@ -500,6 +501,49 @@ class MeshGeneratorFiles(unittest.TestCase):
             for w in words:
                 self.assertIn(w, r.stderr, file)
             self.assertIn(os.path.basename(file), r.stderr)
+
+
+class ImagesAndGrids(unittest.TestCase):
+    """Images and structured grids (.vti .vtr .vts, legacy .vtk structured
+    points) are read as the mesh of their cells: a one-layer image is a
+    planar domain, a voxel image a volume; their scalars can be the density."""
+
+    def image(self, dims, spacing):
+        im = vtkImageData()
+        im.SetDimensions(*dims)
+        im.SetSpacing(spacing, spacing, spacing)
+        rho = vtkUnsignedCharArray()  # rho = 1 + the x index
+        rho.SetName("I")
+        for k in range(dims[2]):
+            for j in range(dims[1]):
+                for i in range(dims[0]):
+                    rho.InsertNextValue(1 + i)
+        im.GetPointData().SetScalars(rho)
+        return im
+
+    def test_picture_is_planar(self):
+        # 11 x 6 pixel corners at spacing 0.2: [0, 2] x [0, 1], rho = 1 + 5 x: integral 12.
+        picture = write(vtkXMLImageDataWriter, self.image((11, 6, 1), 0.2), "picture.vti")
+        r = run("polygon", "-q", "-n", "30", "-i", "20", "--density-array", "I", "-o",
+                path("picture_cells.vtp"), picture)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertAlmostEqual(mass_sum(read_cells("picture_cells.vtp")), 12.0, delta=1e-9)
+
+    def test_voxels_are_a_volume(self):
+        # 5 x 4 x 3 voxel corners at spacing 0.5: volume 2 x 1.5 x 1 = 3.
+        image = self.image((5, 4, 3), 0.5)
+        for name, writer in (("voxels.vti", vtkXMLImageDataWriter),
+                             ("voxels.vtk", vtkStructuredPointsWriter)):
+            r = run("volume", "-q", "-n", "20", "-i", "10", "-o", path(name + ".vtu"),
+                    write(writer, image, name))
+            self.assertEqual(r.returncode, 0, name + ": " + r.stdout + r.stderr)
+            self.assertAlmostEqual(mass_sum(read_grid(name + ".vtu")), 3.0, delta=1e-9)
+
+    def test_line_of_samples_is_refused(self):
+        line = write(vtkXMLImageDataWriter, self.image((9, 1, 1), 1.0), "line.vti")
+        r = run("polygon", "-q", "-n", "5", "-o", path("line.vtp"), line)
+        self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+        self.assertIn("only 1D cells", r.stderr)
 
 
 class BadInput(unittest.TestCase):

@@ -14,7 +14,7 @@ import unittest
 
 from paraview.simple import (CreateView, Delaunay3D, Delete, LoadPlugin, OutputPort,
                              PolyLineSource, Render, SaveScreenshot, Show, Sphere,
-                             XMLPolyDataReader)
+                             Wavelet, XMLPolyDataReader)
 from paraview import servermanager
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
 from vtkmodules.vtkCommonDataModel import VTK_POLYHEDRON, vtkCellArray, vtkPolyData
@@ -211,6 +211,28 @@ class PluginFilterTest(unittest.TestCase):
             Delete(cvt)
         Delete(tets)
         Delete(sphere)
+
+    def test_images(self):
+        # The Wavelet source's image: voxels are a volume, one layer of
+        # pixels a planar domain; its point scalars (RTData: > 37 on these
+        # extents, negative farther out) can be the density.
+        for extent, kind, measure in (([-2, 2, -2, 2, -2, 2], "vtkUnstructuredGrid", 64.0),
+                                      ([-4, 4, -2, 2, 0, 0], "vtkPolyData", 32.0)):
+            wavelet = Wavelet(WholeExtent=extent)
+            wavelet.UpdatePipeline()
+            cvt = CVTTessellation(Input=wavelet, NumberOfSites=20,  # noqa: F821
+                                  MaximumNumberOfIterations=20)
+            self.assertIn("RTData", cvt.GetProperty("DensityArray").Available)
+            cvt.UpdatePipeline()
+            cells, _, _ = self.check_outputs(cvt, 20, kind)
+            self.assertAlmostEqual(total(cells.GetCellData().GetArray("Mass")), measure,
+                                   delta=1e-9 * measure)
+            cvt.DensityArray = "RTData"
+            cvt.UpdatePipeline()
+            cells, _, _ = self.check_outputs(cvt, 20, kind)
+            self.assertGreater(total(cells.GetCellData().GetArray("Mass")), 37.0 * measure)
+            Delete(cvt)
+            Delete(wavelet)
 
     def test_density_array_and_function(self):
         path = os.path.join(OUTPUT, "square_rho.vtp")
