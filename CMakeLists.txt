@@ -43,7 +43,7 @@ if (VTKCVT_BUILD_FILTERS)
     WrappingPythonCore Python
     OPTIONAL_COMPONENTS
     FiltersSources # tests (vtkSphereSource)
-    IOXML IOLegacy IOImage IOGeometry IOPLY FiltersGeometry RenderingCore RenderingOpenGL2 RenderingAnnotation
+    IOXML IOLegacy IOImage IOGeometry IOPLY FiltersGeometry jsoncpp RenderingCore RenderingOpenGL2 RenderingAnnotation
     RenderingFreeType InteractionStyle)
   vtk_module_scan(
     MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"

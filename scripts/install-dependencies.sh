@@ -11,6 +11,8 @@ packages=(
   libvtk9-dev libcgal-dev libeigen3-dev libtbb-dev libspectra-dev
   # TetGen: boundary-conforming tetrahedralisation of non-convex 3D domains
   libtet1.5-dev
+  # JSON parser of the cvt command line's GeoJSON reader (libvtk9-dev pulls it too)
+  libjsoncpp-dev
   # tests and benchmarks
   libgtest-dev libbenchmark-dev
   # the demo's offscreen picture needs an X server (Debian's VTK renders through GLX)

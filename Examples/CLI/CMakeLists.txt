@@ -1,7 +1,7 @@
 # cvt, the command-line tool (cvt --help): polygon and volume domains with
 # vtkCVTFilter, surface remeshing with vtkCCVTRemesher.
 if (NOT (VTKCVT_BUILD_FILTERS AND TARGET VTK::IOXML AND TARGET VTK::IOLegacy AND TARGET VTK::IOGeometry
-    AND TARGET VTK::IOPLY AND TARGET VTK::FiltersGeometry))
+    AND TARGET VTK::IOPLY AND TARGET VTK::FiltersGeometry AND TARGET VTK::jsoncpp))
   return ()
 endif ()
 
@@ -12,11 +12,13 @@ add_executable(cvt
   PLYHeader.cxx
   ProgressBar.cxx
   VTKMessages.cxx
+  vtkCVTGeoJSONReader.cxx
   vtkCVTMSHReader.cxx
-  vtkCVTOFFReader.cxx)
+  vtkCVTOFFReader.cxx
+  vtkCVTShapefileReader.cxx)
 target_link_libraries(cvt PRIVATE
   vtkCVT::FiltersCVT VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  VTK::IOXML VTK::IOLegacy VTK::IOGeometry VTK::IOPLY VTK::FiltersGeometry VTK::FiltersGeneral)
+  VTK::IOXML VTK::IOLegacy VTK::IOGeometry VTK::IOPLY VTK::FiltersGeometry VTK::FiltersGeneral VTK::jsoncpp)
 target_include_directories(cvt PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
 set_target_properties(cvt PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 

@@ -210,7 +210,8 @@ std::string helpText(Command command)
              "closed polylines in one plane (a loop inside another is a hole), or a triangle\n"
              "mesh in one plane (a mesher's boundary lines on its edges are left out), or a\n"
              "one-layer image or grid (.vti .vtr .vts .vtk: its pixels; its scalars can be\n"
-             "the density). The cells are written as polygons (.vtp) with the cell arrays\n"
+             "the density), or a map's polygons (.geojson .shp: longitude and latitude as\n"
+             "plane coordinates). The cells are written as polygons (.vtp) with the cell arrays\n"
              "SiteId, Mass, Centroid and Energy.\n\n" +
         options +
         "\nExample:\n  cvt polygon -n 2000 -o cells.vtp --history history.csv octagon.vtp\n";
@@ -245,7 +246,8 @@ std::string helpText(Command command)
          "  cvt surface [options] SURFACE   remesh a triangle surface\n"
          "  cvt COMMAND --help              the options of a command\n\n"
          "Input files: .vtp .vtu .vti .vtr .vts (VTK XML), .vtk (legacy VTK), .stl, .obj,\n"
-         "                  .ply, .off, .msh (Gmsh, ASCII 2.2 and 4.1).\n\n" +
+         "                  .ply, .off, .msh (Gmsh, ASCII 2.2 and 4.1), .geojson and .shp\n"
+         "                  (maps: their polygons).\n\n" +
     options +
     "\nExit status: 0 done (also when the iteration budget ran out: see the summary),\n"
     "1 the computation or writing failed, 2 a bad command line or an unreadable input\n"

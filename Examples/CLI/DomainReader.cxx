@@ -2,9 +2,11 @@
 
 #include "PLYHeader.h"
 #include "VTKMessages.h"
+#include "vtkCVTGeoJSONReader.h"
 #include "vtkCVTGridConversion.h"
 #include "vtkCVTMSHReader.h"
 #include "vtkCVTOFFReader.h"
+#include "vtkCVTShapefileReader.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkDataSetReader.h"
@@ -123,6 +125,18 @@ vtkSmartPointer<vtkAlgorithm> makeReader(const std::string& path, const std::str
     reader->SetFileName(path.c_str());
     return reader;
   }
+  if (extension == ".geojson" || extension == ".json")
+  {
+    auto reader = vtkSmartPointer<vtkCVTGeoJSONReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  if (extension == ".shp")
+  {
+    auto reader = vtkSmartPointer<vtkCVTShapefileReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
   return nullptr;
 }
 
@@ -184,7 +198,7 @@ vtkSmartPointer<vtkPointSet> readPointSet(const std::string& path)
   if (!reader)
   {
     throw InputError("cannot read '" + path + "': unknown file kind '" + extension +
-      "' (cvt reads .vtp .vtu .vtk .vti .vtr .vts .stl .obj .ply .off .msh)");
+      "' (cvt reads .vtp .vtu .vtk .vti .vtr .vts .stl .obj .ply .off .msh .geojson .shp)");
   }
   if (extension == ".ply")
   {

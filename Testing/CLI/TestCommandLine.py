@@ -546,6 +546,127 @@ class ImagesAndGrids(unittest.TestCase):
         self.assertIn("only 1D cells", r.stderr)
 
 
+def write_shapefile(name, records, shape_type=5):
+    """A .shp file (ESRI 1998): `records` are lists of rings of (x, y), or None
+    for a null shape; PolygonZ (15) appends z = 1 for every point."""
+    import struct
+    body = b""
+    for number, rings in enumerate(records, 1):
+        if rings is None:
+            content = struct.pack("<i", 0)
+        else:
+            points = [p for ring in rings for p in ring]
+            xs, ys = [p[0] for p in points], [p[1] for p in points]
+            content = struct.pack("<i4d2i", shape_type, min(xs), min(ys), max(xs), max(ys),
+                                  len(rings), len(points))
+            starts, at = [], 0
+            for ring in rings:
+                starts.append(at)
+                at += len(ring)
+            content += struct.pack("<%di" % len(rings), *starts)
+            content += b"".join(struct.pack("<2d", *p) for p in points)
+            if shape_type == 15:
+                content += struct.pack("<2d", 1, 1) + struct.pack("<%dd" % len(points),
+                                                                   *([1.0] * len(points)))
+        body += struct.pack(">2i", number, len(content) // 2) + content
+    header = struct.pack(">7i", 9994, 0, 0, 0, 0, 0, (100 + len(body)) // 2)
+    header += struct.pack("<2i4d4d", 1000, shape_type, 0, 0, 1, 1, 0, 0, 0, 0)
+    with open(path(name), "wb") as f:
+        f.write(header + body)
+    return path(name)
+
+
+def closed(ring):
+    return [list(p) for p in ring] + [list(ring[0])]
+
+
+def square_ring(x, y, size):
+    return [(x, y), (x + size, y), (x + size, y + size), (x, y + size)]
+
+
+class Maps(unittest.TestCase):
+    """Maps' polygons (GeoJSON, shapefiles) as planar domains: rings as closed
+    loops, holes and islands by nesting; adjacent regions share edges, which
+    --repair-loops reads as their union (the even-odd rule)."""
+
+    def geojson(self, name, document):
+        import json
+        with open(path(name), "w") as f:
+            json.dump(document, f)
+        return path(name)
+
+    def area_of(self, domain, *options):
+        out = path(os.path.basename(domain) + ".vtp")
+        r = run("polygon", "-q", "-n", "20", "-i", "10", *options, "-o", out, domain)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        return mass_sum(read_cells(os.path.basename(out)))
+
+    def test_geojson_polygons_holes_and_islands(self):
+        # A 4 x 4 square with a unit hole, and two unit islands: area 17; a
+        # point and a feature without geometry are skipped.
+        document = {"type": "FeatureCollection", "features": [
+            {"type": "Feature", "properties": {"name": "land"},
+             "geometry": {"type": "Polygon", "coordinates": [
+                 closed(square_ring(0, 0, 4)), closed(square_ring(1, 1, 1))]}},
+            {"type": "Feature", "properties": {}, "geometry": {
+                "type": "MultiPolygon", "coordinates": [
+                    [closed(square_ring(10, 0, 1))], [closed(square_ring(12, 0, 1))]]}},
+            {"type": "Feature", "properties": {}, "geometry": {"type": "Point",
+                                                               "coordinates": [5, 5]}},
+            {"type": "Feature", "properties": {}, "geometry": None}]}
+        self.assertAlmostEqual(self.area_of(self.geojson("land.geojson", document)), 17.0,
+                               delta=1e-9)
+
+    def test_adjacent_regions_need_repair_loops(self):
+        # Two regions sharing an edge, as on every map.
+        document = {"type": "GeometryCollection", "geometries": [
+            {"type": "Polygon", "coordinates": [closed(square_ring(0, 0, 1))]},
+            {"type": "Polygon", "coordinates": [closed(square_ring(1, 0, 1))]}]}
+        regions = self.geojson("regions.geojson", document)
+        r = run("polygon", "-q", "-n", "10", "-o", path("regions.vtp"), regions)
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertIn("--repair-loops", r.stderr)
+        self.assertAlmostEqual(self.area_of(regions, "--repair-loops"), 2.0, delta=1e-9)
+
+    def test_shapefile_polygons(self):
+        # Polygon records (one with a hole), a null shape; and PolygonZ.
+        records = [[closed(square_ring(0, 0, 4)), closed(square_ring(1, 1, 1))], None,
+                   [closed(square_ring(10, 0, 2))]]
+        self.assertAlmostEqual(self.area_of(write_shapefile("land.shp", records)), 19.0,
+                               delta=1e-9)
+        self.assertAlmostEqual(
+            self.area_of(write_shapefile("landz.shp", records, shape_type=15)), 19.0, delta=1e-9)
+
+    def test_bad_maps(self):
+        def fails(domain, *words):
+            r = run("polygon", "-q", "-n", "5", "-o", path("bad_map.vtp"), domain)
+            self.assertEqual(r.returncode, 2, domain + ": " + r.stdout + r.stderr)
+            for w in words:
+                self.assertIn(w, r.stderr)
+            self.assertNotIn("Segmentation", r.stderr)
+
+        with open(path("not.geojson"), "w") as f:
+            f.write("{ this is not json")
+        fails(path("not.geojson"), "not a JSON file")
+        fails(self.geojson("notgeo.geojson", {"features": []}), "not valid GeoJSON",
+              "no \"type\"")
+        fails(self.geojson("open.geojson", {"type": "Polygon", "coordinates": [
+            [[0, 0], [1, 0], [1, 1], [0, 1]]]}), "ring 0", "not closed")
+        fails(self.geojson("points.geojson", {"type": "MultiPoint", "coordinates": [[0, 0]]}),
+              "no Polygon")
+        fails(write_shapefile("lines.shp", [[closed(square_ring(0, 0, 1))]], shape_type=3),
+              "PolyLine", "bound no area")
+        good = write_shapefile("cut.shp", [[closed(square_ring(0, 0, 1))]])
+        with open(good, "rb") as f:
+            data = f.read()
+        with open(path("cut.shp"), "wb") as f:
+            f.write(data[:-20])  # the header still claims the whole record
+        fails(path("cut.shp"), "record 1")
+        with open(path("notashape.shp"), "wb") as f:
+            f.write(b"\0" * 120)
+        fails(path("notashape.shp"), "not a shapefile")
+
+
 class BadInput(unittest.TestCase):
     def assertFails(self, result, status, *words):
         self.assertEqual(result.returncode, status, result.stdout + result.stderr)
