@@ -5,6 +5,9 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 #include <cmath>
 #include <string>
 
@@ -226,6 +229,58 @@ int BlockLDLT::factorizeBlocks(const double* values, double shift, double pivotT
   return -1;
 }
 
+#ifdef __SSE2__
+// The planar case (2 x 2 blocks, the common one) with SSE2: a block is two
+// column packets. The backward sweep's L_p^T x is [c0 . x, c1 . x]; the
+// generic code forms each dot with a horizontal add of its own, here the
+// two products are transposed into one sum (the same two sums, so the same
+// bits). Measured in BENCHMARKS.md (instructions of the solve).
+template <>
+void BlockLDLT::solveBlocks<2>(double* x) const
+{
+  const int n = Blocks;
+  const double* const lValues = Value.data();
+  const double* const inverseD = InverseD.data();
+  const int* const lRows = Row.data();
+  const int* const lStart = Start.data();
+  // Forward: z = L^-1 x, by columns: x_row -= (c0 x_j0 + c1 x_j1).
+  for (int j = 0; j < n; ++j)
+  {
+    const __m128d xj = _mm_loadu_pd(x + 2 * static_cast<std::ptrdiff_t>(j));
+    const __m128d x0 = _mm_unpacklo_pd(xj, xj);
+    const __m128d x1 = _mm_unpackhi_pd(xj, xj);
+    const int end = lStart[j + 1];
+    const double* block = lValues + 4 * static_cast<std::ptrdiff_t>(lStart[j]);
+    for (int p = lStart[j]; p < end; ++p, block += 4)
+    {
+      double* const target = x + 2 * static_cast<std::ptrdiff_t>(lRows[p]);
+      const __m128d product = _mm_add_pd(
+        _mm_mul_pd(_mm_loadu_pd(block), x0), _mm_mul_pd(_mm_loadu_pd(block + 2), x1));
+      _mm_storeu_pd(target, _mm_sub_pd(_mm_loadu_pd(target), product));
+    }
+  }
+  // Backward with the diagonal: x_j = D_j^-1 z_j - sum_p L_pj^T x_row(p).
+  for (int j = n - 1; j >= 0; --j)
+  {
+    double* const xj = x + 2 * static_cast<std::ptrdiff_t>(j);
+    const __m128d zj = _mm_loadu_pd(xj);
+    const double* const dj = inverseD + 4 * static_cast<std::ptrdiff_t>(j);
+    __m128d v = _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(dj), _mm_unpacklo_pd(zj, zj)),
+      _mm_mul_pd(_mm_loadu_pd(dj + 2), _mm_unpackhi_pd(zj, zj)));
+    const int end = lStart[j + 1];
+    const double* block = lValues + 4 * static_cast<std::ptrdiff_t>(lStart[j]);
+    for (int p = lStart[j]; p < end; ++p, block += 4)
+    {
+      const __m128d xr = _mm_loadu_pd(x + 2 * static_cast<std::ptrdiff_t>(lRows[p]));
+      const __m128d p0 = _mm_mul_pd(_mm_loadu_pd(block), xr);     // [l00 x0, l10 x1]
+      const __m128d p1 = _mm_mul_pd(_mm_loadu_pd(block + 2), xr); // [l01 x0, l11 x1]
+      v = _mm_sub_pd(v, _mm_add_pd(_mm_unpacklo_pd(p0, p1), _mm_unpackhi_pd(p0, p1)));
+    }
+    _mm_storeu_pd(xj, v);
+  }
+}
+#endif
+
 void BlockLDLT::solve(double* x) const
 {
   switch (Size)
@@ -241,6 +296,7 @@ void BlockLDLT::solve(double* x) const
       break;
   }
 }
+
 
 template <int D>
 void BlockLDLT::solveBlocks(double* x) const

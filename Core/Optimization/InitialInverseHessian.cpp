@@ -6,8 +6,8 @@ namespace cvt
 {
 
 int ScaledIdentityInverseHessian::prepare(Objective& /*objective*/, int k,
-  const Eigen::VectorXd& /*x*/, const Eigen::VectorXd& /*g*/, const Eigen::VectorXd* s,
-  const Eigen::VectorXd* y)
+  const Eigen::VectorXd& /*x*/, const Eigen::VectorXd& /*g*/, const VectorView* s,
+  const VectorView* y)
 {
   if (k == 0)
   {

@@ -20,13 +20,17 @@ class InitialInverseHessian
 public:
   virtual ~InitialInverseHessian() = default;
 
+  /// A read-only view of a vector: the newest correction pair is passed as
+  /// views into the optimizer's CorrectionMemory, without a copy.
+  using VectorView = Eigen::Ref<const Eigen::VectorXd>;
+
   /// Called once per iteration k, before apply(), at the current iterate x
   /// with gradient g. s and y are the newest correction pair (null at k = 0).
   /// Returns the number of extra objective evaluations it made (e.g. to
   /// assemble a Hessian), so the optimizer can count them; any evaluation
   /// must be at x, so that the objective's state stays there.
   virtual int prepare(Objective& objective, int k, const Eigen::VectorXd& x,
-    const Eigen::VectorXd& g, const Eigen::VectorXd* s, const Eigen::VectorXd* y) = 0;
+    const Eigen::VectorXd& g, const VectorView* s, const VectorView* y) = 0;
 
   /// d = H0 r.
   virtual void apply(const Eigen::VectorXd& r, Eigen::VectorXd& d) const = 0;
@@ -61,7 +65,7 @@ class ScaledIdentityInverseHessian : public InitialInverseHessian
 {
 public:
   int prepare(Objective& objective, int k, const Eigen::VectorXd& x, const Eigen::VectorXd& g,
-    const Eigen::VectorXd* s, const Eigen::VectorXd* y) override;
+    const VectorView* s, const VectorView* y) override;
   void apply(const Eigen::VectorXd& r, Eigen::VectorXd& d) const override;
   bool isScaled() const override { return Scaled; }
 

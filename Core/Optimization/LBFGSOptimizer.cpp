@@ -76,9 +76,6 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
     Pairs.emplace(Memory, n);
   }
   CorrectionMemory& pairs = *Pairs;
-  // The newest pair as vectors of their own, for H0->prepare(); equal to
-  // pairs.s(0), pairs.y(0) whenever the memory is not empty.
-  Eigen::VectorXd newestS(n), newestY(n);
 
   // An H0 that refreshes from the exact Hessian at x_k (P-L-BFGS) gets it
   // from the evaluation that produced x_k — the start point's, or every
@@ -171,8 +168,17 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
       H0->offerHessian(hessianAtX);
       hessianAtXValid = false;
     }
-    evaluations += H0->prepare(objective, k, x, g, pairs.empty() ? nullptr : &newestS,
-      pairs.empty() ? nullptr : &newestY);
+    if (pairs.empty())
+    {
+      evaluations += H0->prepare(objective, k, x, g, nullptr, nullptr);
+    }
+    else
+    {
+      // The newest pair, as views into the memory (no copy).
+      const InitialInverseHessian::VectorView newestS = pairs.s(0);
+      const InitialInverseHessian::VectorView newestY = pairs.y(0);
+      evaluations += H0->prepare(objective, k, x, g, &newestS, &newestY);
+    }
     trialWithHessian = objectiveHasHessian && H0->needsHessian(k + 1, n);
 
     // Search direction; if it does not descend (rounding, or an H0 that is
@@ -319,12 +325,7 @@ OptimizationResult LBFGSOptimizer::minimize(Objective& objective, Eigen::VectorX
     objective.feasibleGradient(xTrial, gTrial, gTrialFeasible);
     pairs.nextY() = gTrialFeasible - gFeasible;
     lastStepNorm = s.norm();
-    if (pairs.commit())
-    {
-      newestS = pairs.s(0);
-      newestY = pairs.y(0);
-    }
-    else
+    if (!pairs.commit())
     {
       ++skippedUpdates;
     }

@@ -31,7 +31,7 @@ void PreconditionedInverseHessian::offerHessian(Eigen::SparseMatrix<double>& h)
 }
 
 int PreconditionedInverseHessian::prepare(Objective& objective, int k, const Eigen::VectorXd& x,
-  const Eigen::VectorXd& /*g*/, const Eigen::VectorXd* /*s*/, const Eigen::VectorXd* /*y*/)
+  const Eigen::VectorXd& /*g*/, const VectorView* /*s*/, const VectorView* /*y*/)
 {
   if (k == 0)
   {

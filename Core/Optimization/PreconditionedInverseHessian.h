@@ -40,7 +40,7 @@ public:
   /// Throws InvalidArgumentError when the objective has no Hessian,
   /// NumericalError when Ĥ cannot be factored.
   int prepare(Objective& objective, int k, const Eigen::VectorXd& x, const Eigen::VectorXd& g,
-    const Eigen::VectorXd* s, const Eigen::VectorXd* y) override;
+    const VectorView* s, const VectorView* y) override;
 
   /// True at the iterations that refresh (k mod T = 0, or no factor of
   /// size n yet).

@@ -22,7 +22,7 @@ class HalfIdentity : public cvt::InitialInverseHessian
 {
 public:
   int prepare(cvt::Objective&, int, const Eigen::VectorXd&, const Eigen::VectorXd&,
-    const Eigen::VectorXd*, const Eigen::VectorXd*) override
+    const VectorView*, const VectorView*) override
   {
     return 0;
   }

@@ -32,7 +32,7 @@ class ConstantScale : public cvt::InitialInverseHessian
 public:
   explicit ConstantScale(double c) : C(c) {}
   int prepare(cvt::Objective&, int, const Eigen::VectorXd&, const Eigen::VectorXd&,
-    const Eigen::VectorXd*, const Eigen::VectorXd*) override
+    const VectorView*, const VectorView*) override
   {
     return 0;
   }
@@ -125,6 +125,63 @@ TEST(CorrectionMemory, DropsPairsWithoutCurvature)
   EXPECT_TRUE(memory.commit());
   EXPECT_EQ(memory.size(), 1);
   EXPECT_THROW(CorrectionMemory(0, 2), cvt::InvalidArgumentError);
+}
+
+
+/// The two-loop recursion written with Eigen's own dot and axpy, pass by
+/// pass, as CorrectionMemory::direction was before its passes were fused.
+Eigen::VectorXd unfusedDirection(
+  const CorrectionMemory& memory, const Eigen::VectorXd& g, const cvt::InitialInverseHessian& h0)
+{
+  const int count = memory.size();
+  std::vector<double> rho(static_cast<std::size_t>(count)), gamma(static_cast<std::size_t>(count));
+  Eigen::VectorXd r = -g;
+  for (int age = 0; age < count; ++age)
+  {
+    rho[static_cast<std::size_t>(age)] = 1.0 / memory.s(age).dot(memory.y(age));
+    gamma[static_cast<std::size_t>(age)] = rho[static_cast<std::size_t>(age)] * memory.s(age).dot(r);
+    r.noalias() -= gamma[static_cast<std::size_t>(age)] * memory.y(age);
+  }
+  Eigen::VectorXd d;
+  h0.apply(r, d);
+  for (int age = count - 1; age >= 0; --age)
+  {
+    const double beta = rho[static_cast<std::size_t>(age)] * memory.y(age).dot(d);
+    d.noalias() += (gamma[static_cast<std::size_t>(age)] - beta) * memory.s(age);
+  }
+  return d;
+}
+
+// The fused sweeps (each updates the vector and takes the next pair's dot
+// in one pass) sum in the order of Eigen's vectorised dot: the direction is
+// the unfused one to the last bit, so the optimizers' iterates are too.
+// Sizes cover every remainder of the 4-wide blocks and the short cases.
+TEST(CorrectionMemory, FusedTwoLoopEqualsTheUnfusedOneBitForBit)
+{
+  cvt::RandomGenerator random(11);
+  const ConstantScale h0(0.61);
+  for (const Eigen::Index n : { 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 13, 4000, 4003 })
+  {
+    CorrectionMemory memory(5, n);
+    for (int k = 0; k < 8; ++k) // 0 .. 5 pairs, then the ring wraps
+    {
+      const Eigen::VectorXd g = randomVector(n, random);
+      Eigen::VectorXd d(n);
+      memory.direction(g, h0, d);
+      const Eigen::VectorXd expected = unfusedDirection(memory, g, h0);
+      ASSERT_EQ(d.size(), n);
+      for (Eigen::Index i = 0; i < n; ++i)
+      {
+        ASSERT_EQ(d[i], expected[i]) << "n = " << n << ", " << memory.size() << " pairs, entry " << i;
+      }
+      Eigen::VectorXd s = randomVector(n, random);
+      // y = s + a perturbation: positive curvature s^T y > 0.
+      Eigen::VectorXd y = s + 0.3 * randomVector(n, random).cwiseProduct(s);
+      memory.nextS() = s;
+      memory.nextY() = y;
+      ASSERT_TRUE(memory.commit());
+    }
+  }
 }
 
 } // namespace

@@ -283,7 +283,7 @@ class ExactInverseHessian : public cvt::InitialInverseHessian
 public:
   explicit ExactInverseHessian(const Eigen::MatrixXd& a) : Solver(a) {}
   int prepare(cvt::Objective&, int, const Eigen::VectorXd&, const Eigen::VectorXd&,
-    const Eigen::VectorXd*, const Eigen::VectorXd*) override
+    const VectorView*, const VectorView*) override
   {
     ++Prepared;
     return 1;

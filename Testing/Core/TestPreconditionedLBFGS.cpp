@@ -171,7 +171,7 @@ public:
   {
   }
   int prepare(Objective& objective, int k, const Eigen::VectorXd& x, const Eigen::VectorXd& g,
-    const Eigen::VectorXd* s, const Eigen::VectorXd* y) override
+    const VectorView* s, const VectorView* y) override
   {
     return Inner.prepare(objective, k, x, g, s, y);
   }
