@@ -209,12 +209,12 @@ int BlockLDLT::factorizeBlocks(const double* values, double shift, double pivotT
       const int end = lStart[i] + count[i];
       for (int p = lStart[i]; p < end; ++p)
       {
-        Block<D>(y + static_cast<std::ptrdiff_t>(lRows[p]) * Area).noalias() -=
+        Block<D>(y + static_cast<std::ptrdiff_t>(lRows[p]) * D).noalias() -=
           ConstBlock<D>(lValues + static_cast<std::ptrdiff_t>(p) * Area) * zi;
       }
       const Matrix lki = zi.transpose() * ConstBlock<D>(inverseD + static_cast<std::ptrdiff_t>(i) * Area);
       dk.noalias() -= lki * zi;
-      lRows[end] = k;
+      lRows[end] = D * k;
       Block<D>(lValues + static_cast<std::ptrdiff_t>(end) * Area) = lki;
       ++count[i];
     }
@@ -253,7 +253,7 @@ void BlockLDLT::solveBlocks<2>(double* x) const
     const double* block = lValues + 4 * static_cast<std::ptrdiff_t>(lStart[j]);
     for (int p = lStart[j]; p < end; ++p, block += 4)
     {
-      double* const target = x + 2 * static_cast<std::ptrdiff_t>(lRows[p]);
+      double* const target = x + lRows[p];
       const __m128d product = _mm_add_pd(
         _mm_mul_pd(_mm_loadu_pd(block), x0), _mm_mul_pd(_mm_loadu_pd(block + 2), x1));
       _mm_storeu_pd(target, _mm_sub_pd(_mm_loadu_pd(target), product));
@@ -271,7 +271,7 @@ void BlockLDLT::solveBlocks<2>(double* x) const
     const double* block = lValues + 4 * static_cast<std::ptrdiff_t>(lStart[j]);
     for (int p = lStart[j]; p < end; ++p, block += 4)
     {
-      const __m128d xr = _mm_loadu_pd(x + 2 * static_cast<std::ptrdiff_t>(lRows[p]));
+      const __m128d xr = _mm_loadu_pd(x + lRows[p]);
       const __m128d p0 = _mm_mul_pd(_mm_loadu_pd(block), xr);     // [l00 x0, l10 x1]
       const __m128d p1 = _mm_mul_pd(_mm_loadu_pd(block + 2), xr); // [l01 x0, l11 x1]
       v = _mm_sub_pd(v, _mm_add_pd(_mm_unpacklo_pd(p0, p1), _mm_unpackhi_pd(p0, p1)));
@@ -317,7 +317,7 @@ void BlockLDLT::solveBlocks(double* x) const
     const int end = lStart[j + 1];
     for (int p = lStart[j]; p < end; ++p)
     {
-      Segment<D>(x + static_cast<std::ptrdiff_t>(lRows[p]) * D).noalias() -=
+      Segment<D>(x + lRows[p]).noalias() -=
         ConstBlock<D>(lValues + static_cast<std::ptrdiff_t>(p) * Area) * xj;
     }
   }
@@ -332,7 +332,7 @@ void BlockLDLT::solveBlocks(double* x) const
     for (int p = lStart[j]; p < end; ++p)
     {
       v.noalias() -= ConstBlock<D>(lValues + static_cast<std::ptrdiff_t>(p) * Area).transpose() *
-        Segment<D>(x + static_cast<std::ptrdiff_t>(lRows[p]) * D);
+        Segment<D>(x + lRows[p]);
     }
     xj = v;
   }

@@ -66,7 +66,9 @@ private:
   std::vector<int> Count;                   // blocks filled in each column of L
   // The factor's megabytes in huge pages where possible: their first touch
   // in a run otherwise costs as much as the factorisation (page faults).
-  HugePageVector<int> Row;                  // L's row indices
+  // L's row indices, as the first unknown of the block row (d * block
+  // row): the solve indexes x with them directly (no multiply per block).
+  HugePageVector<int> Row;
   HugePageVector<double> Value;             // L's blocks, d*d each
   HugePageVector<double> InverseD;          // D_k^-1, d*d each
   // Workspace of factorize().

@@ -83,8 +83,11 @@ namespace
 // as with `w.dot(r)` (TestCorrectionMemory checks it). No FMA: SSE2 only,
 // a product and a sum each rounded, as Eigen does without -mfma.
 template <typename Update>
-double updateThenDot(double* r, const double* w, Eigen::Index n, const Update& update)
+double updateThenDot(double* r, const double* w, Eigen::Index n, const Update& shared)
 {
+  // A local copy: the stores into r cannot reach it, so its scalar and
+  // pointer stay in registers (the shared one would be reloaded per packet).
+  const Update update = shared;
   if (n <= 0)
   {
     return 0.0;
@@ -170,12 +173,21 @@ struct Negate
 // r + (-gamma) y: negation is exact).
 struct AddScaled
 {
+  AddScaled(double c, const double* v)
+    : C(c)
+    , V(v)
+#ifdef __SSE2__
+    , Packet(_mm_set1_pd(c))
+#endif
+  {
+  }
   double C;
   const double* V;
 #ifdef __SSE2__
+  __m128d Packet;
   __m128d packet(__m128d r, Eigen::Index j) const
   {
-    return _mm_add_pd(r, _mm_mul_pd(_mm_set1_pd(C), _mm_loadu_pd(V + j)));
+    return _mm_add_pd(r, _mm_mul_pd(Packet, _mm_loadu_pd(V + j)));
   }
 #endif
   double scalar(double r, Eigen::Index j) const { return r + C * V[j]; }
@@ -204,7 +216,7 @@ void CorrectionMemory::direction(
       if (age + 1 < Count)
       {
         const std::size_t older = slot(age + 1);
-        dot = updateThenDot(r, vector(2 * older), N, AddScaled{ -Gamma[i], y });
+        dot = updateThenDot(r, vector(2 * older), N, AddScaled(-Gamma[i], y));
         i = older;
       }
       else
@@ -230,7 +242,7 @@ void CorrectionMemory::direction(
     if (age > 0)
     {
       const std::size_t newer = slot(age - 1);
-      dot = updateThenDot(d.data(), vector(2 * newer + 1), N, AddScaled{ Gamma[i] - beta, s });
+      dot = updateThenDot(d.data(), vector(2 * newer + 1), N, AddScaled(Gamma[i] - beta, s));
       i = newer;
     }
     else
