@@ -296,59 +296,127 @@ constexpr int OutwardFaces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0,
 
 } // namespace
 
+// A closed, embedded, outward surface bounds a convex solid exactly when it
+// is connected and every edge is convex or flat: the vertex of the
+// neighbouring triangle across it is not strictly outside the triangle's
+// plane (the solid is then locally convex everywhere, and a connected
+// locally convex closed set is convex: Tietze-Nakajima). Exact predicates,
+// one per edge side: linear, where testing every boundary vertex against
+// every triangle was quadratic (an image's 40k boundary triangles: 10^9
+// predicates). The faces of a convex solid are edge-connected, so the
+// distinct planes are the flat patches, found by flooding across flat
+// edges; each is represented by its first triangle in the boundary's
+// order, and the planes come in that order.
 void PolyhedronDomain::Impl::detectConvexity()
 {
   Convex = false;
   Planes.clear();
   PlaneTriangles.clear();
   Filters.clear();
-  std::vector<char> used(Vertices.size(), 0);
-  for (const Triangle& t : Boundary)
+  // Each edge as (lower vertex, upper vertex, triangle); a closed
+  // manifold boundary has every edge twice.
+  struct Side
   {
-    for (int v : t)
+    int Low, High, Triangle;
+    bool operator<(const Side& o) const
     {
-      used[v] = 1;
+      return Low != o.Low ? Low < o.Low : High != o.High ? High < o.High : Triangle < o.Triangle;
+    }
+  };
+  const int count = static_cast<int>(Boundary.size());
+  std::vector<Side> sides;
+  sides.reserve(3 * Boundary.size());
+  for (int t = 0; t < count; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = Boundary[t][k], b = Boundary[t][(k + 1) % 3];
+      sides.push_back({ std::min(a, b), std::max(a, b), t });
     }
   }
-  std::vector<int> boundaryVertices;
-  for (std::size_t v = 0; v < used.size(); ++v)
+  std::sort(sides.begin(), sides.end());
+  // The vertex of triangle t that is neither a nor b.
+  const auto apex = [&](int t, int a, int b)
   {
-    if (used[v])
+    const Triangle& v = Boundary[t];
+    return v[0] != a && v[0] != b ? v[0] : v[1] != a && v[1] != b ? v[1] : v[2];
+  };
+  const auto side = [&](int t, int v)
+  {
+    const Triangle& f = Boundary[t];
+    return orient(Vertices[f[0]], Vertices[f[1]], Vertices[f[2]], Vertices[v]);
+  };
+  std::vector<std::array<int, 3>> across(count); // the neighbour across edge (k, k + 1)
+  std::vector<int> component(count);
+  std::iota(component.begin(), component.end(), 0);
+  const auto root = [&](int t)
+  {
+    while (component[t] != t)
     {
-      boundaryVertices.push_back(static_cast<int>(v));
+      t = component[t] = component[component[t]]; // path halving
     }
-  }
-  // Exact test: no boundary vertex strictly outside any face plane.
-  for (const Triangle& t : Boundary)
+    return t;
+  };
+  for (std::size_t e = 0; e < sides.size(); e += 2)
   {
-    const Point3 &a = Vertices[t[0]], &b = Vertices[t[1]], &c = Vertices[t[2]];
-    for (int v : boundaryVertices)
+    const Side& s = sides[e];
+    if (e + 1 >= sides.size() || sides[e + 1].Low != s.Low || sides[e + 1].High != s.High ||
+      (e + 2 < sides.size() && sides[e + 2].Low == s.Low && sides[e + 2].High == s.High))
     {
-      if (orient(a, b, c, Vertices[v]) == CGAL::POSITIVE)
+      return; // an edge of one or of more than two triangles: not a convex solid's boundary
+    }
+    const int t = s.Triangle, u = sides[e + 1].Triangle;
+    if (side(t, apex(u, s.Low, s.High)) == CGAL::POSITIVE ||
+      side(u, apex(t, s.Low, s.High)) == CGAL::POSITIVE)
+    {
+      return; // a reflex edge
+    }
+    for (const auto& [from, to] : { std::pair<int, int>(t, u), std::pair<int, int>(u, t) })
+    {
+      const Triangle& f = Boundary[from];
+      for (int k = 0; k < 3; ++k)
       {
-        return;
+        if (std::min(f[k], f[(k + 1) % 3]) == s.Low && std::max(f[k], f[(k + 1) % 3]) == s.High)
+        {
+          across[from][k] = to;
+        }
       }
+    }
+    component[root(t)] = root(u);
+  }
+  for (int t = 0; t < count; ++t)
+  {
+    if (root(t) != root(0))
+    {
+      return; // several shells
     }
   }
   Convex = true;
-  // Distinct planes: coplanar triangles (exactly) share the first one's.
-  for (const Triangle& t : Boundary)
+  std::vector<char> reached(count, 0);
+  std::vector<int> stack;
+  for (int t = 0; t < count; ++t)
   {
-    bool known = false;
-    for (const Triangle& r : PlaneTriangles)
+    if (reached[t])
     {
-      const Point3 &a = Vertices[r[0]], &b = Vertices[r[1]], &c = Vertices[r[2]];
-      if (orient(a, b, c, Vertices[t[0]]) == CGAL::COPLANAR &&
-        orient(a, b, c, Vertices[t[1]]) == CGAL::COPLANAR &&
-        orient(a, b, c, Vertices[t[2]]) == CGAL::COPLANAR)
-      {
-        known = true;
-        break;
-      }
+      continue;
     }
-    if (!known)
+    PlaneTriangles.push_back(Boundary[t]);
+    reached[t] = 1;
+    stack.assign(1, t);
+    while (!stack.empty())
     {
-      PlaneTriangles.push_back(t);
+      const int f = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k)
+      {
+        const int g = across[f][k];
+        if (!reached[g] &&
+          side(t, apex(g, Boundary[f][k], Boundary[f][(k + 1) % 3])) == CGAL::COPLANAR)
+        {
+          reached[g] = 1;
+          stack.push_back(g);
+        }
+      }
     }
   }
   for (const Triangle& t : PlaneTriangles)

@@ -11,6 +11,7 @@
 #include "Sampling/RandomSitesInVolume.h"
 
 #include "ExpectError.h"
+#include "SurfaceTestShapes.h"
 #include "VolumeTestChecks.h"
 #include "VolumeTestShapes.h"
 
@@ -94,6 +95,128 @@ TEST(PolyhedronDomain, ConvexBoxSurface)
 // rounding of tilted face planes (an octahedron under a rotation with
 // inexact coordinates) must get the exact answer, here CGAL's exact
 // orientation against every boundary triangle.
+// The definitions, by brute force with exact predicates: convex when no
+// boundary vertex is strictly outside any boundary triangle's plane; the
+// distinct planes are the classes of exactly coplanar triangles. The domain
+// decides by edges and flat patches (linear time); both must agree.
+TEST(PolyhedronDomain, ConvexityAndPlanesAgreeWithTheDefinitions)
+{
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  const auto orientation = [](const Point3& a, const Point3& b, const Point3& c, const Point3& p)
+  {
+    const auto q = [](const Point3& x) { return K::Point_3(x.x(), x.y(), x.z()); };
+    return CGAL::orientation(q(a), q(b), q(c), q(p));
+  };
+  const auto check = [&](const PolyhedronDomain& d, const std::string& name)
+  {
+    const auto& v = d.vertices();
+    const auto& triangles = d.boundaryTriangles();
+    bool convex = true;
+    for (const auto& t : triangles)
+    {
+      for (const auto& t2 : triangles)
+      {
+        for (int w : t2)
+        {
+          convex = convex && orientation(v[t[0]], v[t[1]], v[t[2]], v[w]) != CGAL::POSITIVE;
+        }
+      }
+    }
+    EXPECT_EQ(d.isConvex(), convex) << name;
+    if (!convex)
+    {
+      return;
+    }
+    std::vector<cvt::Triangle> planes;
+    for (const auto& t : triangles)
+    {
+      const bool known = std::any_of(planes.begin(), planes.end(), [&](const cvt::Triangle& r)
+        {
+          return std::all_of(t.begin(), t.end(), [&](int w)
+            { return orientation(v[r[0]], v[r[1]], v[r[2]], v[w]) == CGAL::COPLANAR; });
+        });
+      if (!known)
+      {
+        planes.push_back(t);
+      }
+    }
+    EXPECT_EQ(d.facePlanes().size(), planes.size()) << name;
+  };
+
+  const Surface box = boxSurface(Point3(-1, 0, 0), Point3(2, 1, 0.5));
+  check(PolyhedronDomain::fromSurface(box.Points, box.Triangles), "box");
+  // The icosahedron, each face cut into 4 coplanar triangles: 20 planes.
+  TriangleSurface ico = icosphere(0);
+  {
+    std::vector<cvt::Triangle> finer;
+    for (const auto& t : ico.Triangles)
+    {
+      int m[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        ico.Points.push_back(0.5 * (ico.Points[t[k]] + ico.Points[t[(k + 1) % 3]]));
+        m[k] = static_cast<int>(ico.Points.size()) - 1;
+      }
+      finer.push_back({ t[0], m[0], m[2] });
+      finer.push_back({ t[1], m[1], m[0] });
+      finer.push_back({ t[2], m[2], m[1] });
+      finer.push_back({ m[0], m[1], m[2] });
+    }
+    ico.Triangles = finer; // each edge midpoint made once per face: weld them
+    std::vector<Point3> welded;
+    std::vector<int> index(ico.Points.size());
+    for (std::size_t i = 0; i < ico.Points.size(); ++i)
+    {
+      const auto found = std::find(welded.begin(), welded.end(), ico.Points[i]);
+      index[i] = static_cast<int>(found - welded.begin());
+      if (found == welded.end())
+      {
+        welded.push_back(ico.Points[i]);
+      }
+    }
+    for (auto& t : ico.Triangles)
+    {
+      for (int& w : t)
+      {
+        w = index[w];
+      }
+    }
+    ico.Points = welded;
+  }
+  const auto icosahedron = PolyhedronDomain::fromSurface(ico.Points, ico.Triangles);
+  EXPECT_EQ(icosahedron.facePlanes().size(), 20u);
+  check(icosahedron, "icosahedron of 80 triangles");
+  const TriangleSurface sphere = icosphere(2, 2.0);
+  check(PolyhedronDomain::fromSurface(sphere.Points, sphere.Triangles), "icosphere");
+  if (PolyhedronDomain::canTetrahedralize())
+  {
+    // A box with one corner pushed in (reflex edges), the L-shaped prism.
+    Surface dent = box;
+    dent.Points[7] = Point3(1.5, 0.8, 0.4);
+    check(PolyhedronDomain::fromSurface(dent.Points, dent.Triangles), "dented box");
+    const Surface l = lShapedPrism();
+    check(PolyhedronDomain::fromSurface(l.Points, l.Triangles), "L-shaped prism");
+    // Two disjoint boxes: every edge convex, yet not a convex domain.
+    Surface two = box;
+    const Surface other = boxSurface(Point3(3, 0, 0), Point3(4, 1, 1));
+    for (auto t : other.Triangles)
+    {
+      for (int& w : t)
+      {
+        w += static_cast<int>(box.Points.size());
+      }
+      two.Triangles.push_back(t);
+    }
+    two.Points.insert(two.Points.end(), other.Points.begin(), other.Points.end());
+    const auto twoBoxes = PolyhedronDomain::fromSurface(two.Points, two.Triangles);
+    EXPECT_FALSE(twoBoxes.isConvex());
+    check(twoBoxes, "two boxes");
+  }
+  // A box as tetrahedra, each face a 2 x 2 grid of squares: 6 planes.
+  const TetrahedralMesh m = boxTetrahedra(Point3(0, 0, 0), Point3(2, 1, 1), 2);
+  check(PolyhedronDomain::fromTetrahedra(m.Points, m.Tetrahedra), "box of tetrahedra");
+}
+
 TEST(PolyhedronDomain, ConvexContainsIsExactNearTiltedFaces)
 {
   const Eigen::Matrix3d rotation =
