@@ -81,7 +81,8 @@ namespace
 // then the odd packet, then the leftover scalar; Eigen/src/Core/Redux.h),
 // so that the directions, and so the iterates, are the same to the last bit
 // as with `w.dot(r)` (TestCorrectionMemory checks it). No FMA: SSE2 only,
-// a product and a sum each rounded, as Eigen does without -mfma.
+// a product and a sum each rounded, as Eigen does without -mfma. Written
+// here because Eigen evaluates an update and a reduction in separate passes.
 template <typename Update>
 double updateThenDot(double* r, const double* w, Eigen::Index n, const Update& shared)
 {
