@@ -221,8 +221,9 @@ std::string helpText(Command command)
              "DOMAIN is a closed triangle surface (.stl .obj .ply .off .vtp) or a tetrahedral\n"
              "mesh (.vtu .vtk .msh; hexahedra, wedges and pyramids are cut into tetrahedra,\n"
              "boundary faces, lines and points beside them left out), or a 3D image or\n"
-             "grid (.vti .vtr .vts .vtk: its voxels, cut into tetrahedra; its scalars can be\n"
-             "the density). The cells are written as polyhedra (.vtu).\n\n" +
+             "grid (.vti .vtr .vts .vtk, MetaImage .mhd .mha: its voxels, cut into\n"
+             "tetrahedra; its scalars can be the density). The cells are written as\n"
+             "polyhedra (.vtu).\n\n" +
         options + "\nExample:\n  cvt volume -n 500 -o cells.vtu bunny.off\n";
     case Command::Surface:
       return "cvt surface: remesh a triangle surface by a constrained CVT\n\n"
@@ -245,7 +246,8 @@ std::string helpText(Command command)
          "  cvt volume  [options] DOMAIN    a 3D volume (closed surface or tetrahedral mesh)\n"
          "  cvt surface [options] SURFACE   remesh a triangle surface\n"
          "  cvt COMMAND --help              the options of a command\n\n"
-         "Input files: .vtp .vtu .vti .vtr .vts (VTK XML), .vtk (legacy VTK), .stl, .obj,\n"
+         "Input files: .vtp .vtu .vti .vtr .vts (VTK XML), .vtk (legacy VTK), .mhd .mha\n"
+         "                  (MetaImage), .stl, .obj,\n"
          "                  .ply, .off, .msh (Gmsh, ASCII 2.2 and 4.1), .geojson and .shp\n"
          "                  (maps: their polygons).\n\n" +
     options +

@@ -12,6 +12,7 @@
 #include "vtkDataSetReader.h"
 #include "vtkExecutive.h"
 #include "vtkGeometryFilter.h"
+#include "vtkMetaImageReader.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
 #include "vtkPLYReader.h"
@@ -83,6 +84,12 @@ vtkSmartPointer<vtkAlgorithm> makeReader(const std::string& path, const std::str
   if (extension == ".vts")
   {
     auto reader = vtkSmartPointer<vtkXMLStructuredGridReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  if (extension == ".mhd" || extension == ".mha")
+  {
+    auto reader = vtkSmartPointer<vtkMetaImageReader>::New();
     reader->SetFileName(path.c_str());
     return reader;
   }
@@ -198,7 +205,8 @@ vtkSmartPointer<vtkPointSet> readPointSet(const std::string& path)
   if (!reader)
   {
     throw InputError("cannot read '" + path + "': unknown file kind '" + extension +
-      "' (cvt reads .vtp .vtu .vtk .vti .vtr .vts .stl .obj .ply .off .msh .geojson .shp)");
+      "' (cvt reads .vtp .vtu .vtk .vti .vtr .vts .mhd .mha .stl .obj .ply .off .msh "
+      ".geojson .shp)");
   }
   if (extension == ".ply")
   {

@@ -19,6 +19,7 @@ from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList, vtkPoints, vtkUn
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkImageData, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkMassProperties
 from vtkmodules.vtkIOGeometry import vtkOBJWriter, vtkSTLWriter
+from vtkmodules.vtkIOImage import vtkMetaImageWriter
 from vtkmodules.vtkIOLegacy import (vtkPolyDataWriter, vtkStructuredPointsWriter,
                                     vtkUnstructuredGridWriter)
 from vtkmodules.vtkIOPLY import vtkPLYWriter
@@ -533,7 +534,8 @@ class ImagesAndGrids(unittest.TestCase):
         # 5 x 4 x 3 voxel corners at spacing 0.5: volume 2 x 1.5 x 1 = 3.
         image = self.image((5, 4, 3), 0.5)
         for name, writer in (("voxels.vti", vtkXMLImageDataWriter),
-                             ("voxels.vtk", vtkStructuredPointsWriter)):
+                             ("voxels.vtk", vtkStructuredPointsWriter),
+                             ("voxels.mha", vtkMetaImageWriter)):
             r = run("volume", "-q", "-n", "20", "-i", "10", "-o", path(name + ".vtu"),
                     write(writer, image, name))
             self.assertEqual(r.returncode, 0, name + ": " + r.stdout + r.stderr)
