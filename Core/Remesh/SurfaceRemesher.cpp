@@ -224,6 +224,8 @@ SurfaceRemeshResult remeshSurface(const SurfaceDomain& domain, const Density& de
   {
     result.Cells = objective->diagram().cellPieces();
   }
+  result.SitesWithSeveralComponents = objective->diagram().statistics().SitesWithSeveralComponents;
+  result.StrayCellComponents = objective->diagram().statistics().StrayComponents;
   std::vector<std::array<int, 3>> duals = objective->diagram().dualTriangles();
   result.TipsInserted = insertIsolatedTips(result.Sites, curves, duals);
   const RestrictedDelaunaySurface mesh(objective->numberOfSites(), duals);

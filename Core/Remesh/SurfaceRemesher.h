@@ -101,6 +101,12 @@ struct SurfaceRemeshResult
   /// Fixed sites at sharp tips put into the remesh by splitting the
   /// triangle that capped them (Remesh/TipInsertion.h).
   long long TipsInserted = 0;
+  /// Cells of several connected components at the final sites (a wall
+  /// thinner than about a spacing: cells reach through it), and their
+  /// components not holding the site, given to a neighbour in the remesh
+  /// (Voronoi/RestrictedVoronoiSurface.h).
+  long long SitesWithSeveralComponents = 0;
+  long long StrayCellComponents = 0;
   long long FeatureEdges = 0; ///< interior edges sharper than FeatureAngle
   long long FeatureLines = 0; ///< the polylines they form
   long long FixedSites = 0;   ///< corners, feature line junctions and ends

@@ -47,6 +47,26 @@
 // where three cells meet inside a triangle — each gives one triangle
 // (i, j, k) of the restricted Delaunay triangulation, ordered
 // counter-clockwise around the face normal — are kept.
+//
+// A cell is convex in space, but its trace on the surface need not be
+// connected: where the surface comes back within about a cell size of
+// itself (both sheets of a wall thinner than the spacing), a site's cell
+// reaches through to the other sheet. Its stray component there would
+// make triangles joining the sites of both sheets (non-manifold edges,
+// triples in both orientations). With the dual triangles, the cells'
+// connected components are therefore found (pieces of one cell joined
+// across the mesh edges they share) and, as in Yan, Lévy et al. 2009
+// (remeshing by the exact RVD) and Geogram's RVD, only the component
+// holding the site is the site's in the triangulation. A stray component,
+// with the strays of other cells it borders, goes to the sites whose own
+// components border it, each point to the nearest of these (the diagram
+// of one sheet's sites, the other sheet's left out), and the RVD vertices
+// of that partition replace the stray's (strayComponents() lists the
+// components). The energy and its gradient are those of the whole cells,
+// all components: the constrained CVT energy of Du et al. is continuous in
+// the sites, an energy of the own components would jump where a component
+// detaches. Where every cell is connected (the usual case, checked in one
+// linear pass) the triples are the same as without this.
 #ifndef CVT_VORONOI_RESTRICTEDVORONOISURFACE_H
 #define CVT_VORONOI_RESTRICTEDVORONOISURFACE_H
 
@@ -122,6 +142,20 @@ public:
   /// sorted, without repetitions.
   const std::vector<std::array<int, 3>>& dualTriangles() const;
 
+  /// A connected component of cell Site that does not hold the site, in
+  /// the last compute(sites, {DualTriangles = true}); Owner is the
+  /// neighbour that got most of its area in dualTriangles() (-1: none, its
+  /// triples were dropped). Ordered by their first piece's face.
+  struct StrayComponent
+  {
+    int Site = -1;
+    int Owner = -1;
+    double Area = 0.0;
+    double Mass = 0.0;
+    Point3 Centroid = Point3::Zero(); ///< in space, of rho on the component
+  };
+  const std::vector<StrayComponent>& strayComponents() const;
+
   struct Statistics
   {
     long long Evaluations = 0;
@@ -132,6 +166,10 @@ public:
     long long ListsBuilt = 0;       ///< site lists built, summed over those times
     long long ListEntries = 0;      ///< entries of all lists, last compute
     long long ShortListPasses = 0;  ///< computes repeated after a list fell short
+    /// With the dual triangles (last compute): cells of several connected
+    /// components, and the components not holding their site.
+    long long SitesWithSeveralComponents = 0;
+    long long StrayComponents = 0;
   };
   const Statistics& statistics() const;
 
