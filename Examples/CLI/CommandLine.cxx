@@ -1,5 +1,7 @@
 #include "CommandLine.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -63,6 +65,15 @@ double parseReal(const std::string& option, const std::string& text)
 bool endsWith(const std::string& s, const std::string& suffix)
 {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// A map (GeoJSON, shapefile): its regions share borders, which the strict
+// reading of loops refuses.
+bool isMapFile(std::string path)
+{
+  std::transform(path.begin(), path.end(), path.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return endsWith(path, ".geojson") || endsWith(path, ".json") || endsWith(path, ".shp");
 }
 
 } // namespace
@@ -131,7 +142,9 @@ std::string helpText(Command command)
   if (command == Command::Polygon || command == Command::Help)
   {
     options += "      --repair-loops       polygon: read loops that cross or share edges as the boundary\n"
-               "                           of their even-odd region (with a warning) instead of refusing\n";
+               "                           of their even-odd region (with a warning) instead of refusing\n"
+               "                           them; always on for maps (.geojson .shp), whose regions\n"
+               "                           share borders\n";
   }
   switch (command)
   {
@@ -211,7 +224,8 @@ std::string helpText(Command command)
              "mesh in one plane (a mesher's boundary lines on its edges are left out), or a\n"
              "one-layer image or grid (.vti .vtr .vts .vtk: its pixels; its scalars can be\n"
              "the density), or a map's polygons (.geojson .shp: longitude and latitude as\n"
-             "plane coordinates). The cells are written as polygons (.vtp) with the cell arrays\n"
+             "plane coordinates; regions sharing borders make their union, by the even-odd\n"
+             "rule of --repair-loops). The cells are written as polygons (.vtp) with the cell arrays\n"
              "SiteId, Mass, Centroid and Energy.\n\n" +
         options +
         "\nExample:\n  cvt polygon -n 2000 -o cells.vtp --history history.csv octagon.vtp\n";
@@ -412,6 +426,10 @@ Options parseCommandLine(int argc, char* argv[])
   if (options.RepairLoops && options.Kind != Command::Polygon)
   {
     throw UsageError("--repair-loops is for cvt polygon");
+  }
+  if (options.Kind == Command::Polygon && isMapFile(options.Input))
+  {
+    options.RepairLoops = true; // neighbouring regions make their union
   }
   if (surface && options.ToleranceModeGiven)
   {

@@ -589,7 +589,8 @@ def square_ring(x, y, size):
 class Maps(unittest.TestCase):
     """Maps' polygons (GeoJSON, shapefiles) as planar domains: rings as closed
     loops, holes and islands by nesting; adjacent regions share edges, which
-    --repair-loops reads as their union (the even-odd rule)."""
+    the even-odd rule of --repair-loops, always on for maps, reads as their
+    union."""
 
     def geojson(self, name, document):
         import json
@@ -619,16 +620,33 @@ class Maps(unittest.TestCase):
         self.assertAlmostEqual(self.area_of(self.geojson("land.geojson", document)), 17.0,
                                delta=1e-9)
 
-    def test_adjacent_regions_need_repair_loops(self):
-        # Two regions sharing an edge, as on every map.
+    def test_adjacent_regions_make_their_union(self):
+        # Two regions sharing an edge, as on every map: read by the even-odd
+        # rule of --repair-loops without asking (with its warning); the
+        # same loops from a .vtp are refused, naming the option.
         document = {"type": "GeometryCollection", "geometries": [
             {"type": "Polygon", "coordinates": [closed(square_ring(0, 0, 1))]},
             {"type": "Polygon", "coordinates": [closed(square_ring(1, 0, 1))]}]}
         regions = self.geojson("regions.geojson", document)
         r = run("polygon", "-q", "-n", "10", "-o", path("regions.vtp"), regions)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertIn("even-odd", r.stderr + r.stdout)
+        self.assertAlmostEqual(mass_sum(read_cells("regions.vtp")), 2.0, delta=1e-9)
+        loops = vtkPolyData()
+        points = vtkPoints()
+        lines = vtkCellArray()
+        for ring in (square_ring(0, 0, 1), square_ring(1, 0, 1)):
+            lines.InsertNextCell(5)
+            first = points.GetNumberOfPoints()
+            for p in ring:
+                lines.InsertCellPoint(points.InsertNextPoint(p[0], p[1], 0))
+            lines.InsertCellPoint(first)
+        loops.SetPoints(points)
+        loops.SetLines(lines)
+        r = run("polygon", "-q", "-n", "10", "-o", path("regions2.vtp"),
+                write(vtkXMLPolyDataWriter, loops, "regions_loops.vtp"))
         self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
         self.assertIn("--repair-loops", r.stderr)
-        self.assertAlmostEqual(self.area_of(regions, "--repair-loops"), 2.0, delta=1e-9)
 
     def test_shapefile_polygons(self):
         # Polygon records (one with a hole), a null shape; and PolygonZ.
