@@ -297,7 +297,6 @@ void BlockLDLT::solve(double* x) const
   }
 }
 
-
 template <int D>
 void BlockLDLT::solveBlocks(double* x) const
 {

@@ -54,95 +54,77 @@ std::string lowerExtension(const std::string& path)
   return extension;
 }
 
+/// A reader of class Reader on the file.
+template <typename Reader>
+vtkSmartPointer<Reader> fileReader(const std::string& path)
+{
+  auto reader = vtkSmartPointer<Reader>::New();
+  reader->SetFileName(path.c_str());
+  return reader;
+}
+
 /// Opens the reader of the file's kind, or nullptr for an unknown kind.
 vtkSmartPointer<vtkAlgorithm> makeReader(const std::string& path, const std::string& extension)
 {
   if (extension == ".vtp")
   {
-    auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    reader->SetFileName(path.c_str());
-    return reader;
+    return fileReader<vtkXMLPolyDataReader>(path);
   }
   if (extension == ".vtu")
   {
-    auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
-    reader->SetFileName(path.c_str());
-    return reader;
+    return fileReader<vtkXMLUnstructuredGridReader>(path);
   }
   if (extension == ".vti")
   {
-    auto reader = vtkSmartPointer<vtkXMLImageDataReader>::New();
-    reader->SetFileName(path.c_str());
-    return reader;
+    return fileReader<vtkXMLImageDataReader>(path);
   }
   if (extension == ".vtr")
   {
-    auto reader = vtkSmartPointer<vtkXMLRectilinearGridReader>::New();
-    reader->SetFileName(path.c_str());
-    return reader;
+    return fileReader<vtkXMLRectilinearGridReader>(path);
   }
   if (extension == ".vts")
   {
-    auto reader = vtkSmartPointer<vtkXMLStructuredGridReader>::New();
-    reader->SetFileName(path.c_str());
-    return reader;
+    return fileReader<vtkXMLStructuredGridReader>(path);
   }
   if (extension == ".mhd" || extension == ".mha")
   {
-    auto reader = vtkSmartPointer<vtkMetaImageReader>::New();
-    reader->SetFileName(path.c_str());
-    return reader;
+    return fileReader<vtkMetaImageReader>(path);
   }
   if (extension == ".stl")
   {
-    auto reader = vtkSmartPointer<vtkSTLReader>::New();
-    reader->SetFileName(path.c_str());
+    auto reader = fileReader<vtkSTLReader>(path);
     reader->MergingOn(); // STL repeats every vertex per triangle
     return reader;
   }
   if (extension == ".obj")
   {
-    auto reader = vtkSmartPointer<vtkOBJReader>::New();
-    reader->SetFileName(path.c_str());
-    return reader;
+    return fileReader<vtkOBJReader>(path);
   }
   if (extension == ".ply")
   {
-    auto reader = vtkSmartPointer<vtkPLYReader>::New();
-    reader->SetFileName(path.c_str());
-    return reader;
+    return fileReader<vtkPLYReader>(path);
   }
   if (extension == ".vtk")
   {
     // Legacy VTK: the reader picks the dataset type the file declares
     // (POLYDATA, UNSTRUCTURED_GRID, STRUCTURED_POINTS, ...).
-    auto reader = vtkSmartPointer<vtkDataSetReader>::New();
-    reader->SetFileName(path.c_str());
-    return reader;
+    return fileReader<vtkDataSetReader>(path);
   }
   if (extension == ".off")
   {
-    auto reader = vtkSmartPointer<vtkCVTOFFReader>::New();
-    reader->SetFileName(path.c_str());
-    return reader;
+    return fileReader<vtkCVTOFFReader>(path);
   }
   if (extension == ".msh")
   {
-    auto reader = vtkSmartPointer<vtkCVTMSHReader>::New();
-    reader->SetFileName(path.c_str());
-    return reader;
+    return fileReader<vtkCVTMSHReader>(path);
   }
   if (extension == ".geojson" || extension == ".json")
   {
-    auto reader = vtkSmartPointer<vtkCVTGeoJSONReader>::New();
-    reader->SetFileName(path.c_str());
-    return reader;
+    return fileReader<vtkCVTGeoJSONReader>(path);
   }
   if (extension == ".shp")
   {
-    auto reader = vtkSmartPointer<vtkCVTShapefileReader>::New();
-    reader->SetFileName(path.c_str());
-    return reader;
+    return fileReader<vtkCVTShapefileReader>(path);
   }
   return nullptr;
 }
