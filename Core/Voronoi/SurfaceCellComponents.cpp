@@ -8,97 +8,173 @@
 #include <limits>
 #include <numeric>
 #include <tuple>
+#include <utility>
 
 namespace cvt
 {
 using namespace surfacervd;
 
-// The connected components of the cells (pieces of one site joined across
-// the mesh edges they share), and the dual triples with the components
-// that do not hold their site shared among the sites around them (see the
-// header). The pieces are in face order, so each site's are too: (site,
-// face) is found by bisection. The cost is linear in the pieces (one
-// union-find pass), at the evaluations that ask for the dual triangles
-// only; re-clipping the stray pieces costs only where there are some.
-void RestrictedVoronoiSurface::Impl::separateComponents()
+namespace
 {
-  // Pieces numbered globally, block after block: what finding the
-  // components needs (the rest, below, only where there are strays).
-  std::size_t count = 0;
-  for (const Block& block : Blocks)
+// Union-find over integers, path halving. Uniting keeps the smaller root,
+// so a set's root is its smallest member whatever the order of the unions:
+// components come out in the order of their first piece.
+class DisjointSets
+{
+public:
+  explicit DisjointSets(std::size_t n) : Parent(n) { std::iota(Parent.begin(), Parent.end(), 0); }
+  int find(int x)
   {
-    count += block.Pieces.size();
-  }
-  std::vector<int> site, face, blockOf, localOf;
-  std::vector<unsigned char> meshEdges;
-  std::vector<double> distance2;
-  blockOf.reserve(count);
-  localOf.reserve(count);
-  site.reserve(count);
-  face.reserve(count);
-  meshEdges.reserve(count);
-  distance2.reserve(count);
-  for (std::size_t b = 0; b < Blocks.size(); ++b)
-  {
-    const Block& block = Blocks[b];
-    for (std::size_t k = 0; k < block.Pieces.size(); ++k)
+    while (Parent[x] != x)
     {
-      const PieceRecord& r = block.Pieces[k];
-      blockOf.push_back(static_cast<int>(b));
-      localOf.push_back(static_cast<int>(k));
-      site.push_back(r.Site);
-      face.push_back(r.Face);
-      meshEdges.push_back(block.MeshEdges[k]);
-      distance2.push_back(r.FaceDistance2);
+      Parent[x] = Parent[Parent[x]];
+      x = Parent[x];
+    }
+    return x;
+  }
+  void unite(int a, int b)
+  {
+    a = find(a);
+    b = find(b);
+    if (a != b)
+    {
+      Parent[std::max(a, b)] = std::min(a, b);
     }
   }
-  const int np = static_cast<int>(site.size());
-  // Pieces by site (each site's in face order).
-  std::vector<int> siteBegin(static_cast<std::size_t>(N) + 1, 0), bySite(static_cast<std::size_t>(np));
-  for (int p = 0; p < np; ++p)
+
+private:
+  std::vector<int> Parent;
+};
+
+// The pieces of all blocks numbered globally, block after block. What
+// finding the components reads of every piece is copied into arrays of its
+// own; the rest is read where the blocks hold it, for the strays only.
+// The blocks are in face order, so each site's pieces are too: the piece
+// of (site, face) is found by bisection.
+struct NumberedPieces
+{
+  // A piece's edges (label as PolygonVertex's, length), and parallel to
+  // them their first vertices: the piece's polygon.
+  struct Edges
   {
-    ++siteBegin[site[p] + 1];
-  }
-  std::partial_sum(siteBegin.begin(), siteBegin.end(), siteBegin.begin());
+    const std::pair<int, double>* Begin;
+    const std::pair<int, double>* End;
+    const Point3* Points;
+  };
+
+  NumberedPieces(const std::vector<Block>& blocks, Eigen::Index sites)
+    : Blocks(blocks)
   {
-    std::vector<int> fill(siteBegin.begin(), siteBegin.end() - 1);
+    std::size_t count = 0;
+    for (const Block& block : Blocks)
+    {
+      count += block.Pieces.size();
+    }
+    BlockOf.reserve(count);
+    LocalOf.reserve(count);
+    Site.reserve(count);
+    Face.reserve(count);
+    MeshEdges.reserve(count);
+    Distance2.reserve(count);
+    for (std::size_t b = 0; b < Blocks.size(); ++b)
+    {
+      const Block& block = Blocks[b];
+      for (std::size_t k = 0; k < block.Pieces.size(); ++k)
+      {
+        const PieceRecord& r = block.Pieces[k];
+        BlockOf.push_back(static_cast<int>(b));
+        LocalOf.push_back(static_cast<int>(k));
+        Site.push_back(r.Site);
+        Face.push_back(r.Face);
+        MeshEdges.push_back(block.MeshEdges[k]);
+        Distance2.push_back(r.FaceDistance2);
+      }
+    }
+    const int np = size();
+    SiteBegin.assign(static_cast<std::size_t>(sites) + 1, 0);
+    BySite.resize(static_cast<std::size_t>(np));
     for (int p = 0; p < np; ++p)
     {
-      bySite[fill[site[p]]++] = p;
+      ++SiteBegin[Site[p] + 1];
+    }
+    std::partial_sum(SiteBegin.begin(), SiteBegin.end(), SiteBegin.begin());
+    std::vector<int> fill(SiteBegin.begin(), SiteBegin.end() - 1);
+    for (int p = 0; p < np; ++p)
+    {
+      BySite[fill[Site[p]]++] = p;
     }
   }
-  const auto pieceOf = [&](int i, int f) {
-    const auto begin = bySite.begin() + siteBegin[i], end = bySite.begin() + siteBegin[i + 1];
-    const auto it = std::lower_bound(begin, end, f, [&](int p, int value) { return face[p] < value; });
-    return it != end && face[*it] == f ? *it : -1;
-  };
-  // Union-find over the pieces; a root is its component's first piece.
-  std::vector<int> parent(static_cast<std::size_t>(np));
-  std::iota(parent.begin(), parent.end(), 0);
-  const auto find = [&](int p) {
-    while (parent[p] != p)
-    {
-      parent[p] = parent[parent[p]];
-      p = parent[p];
-    }
-    return p;
-  };
-  const std::vector<std::array<int, 3>>& adjacency = Domain.adjacency();
-  for (int p = 0; p < np; ++p)
+
+  int size() const { return static_cast<int>(Site.size()); }
+
+  // The piece of site i on face f, or -1.
+  int pieceOf(int i, int f) const
+  {
+    const auto begin = BySite.begin() + SiteBegin[i], end = BySite.begin() + SiteBegin[i + 1];
+    const auto it = std::lower_bound(begin, end, f, [&](int p, int value) { return Face[p] < value; });
+    return it != end && Face[*it] == f ? *it : -1;
+  }
+
+  const PieceRecord& record(int p) const { return Blocks[BlockOf[p]].Pieces[LocalOf[p]]; }
+
+  Edges edgesOf(int p) const
+  {
+    const Block& block = Blocks[BlockOf[p]];
+    const std::size_t k = static_cast<std::size_t>(LocalOf[p]);
+    const int begin = block.BorderBegin[k];
+    const int end = k + 1 < block.BorderBegin.size() ? block.BorderBegin[k + 1] : static_cast<int>(block.Borders.size());
+    return { block.Borders.data() + begin, block.Borders.data() + end, block.Outline.data() + begin };
+  }
+
+  const std::vector<Block>& Blocks;
+  std::vector<int> Site, Face, BlockOf, LocalOf;
+  std::vector<unsigned char> MeshEdges; // bit k: the piece has an edge on mesh edge k
+  std::vector<double> Distance2;        // squared distance from its site to its face
+  // Site i's pieces, in face order: BySite[SiteBegin[i]] up to BySite[SiteBegin[i + 1]].
+  std::vector<int> SiteBegin, BySite;
+};
+
+// The connected components of the cells: a piece with an edge on a mesh
+// edge holds the cell's segment of it, which the same cell's piece across
+// it (if any) holds too, so the two are one component.
+DisjointSets connectAcrossMeshEdges(const NumberedPieces& pieces, const std::vector<std::array<int, 3>>& adjacency)
+{
+  DisjointSets components(static_cast<std::size_t>(pieces.size()));
+  for (int p = 0; p < pieces.size(); ++p)
   {
     for (int k = 0; k < 3; ++k)
     {
-      // A piece with an edge on mesh edge k holds the cell's segment of it,
-      // which the same cell's piece across it (if any) holds too.
-      const int across = (meshEdges[p] >> k) & 1 ? adjacency[face[p]][k] : -1;
-      const int q = across >= 0 ? pieceOf(site[p], across) : -1;
+      const int across = (pieces.MeshEdges[p] >> k) & 1 ? adjacency[pieces.Face[p]][k] : -1;
+      const int q = across >= 0 ? pieces.pieceOf(pieces.Site[p], across) : -1;
       if (q >= 0)
       {
-        const int a = find(p), b = find(q);
-        parent[std::max(a, b)] = std::min(a, b);
+        components.unite(p, q);
       }
     }
   }
+  return components;
+}
+
+} // namespace
+
+// The connected components of the cells (pieces of one site joined across
+// the mesh edges they share), and the dual triples with the components
+// that do not hold their site shared among the sites around them (see the
+// header). The cost is linear in the pieces (one union-find pass), at the
+// evaluations that ask for the dual triangles only; re-clipping the stray
+// pieces costs only where there are some.
+void RestrictedVoronoiSurface::Impl::separateComponents()
+{
+  const NumberedPieces pieces(Blocks, N);
+  const int np = pieces.size();
+  const std::vector<int>& site = pieces.Site;
+  const std::vector<int>& face = pieces.Face;
+  const std::vector<int>& siteBegin = pieces.SiteBegin;
+  const std::vector<int>& bySite = pieces.BySite;
+  const std::vector<double>& distance2 = pieces.Distance2;
+  const auto pieceOf = [&](int i, int f) { return pieces.pieceOf(i, f); };
+  DisjointSets connected = connectAcrossMeshEdges(pieces, Domain.adjacency());
+  const auto find = [&](int p) { return connected.find(p); };
   // The site's own component: the one of its piece nearest to it (on the
   // face it lies on, for a site on the surface), as siteFaces().
   std::vector<int> own(static_cast<std::size_t>(N), -1);
@@ -129,15 +205,10 @@ void RestrictedVoronoiSurface::Impl::separateComponents()
   {
     return; // the usual case: every cell one component, the triples stand
   }
-  // The rest of a piece's data, read where the blocks hold it: its record,
-  // and its edges (label, length) with their first vertices.
-  const auto record = [&](int p) -> const PieceRecord& { return Blocks[blockOf[p]].Pieces[localOf[p]]; };
+  const auto record = [&](int p) -> const PieceRecord& { return pieces.record(p); };
   const auto edgesOf = [&](int p) {
-    const Block& block = Blocks[blockOf[p]];
-    const std::size_t k = static_cast<std::size_t>(localOf[p]);
-    const int begin = block.BorderBegin[k];
-    const int end = k + 1 < block.BorderBegin.size() ? block.BorderBegin[k + 1] : static_cast<int>(block.Borders.size());
-    return std::make_tuple(block.Borders.data() + begin, block.Borders.data() + end, block.Outline.data() + begin);
+    const NumberedPieces::Edges e = pieces.edgesOf(p);
+    return std::make_tuple(e.Begin, e.End, e.Points);
   };
   // The stray components, in the order of their first piece.
   std::vector<int> componentOf(static_cast<std::size_t>(np), -1);
@@ -174,22 +245,13 @@ void RestrictedVoronoiSurface::Impl::separateComponents()
       stray[p] = 1;
     }
   }
-  std::vector<int> region(static_cast<std::size_t>(np));
-  std::iota(region.begin(), region.end(), 0);
-  const auto findRegion = [&](int p) {
-    while (region[p] != p)
-    {
-      region[p] = region[region[p]];
-      p = region[p];
-    }
-    return p;
-  };
+  DisjointSets region(static_cast<std::size_t>(np));
+  const auto findRegion = [&](int p) { return region.find(p); };
   for (int p = 0; p < np; ++p)
   {
     if (stray[p])
     {
-      const int a = findRegion(p), b = findRegion(find(p));
-      region[std::max(a, b)] = std::min(a, b);
+      region.unite(p, find(p));
     }
   }
   std::vector<int> regionOf(static_cast<std::size_t>(np), -1);
@@ -207,8 +269,7 @@ void RestrictedVoronoiSurface::Impl::separateComponents()
       const int q = e->first >= 0 ? pieceOf(e->first, face[p]) : -1;
       if (q >= 0 && stray[q])
       {
-        const int a = findRegion(p), b = findRegion(q);
-        region[std::max(a, b)] = std::min(a, b);
+        region.unite(p, q);
       }
     }
   }
