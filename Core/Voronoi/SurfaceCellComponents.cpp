@@ -7,7 +7,6 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <tuple>
 #include <utility>
 
 namespace cvt
@@ -155,6 +154,153 @@ DisjointSets connectAcrossMeshEdges(const NumberedPieces& pieces, const std::vec
   return components;
 }
 
+// Each site's own component: the one of its piece nearest to it (on the
+// face it lies on, for a site on the surface), as siteFaces() chooses, so
+// that the energy's cell and the remesh's vertex agree. Root[i] is its
+// root, -1 for an empty cell. The counts say whether there is anything to
+// separate: in the usual case every cell is one component.
+struct OwnComponents
+{
+  std::vector<int> Root;
+  long long StrayPieces = 0;      // pieces outside their site's own component
+  long long SitesWithSeveral = 0; // sites that have some
+};
+
+OwnComponents findOwnComponents(const NumberedPieces& pieces, DisjointSets& components, Eigen::Index sites)
+{
+  OwnComponents own;
+  own.Root.assign(static_cast<std::size_t>(sites), -1);
+  for (Eigen::Index i = 0; i < sites; ++i)
+  {
+    int nearest = -1;
+    for (int e = pieces.SiteBegin[i]; e < pieces.SiteBegin[i + 1]; ++e)
+    {
+      const int p = pieces.BySite[e];
+      nearest = nearest < 0 || pieces.Distance2[p] < pieces.Distance2[nearest] ? p : nearest;
+    }
+    if (nearest < 0)
+    {
+      continue;
+    }
+    own.Root[i] = components.find(nearest);
+    bool several = false;
+    for (int e = pieces.SiteBegin[i]; e < pieces.SiteBegin[i + 1]; ++e)
+    {
+      const bool stray = components.find(pieces.BySite[e]) != own.Root[i];
+      several = several || stray;
+      own.StrayPieces += stray;
+    }
+    own.SitesWithSeveral += several;
+  }
+  return own;
+}
+
+// The stray components (those not holding their site), in the order of
+// their first piece, which is the order they are reported in.
+struct StrayComponents
+{
+  std::vector<int> ComponentOf;         // per piece: its stray component, -1 for an own one's
+  std::vector<std::vector<int>> Pieces; // per stray component: its pieces, in order
+
+  bool isStray(int p) const { return ComponentOf[p] >= 0; }
+};
+
+StrayComponents collectStrays(const NumberedPieces& pieces, DisjointSets& components, const OwnComponents& own)
+{
+  StrayComponents strays;
+  strays.ComponentOf.assign(static_cast<std::size_t>(pieces.size()), -1);
+  std::vector<int> ofRoot(static_cast<std::size_t>(pieces.size()), -1);
+  for (int p = 0; p < pieces.size(); ++p)
+  {
+    const int root = components.find(p);
+    if (root == own.Root[pieces.Site[p]])
+    {
+      continue;
+    }
+    if (ofRoot[root] < 0)
+    {
+      ofRoot[root] = static_cast<int>(strays.Pieces.size());
+      strays.Pieces.emplace_back();
+    }
+    strays.ComponentOf[p] = ofRoot[root];
+    strays.Pieces[ofRoot[root]].push_back(p);
+  }
+  return strays;
+}
+
+// A stray region: stray pieces joined across the bisector edges between
+// them and across the mesh edges (their components). Strays of different
+// sites that touch are shared out together: the sites they go to are
+// those around the whole region, whose own pieces border it (Sites:
+// sorted, once each), not each other.
+struct StrayRegion
+{
+  std::vector<int> Pieces;
+  std::vector<int> Sites;
+};
+
+std::vector<StrayRegion> findStrayRegions(
+  const NumberedPieces& pieces, DisjointSets& components, const StrayComponents& strays)
+{
+  const int np = pieces.size();
+  DisjointSets joined(static_cast<std::size_t>(np));
+  for (int p = 0; p < np; ++p)
+  {
+    if (strays.isStray(p))
+    {
+      joined.unite(p, components.find(p));
+    }
+  }
+  for (int p = 0; p < np; ++p)
+  {
+    if (!strays.isStray(p))
+    {
+      continue;
+    }
+    const auto [begin, end, points] = pieces.edgesOf(p);
+    for (const std::pair<int, double>* e = begin; e != end; ++e)
+    {
+      const int q = e->first >= 0 ? pieces.pieceOf(e->first, pieces.Face[p]) : -1;
+      if (q >= 0 && strays.isStray(q))
+      {
+        joined.unite(p, q);
+      }
+    }
+  }
+  std::vector<int> regionOf(static_cast<std::size_t>(np), -1);
+  std::vector<StrayRegion> regions;
+  for (int p = 0; p < np; ++p)
+  {
+    if (!strays.isStray(p))
+    {
+      continue;
+    }
+    const int root = joined.find(p);
+    if (regionOf[root] < 0)
+    {
+      regionOf[root] = static_cast<int>(regions.size());
+      regions.emplace_back();
+    }
+    StrayRegion& region = regions[regionOf[root]];
+    region.Pieces.push_back(p);
+    const auto [begin, end, points] = pieces.edgesOf(p);
+    for (const std::pair<int, double>* e = begin; e != end; ++e)
+    {
+      const int q = e->first >= 0 ? pieces.pieceOf(e->first, pieces.Face[p]) : -1;
+      if (q >= 0 && !strays.isStray(q))
+      {
+        region.Sites.push_back(pieces.Site[q]);
+      }
+    }
+  }
+  for (StrayRegion& region : regions)
+  {
+    std::sort(region.Sites.begin(), region.Sites.end());
+    region.Sites.erase(std::unique(region.Sites.begin(), region.Sites.end()), region.Sites.end());
+  }
+  return regions;
+}
+
 } // namespace
 
 // The connected components of the cells (pieces of one site joined across
@@ -166,138 +312,24 @@ DisjointSets connectAcrossMeshEdges(const NumberedPieces& pieces, const std::vec
 void RestrictedVoronoiSurface::Impl::separateComponents()
 {
   const NumberedPieces pieces(Blocks, N);
-  const int np = pieces.size();
-  const std::vector<int>& site = pieces.Site;
-  const std::vector<int>& face = pieces.Face;
-  const std::vector<int>& siteBegin = pieces.SiteBegin;
-  const std::vector<int>& bySite = pieces.BySite;
-  const std::vector<double>& distance2 = pieces.Distance2;
-  const auto pieceOf = [&](int i, int f) { return pieces.pieceOf(i, f); };
-  DisjointSets connected = connectAcrossMeshEdges(pieces, Domain.adjacency());
-  const auto find = [&](int p) { return connected.find(p); };
-  // The site's own component: the one of its piece nearest to it (on the
-  // face it lies on, for a site on the surface), as siteFaces().
-  std::vector<int> own(static_cast<std::size_t>(N), -1);
-  long long strayPieces = 0;
-  for (Eigen::Index i = 0; i < N; ++i)
-  {
-    int nearest = -1;
-    for (int e = siteBegin[i]; e < siteBegin[i + 1]; ++e)
-    {
-      const int p = bySite[e];
-      nearest = nearest < 0 || distance2[p] < distance2[nearest] ? p : nearest;
-    }
-    if (nearest < 0)
-    {
-      continue;
-    }
-    own[i] = find(nearest);
-    bool several = false;
-    for (int e = siteBegin[i]; e < siteBegin[i + 1]; ++e)
-    {
-      const bool stray = find(bySite[e]) != own[i];
-      several = several || stray;
-      strayPieces += stray;
-    }
-    Stats.SitesWithSeveralComponents += several;
-  }
-  if (strayPieces == 0)
+  DisjointSets components = connectAcrossMeshEdges(pieces, Domain.adjacency());
+  const OwnComponents own = findOwnComponents(pieces, components, N);
+  Stats.SitesWithSeveralComponents += own.SitesWithSeveral;
+  if (own.StrayPieces == 0)
   {
     return; // the usual case: every cell one component, the triples stand
   }
-  const auto record = [&](int p) -> const PieceRecord& { return pieces.record(p); };
-  const auto edgesOf = [&](int p) {
-    const NumberedPieces::Edges e = pieces.edgesOf(p);
-    return std::make_tuple(e.Begin, e.End, e.Points);
-  };
-  // The stray components, in the order of their first piece.
-  std::vector<int> componentOf(static_cast<std::size_t>(np), -1);
-  std::vector<std::vector<int>> components;
-  for (int p = 0; p < np; ++p)
-  {
-    const int root = find(p);
-    if (root == own[site[p]])
-    {
-      continue;
-    }
-    if (componentOf[root] < 0)
-    {
-      componentOf[root] = static_cast<int>(components.size());
-      components.emplace_back();
-    }
-    components[componentOf[root]].push_back(p);
-  }
-  // A stray region: stray pieces joined across the bisector edges between
-  // them and across the mesh edges (their components). Its site x taken
-  // out, the region belongs to the sites whose own pieces border it: each
-  // point to the nearest of them. Points on the region's border with such
+  const StrayComponents strays = collectStrays(pieces, components, own);
+  const std::vector<StrayRegion> regions = findStrayRegions(pieces, components, strays);
+  // Sharing a stray region: its site x taken out, the region belongs to the
+  // sites whose own pieces border it: each point to the nearest of them.
+  // Points on the region's border with such
   // a site b are equidistant to x and b and nearer to them than to any
   // other site, so b's part of the region continues b's own piece, and the
   // region's corners (x, b, c) vanish (b and c meet along their bisector
   // into the region); the new RVD vertices are the corners of the parts
   // inside the pieces. This is the diagram of the sheet's own sites, the
   // other sheet's left out: no triangle joins the two.
-  std::vector<char> stray(static_cast<std::size_t>(np), 0);
-  for (const std::vector<int>& component : components)
-  {
-    for (int p : component)
-    {
-      stray[p] = 1;
-    }
-  }
-  DisjointSets region(static_cast<std::size_t>(np));
-  const auto findRegion = [&](int p) { return region.find(p); };
-  for (int p = 0; p < np; ++p)
-  {
-    if (stray[p])
-    {
-      region.unite(p, find(p));
-    }
-  }
-  std::vector<int> regionOf(static_cast<std::size_t>(np), -1);
-  std::vector<std::vector<int>> regions;      // their pieces
-  std::vector<std::vector<int>> regionSites;  // the own sites bordering them
-  for (int p = 0; p < np; ++p)
-  {
-    if (!stray[p])
-    {
-      continue;
-    }
-    const auto [begin, end, points] = edgesOf(p);
-    for (const std::pair<int, double>* e = begin; e != end; ++e)
-    {
-      const int q = e->first >= 0 ? pieceOf(e->first, face[p]) : -1;
-      if (q >= 0 && stray[q])
-      {
-        region.unite(p, q);
-      }
-    }
-  }
-  for (int p = 0; p < np; ++p)
-  {
-    if (!stray[p])
-    {
-      continue;
-    }
-    const int root = findRegion(p);
-    if (regionOf[root] < 0)
-    {
-      regionOf[root] = static_cast<int>(regions.size());
-      regions.emplace_back();
-      regionSites.emplace_back();
-    }
-    const int r = regionOf[root];
-    regions[r].push_back(p);
-    const auto [begin, end, points] = edgesOf(p);
-    for (const std::pair<int, double>* e = begin; e != end; ++e)
-    {
-      const int q = e->first >= 0 ? pieceOf(e->first, face[p]) : -1;
-      if (q >= 0 && !stray[q])
-      {
-        regionSites[r].push_back(site[q]);
-      }
-    }
-  }
   // The parts: each piece of a region clipped, for each bordering site b
   // near it, by the bisectors of b with the others near it (a site farther
   // from the piece's centroid than the nearest one plus twice the piece's
@@ -310,15 +342,13 @@ void RestrictedVoronoiSurface::Impl::separateComponents()
   std::vector<int> near;
   std::vector<std::pair<double, int>> byDistance;
   std::vector<std::array<int, 3>> fresh;
-  std::vector<std::vector<std::pair<int, double>>> componentShares(components.size());
-  for (std::size_t r = 0; r < regions.size(); ++r)
+  std::vector<std::vector<std::pair<int, double>>> componentShares(strays.Pieces.size());
+  for (const StrayRegion& region : regions)
   {
-    std::vector<int>& candidates = regionSites[r];
-    std::sort(candidates.begin(), candidates.end());
-    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-    for (int p : regions[r])
+    const std::vector<int>& candidates = region.Sites;
+    for (int p : region.Pieces)
     {
-      const auto [begin, end, polygon] = edgesOf(p);
+      const auto [begin, end, polygon] = pieces.edgesOf(p);
       const int corners = static_cast<int>(end - begin);
       Eigen::Vector3d centre = Eigen::Vector3d::Zero();
       for (int k = 0; k < corners; ++k)
@@ -344,7 +374,7 @@ void RestrictedVoronoiSurface::Impl::separateComponents()
           near.push_back(b);
         }
       }
-      const Eigen::Vector3d& normal = Normals[face[p]];
+      const Eigen::Vector3d& normal = Normals[pieces.Face[p]];
       for (int b : near)
       {
         const Eigen::Vector3d& xb = X[b];
@@ -391,7 +421,7 @@ void RestrictedVoronoiSurface::Impl::separateComponents()
         {
           partArea += 0.5 * normal.dot((current[k].P - current[0].P).cross(current[k + 1].P - current[0].P));
         }
-        auto& share = componentShares[componentOf[find(p)]];
+        auto& share = componentShares[strays.ComponentOf[p]];
         auto it = std::find_if(share.begin(), share.end(), [&](const auto& s) { return s.first == b; });
         if (it == share.end())
         {
@@ -411,16 +441,16 @@ void RestrictedVoronoiSurface::Impl::separateComponents()
       }
     }
   }
-  for (std::size_t c = 0; c < components.size(); ++c)
+  for (std::size_t c = 0; c < strays.Pieces.size(); ++c)
   {
     StrayComponent component;
-    component.Site = Order[site[components[c].front()]];
+    component.Site = Order[pieces.Site[strays.Pieces[c].front()]];
     Eigen::Vector3d m = Eigen::Vector3d::Zero();
-    for (int p : components[c])
+    for (int p : strays.Pieces[c])
     {
-      component.Area += record(p).Area;
-      component.Mass += record(p).Moments.Mass;
-      m += record(p).Moments.Moment;
+      component.Area += pieces.record(p).Area;
+      component.Mass += pieces.record(p).Moments.Mass;
+      m += pieces.record(p).Moments.Moment;
     }
     const auto& share = componentShares[c];
     if (!share.empty())
@@ -429,15 +459,15 @@ void RestrictedVoronoiSurface::Impl::separateComponents()
         return a.second < b.second || (a.second == b.second && a.first > b.first);
       })->first];
     }
-    component.Centroid = component.Mass > 0.0 ? Point3(m / component.Mass) : Point3(X[site[components[c].front()]]);
+    component.Centroid = component.Mass > 0.0 ? Point3(m / component.Mass) : Point3(X[pieces.Site[strays.Pieces[c].front()]]);
     Strays.push_back(component);
   }
-  Stats.StrayComponents = static_cast<long long>(components.size());
+  Stats.StrayComponents = static_cast<long long>(strays.Pieces.size());
   // The triples: those of RVD vertices where no stray piece meets, and the
   // new ones (a sliver's piece, dropped, counts as its site's own).
   const auto strayAt = [&](int i, int f) {
-    const int p = pieceOf(i, f);
-    return p >= 0 && stray[p];
+    const int p = pieces.pieceOf(i, f);
+    return p >= 0 && strays.isStray(p);
   };
   Duals.clear();
   for (const Block& block : Blocks)
