@@ -301,6 +301,244 @@ std::vector<StrayRegion> findStrayRegions(
   return regions;
 }
 
+// The sites among `candidates` that may be nearest to some point of a
+// piece (its polygon's `corners` points): a site farther from the piece's
+// centroid than the nearest one plus twice the piece's diameter is nearer
+// to no point of it, and need not clip it.
+void sitesNearPiece(const Point3* polygon, int corners, const std::vector<int>& candidates,
+  const std::vector<Eigen::Vector3d>& X, std::vector<int>& near)
+{
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (int k = 0; k < corners; ++k)
+  {
+    centre += polygon[k];
+  }
+  centre /= static_cast<double>(corners);
+  double diameter2 = 0.0, nearest2 = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < corners; ++k)
+  {
+    diameter2 = std::max(diameter2, (polygon[k] - centre).squaredNorm());
+  }
+  for (int b : candidates)
+  {
+    nearest2 = std::min(nearest2, (X[b] - centre).squaredNorm());
+  }
+  const double reach = std::sqrt(nearest2) + 4.0 * std::sqrt(diameter2);
+  near.clear();
+  for (int b : candidates)
+  {
+    if ((X[b] - centre).squaredNorm() <= reach * reach)
+    {
+      near.push_back(b);
+    }
+  }
+}
+
+// Site b's part of a stray piece: the piece clipped by the bisectors of b
+// with the other sites near it, in coordinates relative to x_b. Labels:
+// the piece's own edges get Inherited (kept; no vertex on them is a new
+// one), a bisector edge its site. The storage is reused from part to part.
+class PartClipper
+{
+public:
+  static constexpr int Inherited = std::numeric_limits<int>::min();
+
+  const Polygon& clip(const Point3* polygon, int corners, int b, const std::vector<int>& near,
+    const std::vector<Eigen::Vector3d>& X)
+  {
+    const Eigen::Vector3d& xb = X[b];
+    Current.prepare(static_cast<std::size_t>(corners));
+    for (int k = 0; k < corners; ++k)
+    {
+      Current.push(polygon[k] - xb, Inherited);
+    }
+    // The others by distance from b: none beyond twice the part's radius
+    // around b can cut (the security radius, as in clipCell).
+    double radius2 = 0.0;
+    for (const PolygonVertex& v : Current)
+    {
+      radius2 = std::max(radius2, v.Norm2);
+    }
+    ByDistance.clear();
+    for (int z : near)
+    {
+      if (z != b)
+      {
+        ByDistance.emplace_back((X[z] - xb).squaredNorm(), z);
+      }
+    }
+    std::sort(ByDistance.begin(), ByDistance.end());
+    for (const auto& [d2, z] : ByDistance)
+    {
+      if (Current.empty() || d2 > 4.0 * radius2)
+      {
+        break;
+      }
+      const Eigen::Vector3d n = X[z] - xb;
+      if (clipByBisector(Current, Next, Sides, n, 0.5 * d2, z, radius2))
+      {
+        Current.swap(Next);
+      }
+    }
+    return Current;
+  }
+
+private:
+  Polygon Current, Next;
+  std::vector<double> Sides;
+  std::vector<std::pair<double, int>> ByDistance;
+};
+
+// The area of a convex polygon in the plane of `normal` (a fan from its
+// first vertex).
+double polygonArea(const Polygon& polygon, const Eigen::Vector3d& normal)
+{
+  double area = 0.0;
+  const std::size_t m = polygon.size();
+  for (std::size_t k = 1; k + 1 < m; ++k)
+  {
+    area += 0.5 * normal.dot((polygon[k].P - polygon[0].P).cross(polygon[k + 1].P - polygon[0].P));
+  }
+  return area;
+}
+
+// The triples (b, in, out) of the corners of site b's part where two
+// bisector edges meet, in the caller's numbers: the new RVD vertices (no
+// vertex on the piece's own edges is a new one).
+void appendNewCorners(
+  const Polygon& part, int b, const std::vector<int>& order, std::vector<std::array<int, 3>>& triples)
+{
+  const std::size_t m = part.size();
+  for (std::size_t k = 0; k < m; ++k)
+  {
+    const int in = part[k == 0 ? m - 1 : k - 1].Label;
+    const int out = part[k].Label;
+    if (in >= 0 && out >= 0 && in != out)
+    {
+      triples.push_back({ order[b], order[in], order[out] });
+    }
+  }
+}
+
+// What sharing the stray regions produced: per stray component, the area
+// each site got of it (site, area), in the order the sites first got
+// some; and the triples of the new RVD vertices, in the caller's numbers.
+struct StraySharing
+{
+  std::vector<std::vector<std::pair<int, double>>> Shares;
+  std::vector<std::array<int, 3>> Triples;
+};
+
+// Shares the stray regions out. Its site x taken out, a region belongs to
+// the sites whose own pieces border it: each point to the nearest of them.
+// Points on the region's border with such a site b are equidistant to x
+// and b and nearer to them than to any other site, so b's part of the
+// region continues b's own piece, and the region's corners (x, b, c)
+// vanish (b and c meet along their bisector into the region); the new RVD
+// vertices are the corners of the parts inside the pieces, where two
+// bisector edges meet. This is the diagram of the sheet's own sites, the
+// other sheet's left out: no triangle joins the two.
+StraySharing shareStrayRegions(const NumberedPieces& pieces, const StrayComponents& strays,
+  const std::vector<StrayRegion>& regions, const std::vector<Eigen::Vector3d>& X,
+  const std::vector<Eigen::Vector3d>& normals, const std::vector<int>& order)
+{
+  StraySharing sharing;
+  sharing.Shares.resize(strays.Pieces.size());
+  PartClipper clipper;
+  std::vector<int> near;
+  for (const StrayRegion& region : regions)
+  {
+    for (int p : region.Pieces)
+    {
+      const auto [begin, end, polygon] = pieces.edgesOf(p);
+      const int corners = static_cast<int>(end - begin);
+      sitesNearPiece(polygon, corners, region.Sites, X, near);
+      const Eigen::Vector3d& normal = normals[pieces.Face[p]];
+      std::vector<std::pair<int, double>>& share = sharing.Shares[strays.ComponentOf[p]];
+      for (int b : near)
+      {
+        const Polygon& part = clipper.clip(polygon, corners, b, near, X);
+        if (part.empty())
+        {
+          continue;
+        }
+        auto it = std::find_if(share.begin(), share.end(), [&](const auto& s) { return s.first == b; });
+        if (it == share.end())
+        {
+          share.emplace_back(b, 0.0);
+          it = share.end() - 1;
+        }
+        it->second += polygonArea(part, normal);
+        appendNewCorners(part, b, order, sharing.Triples);
+      }
+    }
+  }
+  return sharing;
+}
+
+// The stray components as reported, in the caller's numbers: area, mass
+// and centroid of rho on each, and its owner, the site that got most of
+// its area (of equal areas, the smaller inside number's), -1 if none got
+// any (its triples were dropped).
+std::vector<RestrictedVoronoiSurface::StrayComponent> describeStrays(const NumberedPieces& pieces,
+  const StrayComponents& strays, const StraySharing& sharing, const std::vector<Eigen::Vector3d>& X,
+  const std::vector<int>& order)
+{
+  std::vector<RestrictedVoronoiSurface::StrayComponent> described;
+  for (std::size_t c = 0; c < strays.Pieces.size(); ++c)
+  {
+    RestrictedVoronoiSurface::StrayComponent component;
+    const int site = pieces.Site[strays.Pieces[c].front()];
+    component.Site = order[site];
+    Eigen::Vector3d m = Eigen::Vector3d::Zero();
+    for (int p : strays.Pieces[c])
+    {
+      component.Area += pieces.record(p).Area;
+      component.Mass += pieces.record(p).Moments.Mass;
+      m += pieces.record(p).Moments.Moment;
+    }
+    const auto& share = sharing.Shares[c];
+    if (!share.empty())
+    {
+      component.Owner = order[std::max_element(share.begin(), share.end(), [](const auto& a, const auto& b) {
+        return a.second < b.second || (a.second == b.second && a.first > b.first);
+      })->first];
+    }
+    component.Centroid = component.Mass > 0.0 ? Point3(m / component.Mass) : Point3(X[site]);
+    described.push_back(component);
+  }
+  return described;
+}
+
+// The dual triples: those of the RVD vertices where no stray piece meets,
+// and the new ones, each rotated to start at its smallest index. A
+// sliver's piece, dropped, counts as its site's own.
+std::vector<std::array<int, 3>> dualsWithoutStrays(const std::vector<Block>& blocks,
+  const NumberedPieces& pieces, const StrayComponents& strays, const StraySharing& sharing)
+{
+  const auto strayAt = [&](int i, int f) {
+    const int p = pieces.pieceOf(i, f);
+    return p >= 0 && strays.isStray(p);
+  };
+  std::vector<std::array<int, 3>> duals;
+  for (const Block& block : blocks)
+  {
+    for (std::size_t k = 0; k < block.Corners.size(); ++k)
+    {
+      const DualCorner& corner = block.Corners[k];
+      if (!strayAt(corner.Site, corner.Face) && !strayAt(corner.In, corner.Face) && !strayAt(corner.Out, corner.Face))
+      {
+        duals.push_back(block.Duals[k]);
+      }
+    }
+  }
+  for (std::array<int, 3> t : sharing.Triples)
+  {
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    duals.push_back(t);
+  }
+  return duals;
+}
 } // namespace
 
 // The connected components of the cells (pieces of one site joined across
@@ -321,171 +559,10 @@ void RestrictedVoronoiSurface::Impl::separateComponents()
   }
   const StrayComponents strays = collectStrays(pieces, components, own);
   const std::vector<StrayRegion> regions = findStrayRegions(pieces, components, strays);
-  // Sharing a stray region: its site x taken out, the region belongs to the
-  // sites whose own pieces border it: each point to the nearest of them.
-  // Points on the region's border with such
-  // a site b are equidistant to x and b and nearer to them than to any
-  // other site, so b's part of the region continues b's own piece, and the
-  // region's corners (x, b, c) vanish (b and c meet along their bisector
-  // into the region); the new RVD vertices are the corners of the parts
-  // inside the pieces. This is the diagram of the sheet's own sites, the
-  // other sheet's left out: no triangle joins the two.
-  // The parts: each piece of a region clipped, for each bordering site b
-  // near it, by the bisectors of b with the others near it (a site farther
-  // from the piece's centroid than the nearest one plus twice the piece's
-  // diameter is nearer to no point of it). Labels: the edges of the piece
-  // get none (kept; no vertex on them is a new one), a bisector edge its
-  // site.
-  constexpr int Inherited = std::numeric_limits<int>::min();
-  Polygon current, next;
-  std::vector<double> sides;
-  std::vector<int> near;
-  std::vector<std::pair<double, int>> byDistance;
-  std::vector<std::array<int, 3>> fresh;
-  std::vector<std::vector<std::pair<int, double>>> componentShares(strays.Pieces.size());
-  for (const StrayRegion& region : regions)
-  {
-    const std::vector<int>& candidates = region.Sites;
-    for (int p : region.Pieces)
-    {
-      const auto [begin, end, polygon] = pieces.edgesOf(p);
-      const int corners = static_cast<int>(end - begin);
-      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-      for (int k = 0; k < corners; ++k)
-      {
-        centre += polygon[k];
-      }
-      centre /= static_cast<double>(corners);
-      double diameter2 = 0.0, nearest2 = std::numeric_limits<double>::infinity();
-      for (int k = 0; k < corners; ++k)
-      {
-        diameter2 = std::max(diameter2, (polygon[k] - centre).squaredNorm());
-      }
-      for (int b : candidates)
-      {
-        nearest2 = std::min(nearest2, (X[b] - centre).squaredNorm());
-      }
-      const double reach = std::sqrt(nearest2) + 4.0 * std::sqrt(diameter2);
-      near.clear();
-      for (int b : candidates)
-      {
-        if ((X[b] - centre).squaredNorm() <= reach * reach)
-        {
-          near.push_back(b);
-        }
-      }
-      const Eigen::Vector3d& normal = Normals[pieces.Face[p]];
-      for (int b : near)
-      {
-        const Eigen::Vector3d& xb = X[b];
-        current.prepare(static_cast<std::size_t>(corners));
-        for (int k = 0; k < corners; ++k)
-        {
-          current.push(polygon[k] - xb, Inherited);
-        }
-        // The others by distance from b: none beyond twice the part's
-        // radius around b can cut (the security radius, as in clipCell).
-        double radius2 = 0.0;
-        for (const PolygonVertex& v : current)
-        {
-          radius2 = std::max(radius2, v.Norm2);
-        }
-        byDistance.clear();
-        for (int z : near)
-        {
-          if (z != b)
-          {
-            byDistance.emplace_back((X[z] - xb).squaredNorm(), z);
-          }
-        }
-        std::sort(byDistance.begin(), byDistance.end());
-        for (const auto& [d2, z] : byDistance)
-        {
-          if (current.empty() || d2 > 4.0 * radius2)
-          {
-            break;
-          }
-          const Eigen::Vector3d n = X[z] - xb;
-          if (clipByBisector(current, next, sides, n, 0.5 * d2, z, radius2))
-          {
-            current.swap(next);
-          }
-        }
-        if (current.empty())
-        {
-          continue;
-        }
-        double partArea = 0.0;
-        const std::size_t m = current.size();
-        for (std::size_t k = 1; k + 1 < m; ++k)
-        {
-          partArea += 0.5 * normal.dot((current[k].P - current[0].P).cross(current[k + 1].P - current[0].P));
-        }
-        auto& share = componentShares[strays.ComponentOf[p]];
-        auto it = std::find_if(share.begin(), share.end(), [&](const auto& s) { return s.first == b; });
-        if (it == share.end())
-        {
-          share.emplace_back(b, 0.0);
-          it = share.end() - 1;
-        }
-        it->second += partArea;
-        for (std::size_t k = 0; k < m; ++k)
-        {
-          const int in = current[k == 0 ? m - 1 : k - 1].Label;
-          const int out = current[k].Label;
-          if (in >= 0 && out >= 0 && in != out)
-          {
-            fresh.push_back({ Order[b], Order[in], Order[out] });
-          }
-        }
-      }
-    }
-  }
-  for (std::size_t c = 0; c < strays.Pieces.size(); ++c)
-  {
-    StrayComponent component;
-    component.Site = Order[pieces.Site[strays.Pieces[c].front()]];
-    Eigen::Vector3d m = Eigen::Vector3d::Zero();
-    for (int p : strays.Pieces[c])
-    {
-      component.Area += pieces.record(p).Area;
-      component.Mass += pieces.record(p).Moments.Mass;
-      m += pieces.record(p).Moments.Moment;
-    }
-    const auto& share = componentShares[c];
-    if (!share.empty())
-    {
-      component.Owner = Order[std::max_element(share.begin(), share.end(), [](const auto& a, const auto& b) {
-        return a.second < b.second || (a.second == b.second && a.first > b.first);
-      })->first];
-    }
-    component.Centroid = component.Mass > 0.0 ? Point3(m / component.Mass) : Point3(X[pieces.Site[strays.Pieces[c].front()]]);
-    Strays.push_back(component);
-  }
+  const StraySharing sharing = shareStrayRegions(pieces, strays, regions, X, Normals, Order);
+  Strays = describeStrays(pieces, strays, sharing, X, Order);
   Stats.StrayComponents = static_cast<long long>(strays.Pieces.size());
-  // The triples: those of RVD vertices where no stray piece meets, and the
-  // new ones (a sliver's piece, dropped, counts as its site's own).
-  const auto strayAt = [&](int i, int f) {
-    const int p = pieces.pieceOf(i, f);
-    return p >= 0 && strays.isStray(p);
-  };
-  Duals.clear();
-  for (const Block& block : Blocks)
-  {
-    for (std::size_t k = 0; k < block.Corners.size(); ++k)
-    {
-      const DualCorner& corner = block.Corners[k];
-      if (!strayAt(corner.Site, corner.Face) && !strayAt(corner.In, corner.Face) && !strayAt(corner.Out, corner.Face))
-      {
-        Duals.push_back(block.Duals[k]);
-      }
-    }
-  }
-  for (std::array<int, 3> t : fresh)
-  {
-    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
-    Duals.push_back(t);
-  }
+  Duals = dualsWithoutStrays(Blocks, pieces, strays, sharing);
 }
 
 } // namespace cvt
