@@ -155,9 +155,8 @@ DisjointSets connectAcrossMeshEdges(const NumberedPieces& pieces, const std::vec
 }
 
 // Each site's own component: the one of its piece nearest to it (on the
-// face it lies on, for a site on the surface), as siteFaces() chooses, so
-// that the energy's cell and the remesh's vertex agree. Root[i] is its
-// root, -1 for an empty cell. The counts say whether there is anything to
+// face it lies on, for a site on the surface: the component holding it),
+// the piece siteFaces() names. Root[i] is its root, -1 for an empty cell. The counts say whether there is anything to
 // separate: in the usual case every cell is one component.
 struct OwnComponents
 {
