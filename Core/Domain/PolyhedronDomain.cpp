@@ -1,5 +1,6 @@
 #include "Domain/PolyhedronDomain.h"
 
+#include "Common/DisjointSets.h"
 #include "Common/Errors.h"
 #include "Domain/SurfaceProjection.h"
 #include "Domain/SurfaceSelfIntersection.h"
@@ -44,40 +45,6 @@ CGAL::Orientation orient(const Point3& a, const Point3& b, const Point3& c, cons
 {
   throw InvalidDomainError(message);
 }
-
-// Disjoint-set forest (union by size, path halving).
-struct UnionFind
-{
-  explicit UnionFind(std::size_t n) : Parent(n), Size(n, 1)
-  {
-    std::iota(Parent.begin(), Parent.end(), 0);
-  }
-  int find(int x)
-  {
-    while (Parent[x] != x)
-    {
-      Parent[x] = Parent[Parent[x]];
-      x = Parent[x];
-    }
-    return x;
-  }
-  void unite(int a, int b)
-  {
-    a = find(a);
-    b = find(b);
-    if (a == b)
-    {
-      return;
-    }
-    if (Size[a] < Size[b])
-    {
-      std::swap(a, b);
-    }
-    Parent[b] = a;
-    Size[a] += Size[b];
-  }
-  std::vector<int> Parent, Size;
-};
 
 // A uniform grid over axis-aligned boxes: each item is listed in every grid
 // cell its box overlaps. Queries are const and thread-safe.
@@ -347,16 +314,7 @@ void PolyhedronDomain::Impl::detectConvexity()
     return orient(Vertices[f[0]], Vertices[f[1]], Vertices[f[2]], Vertices[v]);
   };
   std::vector<std::array<int, 3>> across(count); // the neighbour across edge (k, k + 1)
-  std::vector<int> component(count);
-  std::iota(component.begin(), component.end(), 0);
-  const auto root = [&](int t)
-  {
-    while (component[t] != t)
-    {
-      t = component[t] = component[component[t]]; // path halving
-    }
-    return t;
-  };
+  DisjointSets shells(static_cast<std::size_t>(count));
   for (std::size_t e = 0; e < sides.size(); e += 2)
   {
     const Side& s = sides[e];
@@ -382,11 +340,11 @@ void PolyhedronDomain::Impl::detectConvexity()
         }
       }
     }
-    component[root(t)] = root(u);
+    shells.unite(t, u);
   }
   for (int t = 0; t < count; ++t)
   {
-    if (root(t) != root(0))
+    if (shells.find(t) != shells.find(0))
     {
       return; // several shells
     }
@@ -828,7 +786,7 @@ PolyhedronDomain PolyhedronDomain::fromSurface(
       const Triangle& tri = triangles[t];
       return 3 * t + (tri[0] == v ? 0 : tri[1] == v ? 1 : 2);
     };
-    UnionFind fans(3 * triangles.size());
+    DisjointSets fans(3 * triangles.size());
     for (const auto& e : edges)
     {
       for (int v : { e.first->A, e.first->B })
