@@ -1,5 +1,6 @@
 #include "Domain/SurfaceDomain.h"
 
+#include "Common/DisjointSets.h"
 #include "Common/Errors.h"
 #include "Domain/DegenerateTriangleRepair.h"
 #include "Domain/SurfaceProjection.h"
@@ -22,34 +23,6 @@ std::string plural(long long count, const char* one, const char* many = nullptr)
   return std::to_string(count) + " " +
     (count == 1 ? std::string(one) : many ? std::string(many) : std::string(one) + "s");
 }
-
-// Union-find over integers, path halving.
-class DisjointSets
-{
-public:
-  explicit DisjointSets(std::size_t n) : Parent(n) { std::iota(Parent.begin(), Parent.end(), 0); }
-  int find(int x)
-  {
-    while (Parent[x] != x)
-    {
-      Parent[x] = Parent[Parent[x]];
-      x = Parent[x];
-    }
-    return x;
-  }
-  void unite(int a, int b)
-  {
-    a = find(a);
-    b = find(b);
-    if (a != b)
-    {
-      Parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
-
-private:
-  std::vector<int> Parent;
-};
 
 // A directed edge of a triangle: from corner Corner to Corner + 1.
 struct EdgeUse
