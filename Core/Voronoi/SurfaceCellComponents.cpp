@@ -3,6 +3,8 @@
 // says why): a part of RestrictedVoronoiSurface::Impl, in a file of its own.
 #include "Voronoi/RestrictedVoronoiSurfaceImpl.h"
 
+#include "Common/DisjointSets.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -15,36 +17,6 @@ using namespace surfacervd;
 
 namespace
 {
-// Union-find over integers, path halving. Uniting keeps the smaller root,
-// so a set's root is its smallest member whatever the order of the unions:
-// components come out in the order of their first piece.
-class DisjointSets
-{
-public:
-  explicit DisjointSets(std::size_t n) : Parent(n) { std::iota(Parent.begin(), Parent.end(), 0); }
-  int find(int x)
-  {
-    while (Parent[x] != x)
-    {
-      Parent[x] = Parent[Parent[x]];
-      x = Parent[x];
-    }
-    return x;
-  }
-  void unite(int a, int b)
-  {
-    a = find(a);
-    b = find(b);
-    if (a != b)
-    {
-      Parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
-
-private:
-  std::vector<int> Parent;
-};
-
 // The pieces of all blocks numbered globally, block after block. What
 // finding the components reads of every piece is copied into arrays of its
 // own; the rest is read where the blocks hold it, for the strays only.
@@ -266,6 +238,7 @@ std::vector<StrayRegion> findStrayRegions(
       }
     }
   }
+  // The regions numbered in the order of their first piece, not by root.
   std::vector<int> regionOf(static_cast<std::size_t>(np), -1);
   std::vector<StrayRegion> regions;
   for (int p = 0; p < np; ++p)
