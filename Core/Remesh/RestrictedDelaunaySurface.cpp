@@ -1,7 +1,8 @@
 #include "Remesh/RestrictedDelaunaySurface.h"
 
+#include "Common/DisjointSets.h"
+
 #include <algorithm>
-#include <numeric>
 #include <tuple>
 
 namespace cvt
@@ -19,16 +20,6 @@ struct DirectedEdge
     return std::tie(Low, High, TriangleIndex, Corner) < std::tie(o.Low, o.High, o.TriangleIndex, o.Corner);
   }
 };
-
-int find(std::vector<int>& parent, int x)
-{
-  while (parent[x] != x)
-  {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
 } // namespace
 
 std::string RestrictedDelaunaySurface::Report::describe() const
@@ -91,8 +82,7 @@ RestrictedDelaunaySurface::RestrictedDelaunaySurface(
   }
   std::sort(edges.begin(), edges.end());
   const int nt = static_cast<int>(Triangles.size());
-  std::vector<int> corner(static_cast<std::size_t>(3 * nt));
-  std::iota(corner.begin(), corner.end(), 0);
+  DisjointSets corners(static_cast<std::size_t>(3 * nt));
   std::vector<int> next(static_cast<std::size_t>(sites), -1); // boundary successor
   for (std::size_t i = 0; i < edges.size();)
   {
@@ -130,8 +120,7 @@ RestrictedDelaunaySurface::RestrictedDelaunaySurface(
             {
               if (Triangles[e.TriangleIndex][l] == endpoint)
               {
-                const int a = find(corner, 3 * e.TriangleIndex + l), b = find(corner, 3 * f.TriangleIndex + m);
-                corner[std::max(a, b)] = std::min(a, b);
+                corners.unite(3 * e.TriangleIndex + l, 3 * f.TriangleIndex + m);
               }
             }
           }
@@ -149,7 +138,7 @@ RestrictedDelaunaySurface::RestrictedDelaunaySurface(
     for (int k = 0; k < 3; ++k)
     {
       const int v = Triangles[t][k];
-      const int root = find(corner, 3 * t + k);
+      const int root = corners.find(3 * t + k);
       if (fan[v] < 0)
       {
         fan[v] = root;
