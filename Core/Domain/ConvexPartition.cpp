@@ -1,10 +1,10 @@
 #include "Domain/ConvexPartition.h"
 
+#include "Common/DisjointSets.h"
 #include "Common/Errors.h"
 #include "Domain/PlanarPredicates.h"
 
 #include <algorithm>
-#include <numeric>
 #include <queue>
 #include <tuple>
 
@@ -92,17 +92,10 @@ std::vector<PolygonDomain::ConvexPart> mergeConvexParts(const std::vector<Point2
     std::vector<char> Boundary; // edge from Vertex[k] to Vertex[k+1]
     std::vector<int> Triangles;
   };
+  // The triangles merged so far into one part; poly[sets.find(t)] is the
+  // polygon of t's part, the other entries are empty.
   std::vector<Polygon> poly(nt);
-  std::vector<int> parent(nt);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int t) {
-    while (parent[t] != t)
-    {
-      parent[t] = parent[parent[t]];
-      t = parent[t];
-    }
-    return t;
-  };
+  DisjointSets sets(static_cast<std::size_t>(nt));
   struct Diagonal
   {
     double Length2;
@@ -133,8 +126,8 @@ std::vector<PolygonDomain::ConvexPart> mergeConvexParts(const std::vector<Point2
   auto plan = [&](const Diagonal& d) {
     Merge m;
     const int a = T[d.Triangle][d.Edge], b = T[d.Triangle][(d.Edge + 1) % 3];
-    m.P = find(d.Triangle);
-    m.Q = find(N[d.Triangle][d.Edge]);
+    m.P = sets.find(d.Triangle);
+    m.Q = sets.find(N[d.Triangle][d.Edge]);
     if (m.P == m.Q)
     {
       return Merge();
@@ -203,9 +196,9 @@ std::vector<PolygonDomain::ConvexPart> mergeConvexParts(const std::vector<Point2
     }
     merged.Triangles = P.Triangles;
     merged.Triangles.insert(merged.Triangles.end(), Q.Triangles.begin(), Q.Triangles.end());
-    const int root = std::min(m.P, m.Q);
-    const int other = std::max(m.P, m.Q);
-    parent[other] = root;
+    sets.unite(m.P, m.Q);
+    const int root = sets.find(m.P);
+    const int other = root == m.P ? m.Q : m.P;
     poly[root] = std::move(merged);
     poly[other] = Polygon();
   };
@@ -254,15 +247,20 @@ std::vector<PolygonDomain::ConvexPart> mergeConvexParts(const std::vector<Point2
     apply(m);
   }
 
+  // The parts numbered in the order of their smallest triangle: each is
+  // taken at the first of its triangles met here, whichever is its root.
   std::vector<std::vector<int>> vertexIds;
   std::vector<PolygonDomain::ConvexPart> parts;
+  std::vector<char> done(static_cast<std::size_t>(nt), 0);
   for (int t = 0; t < nt; ++t)
   {
-    if (find(t) != t)
+    const int root = sets.find(t);
+    if (done[root])
     {
       continue;
     }
-    Polygon& p = poly[t];
+    done[root] = 1;
+    Polygon& p = poly[root];
     // Start at the smallest vertex index: deterministic and readable.
     const auto start = std::min_element(p.Vertex.begin(), p.Vertex.end()) - p.Vertex.begin();
     std::rotate(p.Vertex.begin(), p.Vertex.begin() + start, p.Vertex.end());
