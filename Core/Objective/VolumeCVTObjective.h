@@ -57,6 +57,8 @@ public:
 
   const PolyhedronDomain& domain() const { return Domain; }
   const RestrictedVoronoi3D& diagram() const { return Diagram; }
+  /// For settings such as RestrictedVoronoi3D::setNeighborClipping.
+  RestrictedVoronoi3D& diagram() { return Diagram; }
 
   /// A boundary triangle near a point: its outward unit normal and its
   /// distance from the point.

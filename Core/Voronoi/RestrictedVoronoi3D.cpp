@@ -4,6 +4,7 @@
 #include "Delaunay/Delaunay3D.h"
 #include "Integration/TetrahedronIntegrals.h"
 #include "Integration/TriangleMoments3D.h"
+#include "Voronoi/ClippedVoronoi3D.h"
 #include "Voronoi/ConvexPolytope.h"
 #include "Voronoi/MergeCellPieces3D.h"
 
@@ -228,6 +229,9 @@ struct RestrictedVoronoi3D::Impl
   bool WalkTetrahedra = false;
 
   Delaunay3D Triangulation;
+  bool TriangulationCurrent = false; // of Sites
+  std::unique_ptr<ClippedVoronoi3D> Clipper; // convex mode, rho not piecewise-linear
+  bool NeighborClipping = true;
   Eigen::VectorXd Sites, Masses, Centroids, Energies, FirstMoments;
   double Energy = 0.0;
   std::vector<Eigen::Vector3d> Circumcentres;
@@ -274,6 +278,7 @@ struct RestrictedVoronoi3D::Impl
     ConvexMode = domain.isConvex() && density.kind() != Density::Kind::PiecewiseLinear;
     if (ConvexMode)
     {
+      Clipper = std::make_unique<ClippedVoronoi3D>(domain, density);
       // The box cut by the distinct face planes: one face per plane (the
       // boundary triangles of one flat side would give coplanar faces).
       const Eigen::Vector3d margin = Eigen::Vector3d::Constant(0.01 * Scale);
@@ -344,6 +349,16 @@ struct RestrictedVoronoi3D::Impl
   }
 
   Eigen::Vector3d site(int i) const { return Sites.segment<3>(3 * i); }
+
+  // The triangulation of Sites, after evaluations that did without it.
+  void ensureTriangulation()
+  {
+    if (!TriangulationCurrent)
+    {
+      Triangulation.update(Sites);
+      TriangulationCurrent = true;
+    }
+  }
 
   // Adds the tetrahedron (r, a, b, c) to the moments about p; `tet` is the
   // domain tetrahedron it lies in (piecewise-linear rho), or -1.
@@ -1164,9 +1179,20 @@ RestrictedVoronoi3D::~RestrictedVoronoi3D() = default;
 void RestrictedVoronoi3D::compute(const Eigen::VectorXd& sites, bool withHessian)
 {
   Impl& d = *Internals;
-  d.Triangulation.update(sites);
-  d.Sites = sites;
-  d.run(withHessian, nullptr);
+  if (!withHessian && d.Clipper && d.NeighborClipping &&
+    d.Clipper->compute(sites, d.Masses, d.FirstMoments, d.Energies))
+  {
+    d.Sites = sites;
+    d.TriangulationCurrent = false;
+    d.Interior.clear();
+  }
+  else
+  {
+    d.Triangulation.update(sites);
+    d.TriangulationCurrent = true;
+    d.Sites = sites;
+    d.run(withHessian, nullptr);
+  }
   const Eigen::Index n = sites.size() / 3;
   d.Centroids.resize(3 * n);
   d.Energy = 0.0;
@@ -1240,6 +1266,7 @@ std::vector<RestrictedVoronoi3D::CellPiece> RestrictedVoronoi3D::cellPieces() co
   // Recomputes the cells with the same code, collecting their geometry
   // (the per-site results are identical, so overwriting them is harmless).
   Impl& d = *Internals;
+  d.ensureTriangulation();
   PieceSink sink;
   const Eigen::VectorXd masses = d.Masses, first = d.FirstMoments, energies = d.Energies;
   d.run(false, &sink);
@@ -1251,6 +1278,7 @@ std::vector<RestrictedVoronoi3D::CellPiece> RestrictedVoronoi3D::cellPieces() co
 
 std::vector<std::vector<int>> RestrictedVoronoi3D::neighbors() const
 {
+  Internals->ensureTriangulation();
   const Delaunay3D& dt = Internals->Triangulation;
   std::vector<std::vector<int>> result(dt.numberOfSites());
   for (Eigen::Index i = 0; i < dt.numberOfSites(); ++i)
@@ -1272,7 +1300,22 @@ RestrictedVoronoi3D::Statistics RestrictedVoronoi3D::statistics() const
     s.InteriorCells += interior != 0;
   }
   s.ClippedCells = static_cast<long long>(d.Interior.size()) - s.InteriorCells;
+  if (d.Clipper)
+  {
+    s.NeighborClipped = d.Clipper->statistics().Evaluations - d.Clipper->statistics().Failures;
+    s.ClipFailures = d.Clipper->statistics().Failures;
+  }
   return s;
+}
+
+void RestrictedVoronoi3D::setNeighborClipping(bool on)
+{
+  Internals->NeighborClipping = on;
+}
+
+bool RestrictedVoronoi3D::neighborClipping() const
+{
+  return Internals->NeighborClipping;
 }
 
 } // namespace cvt

@@ -27,6 +27,14 @@
 //   d2F/dx_i^2    = 2 m_i I - sum_j (2 / |x_j - x_i|) \int_{face ij} rho (x_i - x)(x_i - x)^T
 // Cells are computed in parallel (TBB) into per-site slots; sums run in site
 // order, so results do not depend on the number of threads.
+//
+// In a convex domain (rho constant or a function), an evaluation without
+// the Hessian skips the triangulation: each cell is clipped from the
+// bisectors of its nearest neighbours (ClippedVoronoi3D), which costs the
+// same whether or not the combinatorics changed since the last call. The
+// triangulation is brought up to date only when something needs it (the
+// Hessian, cellPieces(), neighbors()), or when a clip fails in rounding.
+// setNeighborClipping(false) always takes the Delaunay path.
 #ifndef CVT_VORONOI_RESTRICTEDVORONOI3D_H
 #define CVT_VORONOI_RESTRICTEDVORONOI3D_H
 
@@ -103,13 +111,21 @@ public:
   /// Delaunay neighbours of each site (the Hessian's sparsity pattern).
   std::vector<std::vector<int>> neighbors() const;
 
+  /// Whether evaluations without the Hessian in a convex domain clip cells
+  /// by nearest neighbours instead of using the triangulation (default on;
+  /// off: every evaluation takes the Delaunay path, e.g. to compare them).
+  void setNeighborClipping(bool on);
+  bool neighborClipping() const;
+
   struct Statistics
   {
     long long Builds = 0;   ///< full Delaunay constructions so far
     long long Kept = 0;     ///< evaluations that kept the triangulation
     long long Repairs = 0;  ///< evaluations that repaired it
-    long long InteriorCells = 0; ///< in the last compute(): cells not clipped
-    long long ClippedCells = 0;  ///< in the last compute(): cells clipped
+    long long InteriorCells = 0; ///< in the last Delaunay-path compute(): cells not clipped
+    long long ClippedCells = 0;  ///< in the last Delaunay-path compute(): cells clipped
+    long long NeighborClipped = 0; ///< evaluations by nearest-neighbour clipping
+    long long ClipFailures = 0;    ///< of those, redone by the Delaunay path
   };
   Statistics statistics() const;
 

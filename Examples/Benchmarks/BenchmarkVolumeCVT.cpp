@@ -1,5 +1,8 @@
 // Times one energy + gradient evaluation of the 3D CVT in the unit cube
-// (rho = 1, uniform random sites) in the situations an optimizer meets:
+// (rho = 1, uniform random sites) in the situations an optimizer meets,
+// by nearest-neighbour clipping (the default: every case costs the same
+// work, the "path" column says "clipped") or, with --delaunay, through the
+// kept, repaired or rebuilt triangulation ("delaunay"):
 //   scratch  - a new diagram: Delaunay construction + all cells;
 //   same     - the same sites again: the triangulation is kept (check only);
 //   moved    - every site moved by 1e-3 of the mean spacing (near
@@ -11,7 +14,7 @@
 //              of the spacing: rebuilt against repaired (however many sites
 //              the check blames), best CPU time of R, with the blamed count:
 //              where repairing stops paying sets the repair limit.
-// Usage: cvt_benchmark_volumecvt [sites...] [--threads T] [--repeat R] [--case C]
+// Usage: cvt_benchmark_volumecvt [sites...] [--threads T] [--repeat R] [--case C] [--delaunay]
 // (--case runs only case C, e.g. under callgrind; may be repeated).
 // Prints a table: sites, threads, case, wall and CPU milliseconds per
 // evaluation (medians over R repetitions; CPU time is the process's, summed
@@ -76,11 +79,14 @@ cvt::PolyhedronDomain unitCube()
 
 // The last column is the energy of the case's last evaluation, to all
 // digits: a change that should not alter results can be checked by it.
+bool delaunayPath = false; // --delaunay
+
 void row(long n, int threads, const char* what, double ms, double cpu,
   const cvt::RestrictedVoronoi3D::Statistics& s, double energy)
 {
-  std::printf("| %7ld | %7d | %-8s | %10.3f | %10.3f | %6lld | %6lld | %7lld | %.17g |\n", n, threads,
-    what, ms, cpu, s.Builds, s.Kept, s.Repairs, energy);
+  std::printf("| %7ld | %7d | %-8s | %-8s | %10.3f | %10.3f | %6lld | %6lld | %7lld | %.17g |\n", n,
+    threads, delaunayPath ? "delaunay" : "clipped", what, ms, cpu, s.Builds, s.Kept, s.Repairs,
+    energy);
 }
 
 } // namespace
@@ -104,13 +110,17 @@ int main(int argc, char** argv)
     {
       cases.emplace_back(argv[++a]);
     }
+    else if (!std::strcmp(argv[a], "--delaunay"))
+    {
+      delaunayPath = true;
+    }
     else if (std::atol(argv[a]) > 0)
     {
       sizes.push_back(std::atol(argv[a]));
     }
     else
     {
-      std::fprintf(stderr, "usage: %s [SITES ...] [--threads T] [--repeat R] [--case scratch|same|moved|lbfgs|threshold]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [SITES ...] [--threads T] [--repeat R] [--case scratch|same|moved|lbfgs|threshold] [--delaunay]\n", argv[0]);
       return 2;
     }
   }
@@ -124,8 +134,8 @@ int main(int argc, char** argv)
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   const cvt::PolyhedronDomain cube = unitCube();
 
-  std::printf("| sites   | threads | case     | wall ms    | cpu ms     | builds | kept   | repairs | energy |\n");
-  std::printf("|---------|---------|----------|------------|------------|--------|--------|---------|--------|\n");
+  std::printf("| sites   | threads | path     | case     | wall ms    | cpu ms     | builds | kept   | repairs | energy |\n");
+  std::printf("|---------|---------|----------|----------|------------|------------|--------|--------|---------|--------|\n");
   for (long n : sizes)
   {
     const Eigen::VectorXd x = cvt::randomSitesInVolume(cube, cvt::Density(), n, 1);
@@ -138,6 +148,7 @@ int main(int argc, char** argv)
     for (int k = 0; k < r && wanted("scratch"); ++k)
     {
       cvt::RestrictedVoronoi3D rvd(cube, cvt::Density());
+      rvd.setNeighborClipping(!delaunayPath);
       const double c0 = cpuMilliseconds();
       const auto t0 = Clock::now();
       rvd.compute(x);
@@ -153,6 +164,7 @@ int main(int argc, char** argv)
     }
 
     cvt::RestrictedVoronoi3D rvd(cube, cvt::Density());
+    rvd.setNeighborClipping(!delaunayPath);
     rvd.compute(x);
     times.clear();
     cpu.clear();
@@ -193,6 +205,7 @@ int main(int argc, char** argv)
     if (n <= 20000 && wanted("lbfgs"))
     {
       cvt::VolumeCVTObjective objective(cube, cvt::Density(), n);
+      objective.diagram().setNeighborClipping(!delaunayPath);
       cvt::LBFGSOptimizer lbfgs(7);
       lbfgs.setMaximumIterations(50);
       Eigen::VectorXd z = x;

@@ -20,8 +20,10 @@
 // may be shared: CPU time is the figure to compare).
 //
 //   cvt_paper_example5 [--sites N] [--seed S] [--threads T] [--all]
-//                      [--history DIR]   (writes DIR/example5_<method>.csv)
+//                      [--delaunay] [--history DIR]   (writes DIR/example5_<method>.csv)
 // --all adds the paper's other rows (Newton, P-L-BFGS(20,10), P-L-BFGS(200,20)).
+// --delaunay evaluates energy and gradient through the triangulation too
+// (by default they clip cells by nearest neighbours: RestrictedVoronoi3D.h).
 #include "Common/Errors.h"
 #include "Common/FileLabel.h"
 #include "Common/ProcessTime.h"
@@ -128,7 +130,7 @@ int main(int argc, char** argv)
   long long sites = 2000;
   std::uint64_t seed = 1;
   int threads = 1;
-  bool all = false;
+  bool all = false, delaunay = false;
   for (int a = 1; a < argc; ++a)
   {
     const std::string arg = argv[a];
@@ -143,10 +145,12 @@ int main(int argc, char** argv)
       historyDir = argv[++a];
     else if (arg == "--all")
       all = true;
+    else if (arg == "--delaunay")
+      delaunay = true;
     else
     {
       std::fprintf(stderr,
-        "usage: %s [--sites N] [--seed S] [--threads T] [--all] [--history DIR]\n", argv[0]);
+        "usage: %s [--sites N] [--seed S] [--threads T] [--all] [--delaunay] [--history DIR]\n", argv[0]);
       return 2;
     }
   }
@@ -173,6 +177,7 @@ int main(int argc, char** argv)
       parameters.HessianUpdatePeriod = row.Period > 0 ? row.Period : parameters.HessianUpdatePeriod;
       const std::unique_ptr<cvt::Optimizer> optimizer = cvt::makeOptimizer(row.Method, parameters);
       cvt::VolumeCVTObjective objective(domain, rho, sites);
+      objective.diagram().setNeighborClipping(!delaunay);
       Eigen::VectorXd x = start;
       const double cpuStart = cpuSeconds();
       const cvt::OptimizationResult result = optimizer->minimize(objective, x);
@@ -183,8 +188,9 @@ int main(int argc, char** argv)
         last.GradientNorm, gScale * last.Energy, last.Iteration > 0 ? cpu / last.Iteration : 0.0,
         row.Paper);
       const cvt::RestrictedVoronoi3D::Statistics delaunay = objective.diagram().statistics();
-      std::printf("%-17s Delaunay updates: %lld built, %lld kept, %lld repaired\n", "",
-        delaunay.Builds, delaunay.Kept, delaunay.Repairs);
+      std::printf("%-17s evaluations by neighbour clipping: %lld; Delaunay updates: %lld built, "
+        "%lld kept, %lld repaired\n", "", delaunay.NeighborClipped, delaunay.Builds, delaunay.Kept,
+        delaunay.Repairs);
       std::fflush(stdout);
       if (!result.converged())
       {

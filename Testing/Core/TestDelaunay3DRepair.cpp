@@ -168,6 +168,7 @@ TEST(Delaunay3DRepair, CosphericalGridRepairedGivesTheSameVoronoiDiagram)
     cvt::testing::boxSurface(cvt::Point3::Zero(), cvt::Point3::Ones());
   const cvt::PolyhedronDomain cube = cvt::PolyhedronDomain::fromSurface(box.Points, box.Triangles);
   cvt::RestrictedVoronoi3D kept(cube, cvt::Density());
+  kept.setNeighborClipping(false); // the triangulation's path
   kept.compute(x);
   cvt::RandomGenerator random(5);
   long long repairs = 0;
@@ -184,6 +185,7 @@ TEST(Delaunay3DRepair, CosphericalGridRepairedGivesTheSameVoronoiDiagram)
     }
     kept.compute(x);
     cvt::RestrictedVoronoi3D fresh(cube, cvt::Density());
+    fresh.setNeighborClipping(false); // the triangulation's path
     fresh.compute(x);
     repairs = kept.statistics().Repairs;
     EXPECT_NEAR(kept.masses().sum(), 1.0, 1e-13);
@@ -215,12 +217,14 @@ TEST(Delaunay3DRepair, KeptDiagramEqualsAFreshOneBitForBit)
     x[i] = random.uniform();
   }
   cvt::RestrictedVoronoi3D kept(cube, cvt::Density());
+  kept.setNeighborClipping(false); // the triangulation's path
   kept.compute(x);
   for (int step = 0; step < 24; ++step)
   {
     x += (step % 3 == 0 ? 0.3 : 1e-3) * (kept.centroids() - x);
     kept.compute(x);
     cvt::RestrictedVoronoi3D fresh(cube, cvt::Density());
+    fresh.setNeighborClipping(false); // the triangulation's path
     fresh.compute(x);
     ASSERT_EQ(kept.energy(), fresh.energy()) << "step " << step;
     ASSERT_EQ(kept.centroids(), fresh.centroids()) << "step " << step;

@@ -304,7 +304,11 @@ TEST(RestrictedVoronoi3D, GridIsAnExactCVT)
     {
       EXPECT_NEAR(rvd.masses()[i], a / n, 1e-13);
     }
-    // Evaluating again keeps the (co-spherical) triangulation.
+    // Evaluating again keeps the (co-spherical) triangulation (the
+    // Delaunay path: in the cube, energy and gradient alone clip by
+    // neighbours, TestClippedVoronoi3D).
+    rvd.setNeighborClipping(false);
+    rvd.compute(x);
     rvd.compute(x);
     EXPECT_EQ(rvd.statistics().Builds, 1);
     EXPECT_NEAR(rvd.energy(), expected, 1e-13 * expected);

@@ -1,0 +1,329 @@
+#include "Voronoi/ClippedVoronoi3D.h"
+
+#include "Common/Errors.h"
+#include "Integration/TetrahedronIntegrals.h"
+#include "Voronoi/ConvexCell.h"
+#include "Voronoi/SiteGrid3D.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace cvt
+{
+namespace
+{
+
+struct Scratch
+{
+  ConvexCell Cell;
+  std::vector<std::pair<double, int>> Candidates; // (|x_j - x_i|^2, j)
+  std::vector<double> PlaneDistance;              // of x_i inside each face plane
+  std::vector<char> PlaneApplied;
+  long long Clips = 0, Tests = 0;
+};
+
+enum class CellOutcome
+{
+  Done,
+  Failed,
+  Coincident
+};
+
+} // namespace
+
+struct ClippedVoronoi3D::Impl
+{
+  const PolyhedronDomain& Domain;
+  Density Rho;
+  SiteGrid3D Grid;
+  tbb::enumerable_thread_specific<Scratch> Scratches;
+  Statistics Stats;
+  double Scale = 1.0; // the domain's diameter
+  // Planes closer than this to a vertex (relative to the cell's size, or to
+  // the domain's for its faces) do not cut it: far above the rounding of
+  // the vertices, far below any length the integrals see.
+  static constexpr double Snap = 1e-12;
+
+  std::vector<Eigen::Vector4d> Planes; // the domain's face planes, unit normals: n . x <= h
+
+  Impl(const PolyhedronDomain& domain, const Density& density) : Domain(domain), Rho(density)
+  {
+    Scale = (domain.upperCorner() - domain.lowerCorner()).norm();
+    for (const auto& plane : domain.facePlanes())
+    {
+      const double length = plane.Normal.norm();
+      Planes.emplace_back(plane.Normal.x() / length, plane.Normal.y() / length,
+        plane.Normal.z() / length, plane.Offset / length);
+    }
+    if (!domain.isConvex())
+    {
+      throw InvalidDomainError("ClippedVoronoi3D needs a convex domain");
+    }
+    if (density.kind() == Density::Kind::PiecewiseLinear)
+    {
+      throw InvalidDensityError("ClippedVoronoi3D takes a constant density or a function");
+    }
+  }
+
+  // Cuts cell i (relative to x_i) by the bisectors of its neighbours,
+  // nearest first, and by the domain's face planes within its reach, until
+  // no other site can reach it. `other` receives a coincident site.
+  CellOutcome clipCell(int i, const Eigen::VectorXd& sites, Scratch& s, int& other) const
+  {
+    const Eigen::Vector3d xi = sites.segment<3>(3 * i);
+    ConvexCell& cell = s.Cell;
+    cell.setBox(Domain.lowerCorner() - xi, Domain.upperCorner() - xi, -1);
+    double radius2 = cell.squaredRadius();
+    // Cuts the cell; false when that ends the cell (emptied: Done; failed).
+    CellOutcome outcome = CellOutcome::Done;
+    const auto cut = [&](const Eigen::Vector3d& normal, double offset, int label, double snap)
+    {
+      switch (cell.clip(normal, offset, label, snap))
+      {
+        case ConvexCell::ClipResult::Unchanged:
+          return true;
+        case ConvexCell::ClipResult::Clipped:
+          ++s.Clips;
+          radius2 = cell.squaredRadius();
+          return true;
+        case ConvexCell::ClipResult::Empty:
+          return false;
+        case ConvexCell::ClipResult::Failed:
+          break;
+      }
+      outcome = CellOutcome::Failed;
+      return false;
+    };
+    const std::array<int, 3> home = Grid.cellOf(xi);
+    s.PlaneDistance.resize(Planes.size());
+    s.PlaneApplied.assign(Planes.size(), 0);
+    for (std::size_t p = 0; p < Planes.size(); ++p)
+    {
+      s.PlaneDistance[p] = Planes[p][3] - Planes[p].head<3>().dot(xi);
+    }
+    // Level by level (the grid's rough distance order), each level's
+    // candidates nearest first: the near bisectors shrink the cell early,
+    // and sites beyond twice its radius are not even kept.
+    auto& candidates = s.Candidates;
+    const auto keep = [&](int j, const Eigen::Vector3d& xj)
+    {
+      const double d2 = (xj - xi).squaredNorm();
+      if (d2 < 4.0 * radius2 && j != i) // radius2 only shrinks: the others never cut
+      {
+        candidates.emplace_back(d2, j);
+      }
+    };
+    const int levels = Grid.numberOfLevels();
+    for (int step = 0;; ++step)
+    {
+      candidates.clear();
+      double bound;
+      bool more = true;
+      if (step < levels)
+      {
+        Grid.forEachInLevel(home, step, keep);
+        bound = Grid.levelBound(step);
+      }
+      else
+      {
+        const int r = SiteGrid3D::FirstRingAfterLevels + (step - levels);
+        more = Grid.forEachInRing(home, r, keep);
+        bound = Grid.certifiedDistance(xi, home, r);
+      }
+      std::sort(candidates.begin(), candidates.end());
+      for (const auto& [d2, j] : candidates)
+      {
+        if (d2 >= 4.0 * radius2)
+        {
+          break;
+        }
+        if (d2 == 0.0)
+        {
+          other = j;
+          return CellOutcome::Coincident;
+        }
+        const Eigen::Vector3d d = sites.segment<3>(3 * j) - xi;
+        ++s.Tests;
+        if (!cut(d, 0.5 * d2, j, Snap * d2))
+        {
+          return outcome;
+        }
+      }
+      // The domain's faces within the cell's reach, once the nearest
+      // sites have made it small (before them, a boundary cell reaches the
+      // box's corners and every face; after, interior cells reach none).
+      // The radius only shrinks: a face out of reach now never cuts.
+      for (std::size_t p = 0; p < Planes.size(); ++p)
+      {
+        const double distance = s.PlaneDistance[p];
+        if (!s.PlaneApplied[p] && (distance < 0.0 || distance * distance < radius2))
+        {
+          s.PlaneApplied[p] = 1;
+          if (!cut(Planes[p].head<3>(), distance, -1, Snap * Scale))
+          {
+            return outcome;
+          }
+        }
+      }
+      if (!more || 4.0 * radius2 <= bound * bound)
+      {
+        break;
+      }
+    }
+    return CellOutcome::Done;
+  }
+
+  // The moments of the clipped cell about x_i (its vertices are relative
+  // to x_i already).
+  CellMoments integrate(const Eigen::Vector3d& xi, ConvexCell& cell) const
+  {
+    CellMoments m;
+    if (cell.empty())
+    {
+      return m;
+    }
+    if (Rho.kind() == Density::Kind::Constant)
+    {
+      const double rho = Rho.constantValue();
+      const Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+      cell.forEachFace(
+        [&](int, const Eigen::Vector3d* v, int count)
+        {
+          for (int k = 1; k + 1 < count; ++k)
+          {
+            const double volume = v[0].dot(v[k].cross(v[k + 1])) / 6.0;
+            addConstantDensityTetrahedron(origin, v[0], v[k], v[k + 1], volume, rho, m);
+          }
+        });
+      return m;
+    }
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    int vertices = 0;
+    cell.forEachFace(
+      [&](int, const Eigen::Vector3d* v, int count)
+      {
+        for (int k = 0; k < count; ++k)
+        {
+          mean += v[k];
+        }
+        vertices += count;
+      });
+    mean /= static_cast<double>(std::max(vertices, 1));
+    cell.forEachFace(
+      [&](int, const Eigen::Vector3d* v, int count)
+      {
+        for (int k = 1; k + 1 < count; ++k)
+        {
+          const Eigen::Vector3d tet[4] = { mean + xi, v[0] + xi, v[k] + xi, v[k + 1] + xi };
+          addFunctionDensityTetrahedron(tet, xi, Rho, Rho.subdivisions(), m);
+        }
+      });
+    return m;
+  }
+};
+
+ClippedVoronoi3D::ClippedVoronoi3D(const PolyhedronDomain& domain, const Density& density)
+  : Internals(std::make_unique<Impl>(domain, density))
+{
+}
+
+ClippedVoronoi3D::~ClippedVoronoi3D() = default;
+
+const ClippedVoronoi3D::Statistics& ClippedVoronoi3D::statistics() const
+{
+  return Internals->Stats;
+}
+
+bool ClippedVoronoi3D::compute(const Eigen::VectorXd& sites, Eigen::VectorXd& masses,
+  Eigen::VectorXd& firstMoments, Eigen::VectorXd& energies)
+{
+  Impl& d = *Internals;
+  if (sites.size() % 3 != 0 || sites.size() == 0)
+  {
+    throw InvalidSitesError("site coordinates must come in (x, y, z) triples, got " +
+      std::to_string(sites.size()) + " values");
+  }
+  const int n = static_cast<int>(sites.size() / 3);
+  for (int i = 0; i < n; ++i)
+  {
+    if (!sites.segment<3>(3 * i).allFinite())
+    {
+      throw InvalidSitesError("site " + std::to_string(i) + " has a non-finite coordinate");
+    }
+  }
+  ++d.Stats.Evaluations;
+  d.Grid.build(sites);
+  masses.resize(n);
+  firstMoments.resize(3 * n);
+  energies.resize(n);
+  std::vector<int> coincident(n, -1);
+  std::atomic<bool> failed{ false };
+  for (Scratch& s : d.Scratches)
+  {
+    s.Clips = s.Tests = 0;
+  }
+  const std::vector<int>& order = d.Grid.siteOrder();
+  const auto cells = [&](int begin, int end)
+  {
+    Scratch& s = d.Scratches.local();
+    for (int k = begin; k < end && !failed.load(std::memory_order_relaxed); ++k)
+    {
+      const int i = order[k];
+      int other = -1;
+      const CellOutcome outcome = d.clipCell(i, sites, s, other);
+      if (outcome == CellOutcome::Failed)
+      {
+        failed = true;
+        return;
+      }
+      if (outcome == CellOutcome::Coincident)
+      {
+        coincident[i] = other;
+        continue;
+      }
+      const CellMoments m = d.integrate(sites.segment<3>(3 * i), s.Cell);
+      masses[i] = m.Mass;
+      firstMoments.segment<3>(3 * i) = m.FirstMoment;
+      energies[i] = m.SecondMoment;
+    }
+  };
+  if (d.Rho.kind() == Density::Kind::Function && !d.Rho.threadSafe())
+  {
+    cells(0, n);
+  }
+  else
+  {
+    tbb::parallel_for(tbb::blocked_range<int>(0, n, 16),
+      [&](const tbb::blocked_range<int>& r) { cells(r.begin(), r.end()); });
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    if (coincident[i] >= 0)
+    {
+      throw InvalidSitesError("sites " + std::to_string(std::min(i, coincident[i])) + " and " +
+        std::to_string(std::max(i, coincident[i])) + " coincide");
+    }
+  }
+  d.Stats.Clips = d.Stats.Tests = 0;
+  for (const Scratch& s : d.Scratches)
+  {
+    d.Stats.Clips += s.Clips;
+    d.Stats.Tests += s.Tests;
+  }
+  if (failed)
+  {
+    ++d.Stats.Failures;
+    return false;
+  }
+  return true;
+}
+
+} // namespace cvt

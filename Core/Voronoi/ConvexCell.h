@@ -1,0 +1,136 @@
+// A convex cell as the intersection of half-spaces n . x <= h, stored by
+// its dual: the hot-path shape of a Voronoi cell built by clipping with the
+// bisectors of nearest neighbours (ClippedVoronoi3D).
+//
+// A vertex of the cell is a triangle of three planes (the faces meeting
+// there; a vertex where more faces meet is several triangles at one
+// point), and the triangles form a closed triangulated sphere, the dual of
+// the cell's boundary: triangle t lists its planes counter-clockwise seen
+// from outside and the triangle across each of its edges. clip() removes
+// the triangles whose vertex lies strictly beyond the new plane (the
+// conflict zone, a topological disk for a convex cell) and closes the hole
+// with a fan of new triangles around the new plane, one per edge of the
+// zone's boundary; each new vertex lies on the old edge it cuts, found by
+// interpolating the two old vertices (always on the segment, however
+// grazing the cut). A clip touches only the triangles near the cut, no
+// face lists are rebuilt, nothing is allocated once the buffers have
+// grown: this is what makes it cheaper than ConvexPolytope, which keeps
+// face cycles (for output and for the Hessian's face integrals).
+//
+// Signs are evaluated in floating point; should rounding make a conflict
+// zone that is not a disk, clip() says so (Failed) and leaves the cell
+// unusable: the caller recomputes that cell with ConvexPolytope. Written by
+// hand: no library offers such a cell (the idea is that of Ray, Sokolov,
+// Lefebvre and Lévy, "Meshless Voronoi on the GPU", 2018).
+#ifndef CVT_VORONOI_CONVEXCELL_H
+#define CVT_VORONOI_CONVEXCELL_H
+
+#include <Eigen/Core>
+
+#include <array>
+#include <vector>
+
+namespace cvt
+{
+
+class ConvexCell
+{
+public:
+  /// The box [lo, hi]; its six planes get `label`.
+  void setBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int label);
+
+  enum class ClipResult
+  {
+    Unchanged, ///< no vertex strictly beyond the plane (the plane is not kept)
+    Clipped,   ///< the plane now carries a face
+    Empty,     ///< every vertex was beyond: nothing is left
+    Failed     ///< rounding gave an inconsistent cut: the cell is unusable
+  };
+
+  /// Keeps the part where normal . x <= offset; the new face gets `label`.
+  /// Vertices less than `snap` beyond (in units of normal . x) count as on
+  /// the plane: rounding's slivers are not cut.
+  ClipResult clip(const Eigen::Vector3d& normal, double offset, int label, double snap = 0.0);
+
+  bool empty() const { return Alive == 0; }
+
+  /// max |v|^2 over the vertices v.
+  double squaredRadius() const;
+  /// The same, and the vertices' bounding box.
+  double squaredRadius(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const;
+  void bounds(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const { squaredRadius(lo, hi); }
+
+  /// Calls face(label, vertices, count) for every face, its vertices as a
+  /// counter-clockwise cycle seen from outside (points to the cell's
+  /// storage, valid during the call). Consecutive vertices may coincide
+  /// (a cut through a vertex leaves a zero-length edge).
+  template <typename FaceFunction>
+  void forEachFace(FaceFunction&& face);
+
+private:
+  struct Triangle
+  {
+    std::array<int, 3> Planes;    // counter-clockwise seen from outside; Planes[0] < 0: free slot
+    std::array<int, 3> Neighbors; // Neighbors[k]: across the edge (Planes[k], Planes[k + 1])
+  };
+  std::vector<Triangle> Triangles;
+  // The vertex of each triangle, by coordinate (a free slot holds NaN, which
+  // no plane test counts as beyond): the sign pass is one branch-free loop.
+  std::vector<double> X, Y, Z;
+  std::vector<int> Labels;             // per plane
+  std::vector<int> FreeSlots;
+  int Alive = 0;
+
+  // Scratch, kept between calls.
+  std::vector<double> Side;          // n . x - h per triangle
+  std::vector<int> Conflicts, Created;
+  std::vector<int> StartsAt;         // per plane: the new triangle whose cut edge starts there
+  std::vector<unsigned> StartStamp;  // StartsAt[p] is valid where StartStamp[p] == Round
+  unsigned Round = 0;
+  std::vector<char> FaceDone;
+  std::vector<Eigen::Vector3d> FacePoints;
+
+  int newSlot();
+  Eigen::Vector3d point(int t) const { return Eigen::Vector3d(X[t], Y[t], Z[t]); }
+};
+
+template <typename FaceFunction>
+void ConvexCell::forEachFace(FaceFunction&& face)
+{
+  FaceDone.assign(Labels.size(), 0);
+  for (int t = 0; t < static_cast<int>(Triangles.size()); ++t)
+  {
+    if (Triangles[t].Planes[0] < 0)
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const int p = Triangles[t].Planes[k];
+      if (FaceDone[p])
+      {
+        continue;
+      }
+      FaceDone[p] = 1;
+      // Around plane p: from a triangle, cross its edge (previous plane,
+      // p); the triangles are oriented alike, so this turns round p
+      // counter-clockwise seen from outside.
+      FacePoints.clear();
+      int u = t, corner = k;
+      do
+      {
+        FacePoints.push_back(point(u));
+        constexpr int previous[3] = { 2, 0, 1 };
+        const int next = Triangles[u].Neighbors[previous[corner]];
+        const auto& planes = Triangles[next].Planes;
+        corner = planes[0] == p ? 0 : planes[1] == p ? 1 : 2;
+        u = next;
+      } while (u != t && static_cast<int>(FacePoints.size()) <= Alive);
+      face(Labels[p], FacePoints.data(), static_cast<int>(FacePoints.size()));
+    }
+  }
+}
+
+} // namespace cvt
+
+#endif

@@ -1,0 +1,154 @@
+#include "Voronoi/SiteGrid3D.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cvt
+{
+
+void SiteGrid3D::build(const Eigen::VectorXd& sites)
+{
+  const int n = static_cast<int>(sites.size() / 3);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+  for (int i = 0; i < n; ++i)
+  {
+    lo = lo.cwiseMin(sites.segment<3>(3 * i));
+    hi = hi.cwiseMax(sites.segment<3>(3 * i));
+  }
+  if (n == 0)
+  {
+    lo.setZero();
+    hi.setZero();
+  }
+  // About one site per cell; flat or thin site sets get fewer cells along
+  // their thin sides, never more cells than 2n + 8 in all.
+  const Eigen::Vector3d extent = (hi - lo).cwiseMax(1e-12 * std::max(1.0, (hi - lo).maxCoeff()));
+  Spacing = std::cbrt(extent.prod() / std::max(n, 1));
+  const auto cells = [&](double h)
+  {
+    double total = 1.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      total *= std::max(1.0, std::ceil(extent[k] / h));
+    }
+    return total;
+  };
+  while (cells(Spacing) > 2.0 * n + 8.0)
+  {
+    Spacing *= 1.25;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    Size[k] = static_cast<int>(std::max(1.0, std::ceil(extent[k] / Spacing)));
+  }
+  Lower = lo;
+  if (Offsets.empty())
+  {
+    buildLevels();
+  }
+  LevelBound.resize(LevelBoundInCells.size());
+  for (std::size_t l = 0; l < LevelBound.size(); ++l)
+  {
+    LevelBound[l] = std::max(LevelBoundInCells[l] * Spacing * (1.0 - 1e-9), 0.0);
+  }
+
+  const int total = Size[0] * Size[1] * Size[2];
+  CellStart.assign(static_cast<std::size_t>(total) + 1, 0);
+  std::vector<int> cellOfSite(n);
+  for (int i = 0; i < n; ++i)
+  {
+    const std::array<int, 3> c = cellOf(sites.segment<3>(3 * i));
+    cellOfSite[i] = index(c[0], c[1], c[2]);
+    ++CellStart[cellOfSite[i] + 1];
+  }
+  for (int c = 0; c < total; ++c)
+  {
+    CellStart[c + 1] += CellStart[c];
+  }
+  Order.resize(n);
+  Points.resize(n);
+  std::vector<int> next(CellStart.begin(), CellStart.end() - 1);
+  for (int i = 0; i < n; ++i)
+  {
+    const int k = next[cellOfSite[i]]++;
+    Order[k] = i;
+    Points[k] = sites.segment<3>(3 * i);
+  }
+}
+
+void SiteGrid3D::buildLevels()
+{
+  // Level key: sum_k max(|o_k| - 1, 0)^2, the squared lower bound in cells.
+  const int reach = FirstRingAfterLevels - 1;
+  std::vector<std::pair<int, std::array<int, 3>>> keyed;
+  for (int z = -reach; z <= reach; ++z)
+  {
+    for (int y = -reach; y <= reach; ++y)
+    {
+      for (int x = -reach; x <= reach; ++x)
+      {
+        int key = 0;
+        for (int o : { x, y, z })
+        {
+          const int gap = std::max(std::abs(o) - 1, 0);
+          key += gap * gap;
+        }
+        keyed.push_back({ key, { x, y, z } });
+      }
+    }
+  }
+  std::stable_sort(keyed.begin(), keyed.end(),
+    [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<int> keys;
+  for (std::size_t k = 0; k < keyed.size(); ++k)
+  {
+    if (k == 0 || keyed[k].first != keyed[k - 1].first)
+    {
+      LevelBegin.push_back(static_cast<int>(k));
+      keys.push_back(keyed[k].first);
+    }
+    Offsets.push_back(keyed[k].second);
+  }
+  LevelBegin.push_back(static_cast<int>(keyed.size()));
+  // After level l, unseen cells are either of a later level (key >= the
+  // next key) or beyond the reach (some |o_k| > reach: key >= reach^2).
+  const int levels = static_cast<int>(keys.size());
+  LevelBoundInCells.resize(levels);
+  for (int l = 0; l < levels; ++l)
+  {
+    const int next = l + 1 < levels ? keys[l + 1] : reach * reach;
+    LevelBoundInCells[l] = std::sqrt(static_cast<double>(std::min(next, reach * reach)));
+  }
+}
+
+std::array<int, 3> SiteGrid3D::cellOf(const Eigen::Vector3d& p) const
+{
+  std::array<int, 3> c;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double g = std::floor((p[k] - Lower[k]) / Spacing);
+    c[k] = static_cast<int>(std::clamp(g, 0.0, static_cast<double>(Size[k] - 1)));
+  }
+  return c;
+}
+
+double SiteGrid3D::certifiedDistance(const Eigen::Vector3d& p, const std::array<int, 3>& cell,
+  int r) const
+{
+  double d = INFINITY;
+  for (int k = 0; k < 3; ++k)
+  {
+    if (cell[k] - r > 0)
+    {
+      d = std::min(d, p[k] - (Lower[k] + (cell[k] - r) * Spacing));
+    }
+    if (cell[k] + r < Size[k] - 1)
+    {
+      d = std::min(d, Lower[k] + (cell[k] + r + 1) * Spacing - p[k]);
+    }
+  }
+  // Less a hair: the cell a site was sorted into was found in rounding.
+  return std::max(d - 1e-9 * Spacing, 0.0);
+}
+
+} // namespace cvt

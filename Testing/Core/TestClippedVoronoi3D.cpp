@@ -1,0 +1,337 @@
+// The nearest-neighbour clipping path of the 3D diagram against independent
+// oracles: ConvexCell against ConvexPolytope (the primal clipper) and exact
+// volumes of degenerate cuts; ClippedVoronoi3D against the Delaunay path
+// (CGAL triangulation, exact predicates) for random sites, sites outside the
+// domain, a non-box convex domain with a density function, few and flat
+// site sets; the exact CVT of a k^3 grid (co-spherical: every cut passes
+// through vertices); determinism across thread counts; bad inputs.
+#include "Common/Errors.h"
+#include "Sampling/RandomSitesInVolume.h"
+#include "Voronoi/ClippedVoronoi3D.h"
+#include "Voronoi/ConvexCell.h"
+#include "Voronoi/ConvexPolytope.h"
+#include "Voronoi/RestrictedVoronoi3D.h"
+
+#include "VolumeTestShapes.h"
+
+#include <gtest/gtest.h>
+
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+using cvt::ClippedVoronoi3D;
+using cvt::ConvexCell;
+using cvt::Density;
+using cvt::Point3;
+using cvt::PolyhedronDomain;
+using cvt::RestrictedVoronoi3D;
+using namespace cvt::testing;
+
+namespace
+{
+
+PolyhedronDomain cube(double lo = 0.0, double hi = 1.0)
+{
+  const Surface s = boxSurface(Point3::Constant(lo), Point3::Constant(hi));
+  return PolyhedronDomain::fromSurface(s.Points, s.Triangles);
+}
+
+// The octahedron |x| + |y| + |z| <= 1: eight planes, none of them the box's.
+PolyhedronDomain octahedron()
+{
+  const std::vector<Point3> p = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 },
+    { 0, 0, 1 }, { 0, 0, -1 } };
+  const std::vector<cvt::Triangle> t = { { 0, 2, 4 }, { 2, 1, 4 }, { 1, 3, 4 }, { 3, 0, 4 },
+    { 2, 0, 5 }, { 1, 2, 5 }, { 3, 1, 5 }, { 0, 3, 5 } };
+  return PolyhedronDomain::fromSurface(p, t);
+}
+
+// Volume and first moment (about the origin) of a ConvexCell, by the cone
+// from the origin over its faces (signed: exact wherever the origin is).
+std::pair<double, Point3> moments(ConvexCell& cell)
+{
+  double volume = 0.0;
+  Point3 first = Point3::Zero();
+  cell.forEachFace(
+    [&](int, const Eigen::Vector3d* v, int count)
+    {
+      for (int k = 1; k + 1 < count; ++k)
+      {
+        const double tet = v[0].dot(v[k].cross(v[k + 1])) / 6.0;
+        volume += tet;
+        first += tet * (v[0] + v[k] + v[k + 1]) / 4.0;
+      }
+    });
+  return { volume, first };
+}
+
+struct Diagram
+{
+  Eigen::VectorXd Masses, First, Energies;
+};
+
+Diagram clipped(const PolyhedronDomain& domain, const Density& rho, const Eigen::VectorXd& x)
+{
+  ClippedVoronoi3D c(domain, rho);
+  Diagram d;
+  EXPECT_TRUE(c.compute(x, d.Masses, d.First, d.Energies));
+  return d;
+}
+
+// The Delaunay path's results, as the same moments about the sites.
+Diagram delaunay(const PolyhedronDomain& domain, const Density& rho, const Eigen::VectorXd& x)
+{
+  RestrictedVoronoi3D rvd(domain, rho);
+  rvd.setNeighborClipping(false);
+  rvd.compute(x);
+  Diagram d;
+  d.Masses = rvd.masses();
+  d.Energies = rvd.energies();
+  d.First.resize(x.size());
+  for (Eigen::Index i = 0; i < x.size() / 3; ++i)
+  {
+    d.First.segment<3>(3 * i) =
+      d.Masses[i] * (rvd.centroids().segment<3>(3 * i) - x.segment<3>(3 * i));
+  }
+  return d;
+}
+
+void expectSameDiagram(const Diagram& a, const Diagram& b, double tolerance)
+{
+  const double mass = b.Masses.cwiseAbs().maxCoeff();
+  const double first = std::max(b.First.cwiseAbs().maxCoeff(), 1e-300);
+  const double energy = b.Energies.cwiseAbs().maxCoeff();
+  EXPECT_LT((a.Masses - b.Masses).lpNorm<Eigen::Infinity>(), tolerance * mass);
+  EXPECT_LT((a.First - b.First).lpNorm<Eigen::Infinity>(), tolerance * first);
+  EXPECT_LT((a.Energies - b.Energies).lpNorm<Eigen::Infinity>(), tolerance * energy);
+}
+
+Eigen::VectorXd gridSites(int k, double lo, double hi)
+{
+  Eigen::VectorXd x(3 * k * k * k);
+  const double h = (hi - lo) / k;
+  int i = 0;
+  for (int a = 0; a < k; ++a)
+  {
+    for (int b = 0; b < k; ++b)
+    {
+      for (int c = 0; c < k; ++c, ++i)
+      {
+        x.segment<3>(3 * i) = Point3(lo + (a + 0.5) * h, lo + (b + 0.5) * h, lo + (c + 0.5) * h);
+      }
+    }
+  }
+  return x;
+}
+
+} // namespace
+
+TEST(ConvexCell, MatchesConvexPolytopeUnderRandomCuts)
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), h(0.05, 1.5);
+  for (int trial = 0; trial < 50; ++trial)
+  {
+    ConvexCell cell;
+    cvt::ConvexPolytope polytope;
+    cell.setBox(Point3::Constant(-1.0), Point3::Constant(1.0), -1);
+    polytope.setBox(Point3::Constant(-1.0), Point3::Constant(1.0), -1);
+    for (int k = 0; k < 30; ++k)
+    {
+      const Point3 n = Point3(u(rng), u(rng), u(rng)).normalized();
+      const double offset = h(rng);
+      const auto result = cell.clip(n, offset, k);
+      ASSERT_NE(result, ConvexCell::ClipResult::Failed);
+      ASSERT_NE(result, ConvexCell::ClipResult::Empty); // the origin stays inside
+      polytope.clip(n, offset, k);
+    }
+    const auto [volume, first] = moments(cell);
+    EXPECT_NEAR(volume, polytope.volume(), 1e-13);
+    // The polytope's vertices are the cell's (without repeats): same box.
+    Eigen::Vector3d lo, hi, plo, phi;
+    cell.bounds(lo, hi);
+    polytope.bounds(plo, phi);
+    EXPECT_LT((lo - plo).norm() + (hi - phi).norm(), 1e-13);
+    EXPECT_GT(volume, 0.0);
+    EXPECT_LT((first / volume).norm(), 1.0);
+  }
+}
+
+TEST(ConvexCell, DegenerateCutsThroughVerticesAndEdges)
+{
+  ConvexCell cell;
+  cell.setBox(Point3::Constant(-1.0), Point3::Constant(1.0), -1);
+  EXPECT_EQ(cell.clip(Point3(1, 0, 0), 1.0, 0), ConvexCell::ClipResult::Unchanged); // a face
+  EXPECT_EQ(cell.clip(Point3(1, 1, 0), 2.0, 0), ConvexCell::ClipResult::Unchanged); // an edge
+  EXPECT_EQ(cell.clip(Point3(1, 1, 1), 3.0, 0), ConvexCell::ClipResult::Unchanged); // a vertex
+  // Through two opposite edges, then through the new face's diagonal ...
+  EXPECT_EQ(cell.clip(Point3(1, 1, 0), 0.0, 1), ConvexCell::ClipResult::Clipped);
+  EXPECT_NEAR(moments(cell).first, 4.0, 1e-14);
+  EXPECT_EQ(cell.clip(Point3(1, -1, 0), 0.0, 2), ConvexCell::ClipResult::Clipped);
+  EXPECT_NEAR(moments(cell).first, 2.0, 1e-14);
+  // ... through the axis where both cuts meet, and through three vertices.
+  EXPECT_EQ(cell.clip(Point3(0, 0, 1), 0.0, 3), ConvexCell::ClipResult::Clipped);
+  EXPECT_NEAR(moments(cell).first, 1.0, 1e-14);
+  const auto [volume, first] = moments(cell);
+  // The quarter-prism x <= -|y|, z <= 0: centroid (-2/3, 0, -1/2).
+  EXPECT_LT((first / volume - Point3(-2.0 / 3.0, 0.0, -0.5)).norm(), 1e-14);
+  EXPECT_EQ(cell.clip(Point3(1, 0, 0), -2.0, 4), ConvexCell::ClipResult::Empty);
+  EXPECT_TRUE(cell.empty());
+}
+
+TEST(ClippedVoronoi3D, MatchesTheDelaunayPathForRandomSites)
+{
+  const auto domain = cube();
+  for (int n : { 1, 2, 5, 60, 700 })
+  {
+    const Eigen::VectorXd x = cvt::randomSitesInVolume(domain, Density(), n, 3 + n);
+    const Diagram a = clipped(domain, Density(), x), b = delaunay(domain, Density(), x);
+    SCOPED_TRACE(n);
+    expectSameDiagram(a, b, 1e-11);
+    EXPECT_NEAR(a.Masses.sum(), 1.0, 1e-13);
+  }
+}
+
+TEST(ClippedVoronoi3D, SitesOutsideTheDomain)
+{
+  const auto domain = cube();
+  Eigen::VectorXd x = cvt::randomSitesInVolume(domain, Density(), 80, 11);
+  // Some sites far outside (their cells in the cube may be empty) and some
+  // just outside a face.
+  x.segment<3>(0) = Point3(3.0, 0.5, 0.5);
+  x.segment<3>(3) = Point3(-0.1, 0.2, 0.3);
+  x.segment<3>(6) = Point3(0.5, 1.05, -0.02);
+  x.segment<3>(9) = Point3(-5.0, -5.0, -5.0);
+  const Diagram a = clipped(domain, Density(), x), b = delaunay(domain, Density(), x);
+  expectSameDiagram(a, b, 1e-11);
+  EXPECT_NEAR(a.Masses.sum(), 1.0, 1e-13);
+  EXPECT_EQ(a.Masses[0], 0.0);
+  EXPECT_EQ(a.Masses[3], 0.0);
+  EXPECT_GT(a.Masses[1], 0.0);
+}
+
+TEST(ClippedVoronoi3D, ConvexDomainWithADensityFunction)
+{
+  const auto domain = octahedron();
+  // A cubic rho: the degree-5 rule integrates rho |x - x_i|^2 exactly, so
+  // both paths, over different tetrahedra of the same cells, agree to
+  // rounding.
+  const Density rho = Density::function([](const Point3& p)
+    { return 1.0 + 0.5 * p.x() * p.x() + 0.3 * p.y() * p.z() + 0.2 * p.x() * p.y() * p.z(); });
+  const Eigen::VectorXd x = cvt::randomSitesInVolume(domain, Density(), 150, 5);
+  const Diagram a = clipped(domain, rho, x), b = delaunay(domain, rho, x);
+  expectSameDiagram(a, b, 1e-11);
+  // A constant density: to rounding; the octahedron's volume is 4/3.
+  const Diagram c = clipped(domain, Density(), x), d = delaunay(domain, Density(), x);
+  expectSameDiagram(c, d, 1e-11);
+  EXPECT_NEAR(c.Masses.sum(), 4.0 / 3.0, 1e-13);
+}
+
+TEST(ClippedVoronoi3D, GridIsAnExactCVT)
+{
+  // Every bisector of the k^3 grid passes through cell vertices: the
+  // degenerate case near convergence.
+  const int k = 6;
+  const double lo = -1.0, hi = 2.0, a = 27.0, n = k * k * k;
+  const auto domain = cube(lo, hi);
+  const Eigen::VectorXd x = gridSites(k, lo, hi);
+  const Diagram d = clipped(domain, Density(), x);
+  const double expected = std::pow(a, 5.0 / 3.0) / (4.0 * std::pow(n, 2.0 / 3.0));
+  EXPECT_NEAR(d.Energies.sum(), expected, 1e-13 * expected);
+  EXPECT_LT(d.First.lpNorm<Eigen::Infinity>(), 1e-15);
+  for (Eigen::Index i = 0; i < x.size() / 3; ++i)
+  {
+    EXPECT_NEAR(d.Masses[i], a / n, 1e-13);
+  }
+}
+
+TEST(ClippedVoronoi3D, FlatSiteSets)
+{
+  const auto domain = cube();
+  // Coplanar sites: cells are prisms through the whole height.
+  Eigen::VectorXd planar(12);
+  planar << 0.5, 0.5, 0.5, 0.9, 0.5, 0.5, 0.5, 0.9, 0.5, 0.8, 0.8, 0.5;
+  expectSameDiagram(clipped(domain, Density(), planar), delaunay(domain, Density(), planar), 1e-11);
+  // Collinear sites: slabs.
+  Eigen::VectorXd line(9);
+  line << 0.1, 0.5, 0.5, 0.4, 0.5, 0.5, 0.9, 0.5, 0.5;
+  const Diagram d = clipped(domain, Density(), line);
+  EXPECT_NEAR(d.Masses[0], 0.25, 1e-14);
+  EXPECT_NEAR(d.Masses[1], 0.4, 1e-14);
+  EXPECT_NEAR(d.Masses[2], 0.35, 1e-14);
+}
+
+TEST(ClippedVoronoi3D, DeterministicAcrossThreadCounts)
+{
+  const auto domain = cube();
+  const Eigen::VectorXd x = cvt::randomSitesInVolume(domain, Density(), 3000, 2);
+  Diagram one, two;
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    one = clipped(domain, Density(), x);
+  }
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    two = clipped(domain, Density(), x);
+  }
+  EXPECT_EQ(one.Masses, two.Masses);
+  EXPECT_EQ(one.First, two.First);
+  EXPECT_EQ(one.Energies, two.Energies);
+}
+
+TEST(ClippedVoronoi3D, BadInputs)
+{
+  const auto domain = cube();
+  ClippedVoronoi3D c(domain, Density());
+  Eigen::VectorXd m, f, e;
+  Eigen::VectorXd x = cvt::randomSitesInVolume(domain, Density(), 10, 1);
+  x.segment<3>(12) = x.segment<3>(21);
+  try
+  {
+    c.compute(x, m, f, e);
+    FAIL() << "coincident sites accepted";
+  }
+  catch (const cvt::InvalidSitesError& error)
+  {
+    EXPECT_NE(std::string(error.what()).find("sites 4 and 7 coincide"), std::string::npos)
+      << error.what();
+  }
+  x[0] = std::nan("");
+  EXPECT_THROW(c.compute(x, m, f, e), cvt::InvalidSitesError);
+  EXPECT_THROW(c.compute(Eigen::VectorXd(4), m, f, e), cvt::InvalidSitesError);
+  // Non-convex domains and piecewise-linear densities are the Delaunay path's.
+  const Surface l = lShapedPrism();
+  if (PolyhedronDomain::canTetrahedralize())
+  {
+    const auto prism = PolyhedronDomain::fromSurface(l.Points, l.Triangles);
+    EXPECT_THROW(ClippedVoronoi3D(prism, Density()), cvt::InvalidDomainError);
+  }
+  EXPECT_THROW(ClippedVoronoi3D(domain, Density::piecewiseLinear({ 1.0 })), cvt::InvalidDensityError);
+}
+
+TEST(RestrictedVoronoi3D, EvaluatesByClippingAndTriangulatesOnDemand)
+{
+  const auto domain = cube();
+  const Eigen::VectorXd x = cvt::randomSitesInVolume(domain, Density(), 200, 9);
+  RestrictedVoronoi3D rvd(domain, Density());
+  rvd.compute(x);
+  EXPECT_EQ(rvd.statistics().NeighborClipped, 1);
+  EXPECT_EQ(rvd.statistics().Builds, 0);
+  const double energy = rvd.energy();
+  // The Hessian, the neighbours and the output polyhedra triangulate.
+  const auto neighbors = rvd.neighbors();
+  EXPECT_EQ(rvd.statistics().Builds, 1);
+  double volume = 0.0;
+  for (const auto& piece : rvd.cellPieces())
+  {
+    volume += piece.Mass;
+  }
+  EXPECT_NEAR(volume, 1.0, 1e-13);
+  rvd.compute(x, true);
+  EXPECT_NEAR(rvd.energy(), energy, 1e-14 * energy);
+  EXPECT_EQ(rvd.statistics().NeighborClipped, 1);
+  EXPECT_EQ(rvd.hessian().rows(), x.size());
+}
