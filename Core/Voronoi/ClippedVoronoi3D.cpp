@@ -24,7 +24,7 @@ namespace
 struct Scratch
 {
   ConvexCell Cell;
-  std::vector<std::pair<double, int>> Candidates; // (|x_j - x_i|^2, j)
+  std::vector<std::pair<double, int>> Candidates; // (|x_j - x_i|^2, the grid slot of j)
   std::vector<double> PlaneDistance;              // of x_i inside each face plane
   std::vector<char> PlaneApplied;
   long long Clips = 0, Tests = 0;
@@ -113,12 +113,12 @@ struct ClippedVoronoi3D::Impl
     // candidates nearest first: the near bisectors shrink the cell early,
     // and sites beyond twice its radius are not even kept.
     auto& candidates = s.Candidates;
-    const auto keep = [&](int j, const Eigen::Vector3d& xj)
+    const auto keep = [&](int k)
     {
-      const double d2 = (xj - xi).squaredNorm();
-      if (d2 < 4.0 * radius2 && j != i) // radius2 only shrinks: the others never cut
+      const double d2 = (Grid.slotPoint(k) - xi).squaredNorm();
+      if (d2 < 4.0 * radius2 && Grid.slotSite(k) != i) // radius2 only shrinks: the others never cut
       {
-        candidates.emplace_back(d2, j);
+        candidates.emplace_back(d2, k);
       }
     };
     const int levels = Grid.numberOfLevels();
@@ -139,18 +139,19 @@ struct ClippedVoronoi3D::Impl
         bound = Grid.certifiedDistance(xi, home, r);
       }
       std::sort(candidates.begin(), candidates.end());
-      for (const auto& [d2, j] : candidates)
+      for (const auto& [d2, k] : candidates)
       {
         if (d2 >= 4.0 * radius2)
         {
           break;
         }
+        const int j = Grid.slotSite(k);
         if (d2 == 0.0)
         {
           other = j;
           return CellOutcome::Coincident;
         }
-        const Eigen::Vector3d d = sites.segment<3>(3 * j) - xi;
+        const Eigen::Vector3d d = Grid.slotPoint(k) - xi;
         ++s.Tests;
         if (!cut(d, 0.5 * d2, j, Snap * d2))
         {
@@ -192,39 +193,33 @@ struct ClippedVoronoi3D::Impl
     }
     if (Rho.kind() == Density::Kind::Constant)
     {
+      // The cone from the site, in closed form (addConstantDensityTetrahedron
+      // with one corner at the origin).
       const double rho = Rho.constantValue();
-      const Eigen::Vector3d origin = Eigen::Vector3d::Zero();
-      cell.forEachFace(
-        [&](int, const Eigen::Vector3d* v, int count)
+      double mass = 0.0, second = 0.0;
+      Eigen::Vector3d first = Eigen::Vector3d::Zero();
+      cell.forEachFanTriangle(
+        [&](int, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
         {
-          for (int k = 1; k + 1 < count; ++k)
-          {
-            const double volume = v[0].dot(v[k].cross(v[k + 1])) / 6.0;
-            addConstantDensityTetrahedron(origin, v[0], v[k], v[k + 1], volume, rho, m);
-          }
+          const double volume = a.dot(b.cross(c));
+          const Eigen::Vector3d sum = a + b + c;
+          mass += volume;
+          first += volume * sum;
+          second += volume * (a.squaredNorm() + b.squaredNorm() + c.squaredNorm() + sum.squaredNorm());
         });
+      m.Mass = rho * mass / 6.0;
+      m.FirstMoment = (rho / 24.0) * first;
+      m.SecondMoment = (rho / 120.0) * second;
       return m;
     }
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    int vertices = 0;
-    cell.forEachFace(
-      [&](int, const Eigen::Vector3d* v, int count)
+    // A density function: the degree-5 rule over the fan of positive
+    // tetrahedra from the vertex mean.
+    const Eigen::Vector3d mean = cell.vertexMean() + xi;
+    cell.forEachFanTriangle(
+      [&](int, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
       {
-        for (int k = 0; k < count; ++k)
-        {
-          mean += v[k];
-        }
-        vertices += count;
-      });
-    mean /= static_cast<double>(std::max(vertices, 1));
-    cell.forEachFace(
-      [&](int, const Eigen::Vector3d* v, int count)
-      {
-        for (int k = 1; k + 1 < count; ++k)
-        {
-          const Eigen::Vector3d tet[4] = { mean + xi, v[0] + xi, v[k] + xi, v[k + 1] + xi };
-          addFunctionDensityTetrahedron(tet, xi, Rho, Rho.subdivisions(), m);
-        }
+        const Eigen::Vector3d tet[4] = { mean, a + xi, b + xi, c + xi };
+        addFunctionDensityTetrahedron(tet, xi, Rho, Rho.subdivisions(), m);
       });
     return m;
   }

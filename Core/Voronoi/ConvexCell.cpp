@@ -75,6 +75,19 @@ void ConvexCell::setBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, in
   Alive = 8;
 }
 
+Eigen::Vector3d ConvexCell::vertexMean() const
+{
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (std::size_t t = 0; t < Triangles.size(); ++t)
+  {
+    if (Triangles[t].Planes[0] >= 0)
+    {
+      sum += point(static_cast<int>(t));
+    }
+  }
+  return sum / std::max(Alive, 1);
+}
+
 int ConvexCell::newSlot()
 {
   if (!FreeSlots.empty())

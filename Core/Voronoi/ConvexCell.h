@@ -60,12 +60,16 @@ public:
   double squaredRadius(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const;
   void bounds(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const { squaredRadius(lo, hi); }
 
-  /// Calls face(label, vertices, count) for every face, its vertices as a
-  /// counter-clockwise cycle seen from outside (points to the cell's
-  /// storage, valid during the call). Consecutive vertices may coincide
-  /// (a cut through a vertex leaves a zero-length edge).
-  template <typename FaceFunction>
-  void forEachFace(FaceFunction&& face);
+  /// Calls triangle(label, a, b, c) for the fan of every face from its
+  /// first vertex a: (a, b, c) counter-clockwise seen from outside, so the
+  /// tetrahedron (0, a, b, c) has the signed volume a . (b x c) / 6 of the
+  /// cone from the origin. Zero-area triangles come too (a cut through a
+  /// vertex leaves a zero-length edge).
+  template <typename TriangleFunction>
+  void forEachFanTriangle(TriangleFunction&& triangle);
+
+  /// The mean of the vertices (inside the cell: it is convex).
+  Eigen::Vector3d vertexMean() const;
 
 private:
   struct Triangle
@@ -88,16 +92,16 @@ private:
   std::vector<unsigned> StartStamp;  // StartsAt[p] is valid where StartStamp[p] == Round
   unsigned Round = 0;
   std::vector<char> FaceDone;
-  std::vector<Eigen::Vector3d> FacePoints;
 
   int newSlot();
   Eigen::Vector3d point(int t) const { return Eigen::Vector3d(X[t], Y[t], Z[t]); }
 };
 
-template <typename FaceFunction>
-void ConvexCell::forEachFace(FaceFunction&& face)
+template <typename TriangleFunction>
+void ConvexCell::forEachFanTriangle(TriangleFunction&& triangle)
 {
   FaceDone.assign(Labels.size(), 0);
+  constexpr int previous[3] = { 2, 0, 1 };
   for (int t = 0; t < static_cast<int>(Triangles.size()); ++t)
   {
     if (Triangles[t].Planes[0] < 0)
@@ -115,18 +119,23 @@ void ConvexCell::forEachFace(FaceFunction&& face)
       // Around plane p: from a triangle, cross its edge (previous plane,
       // p); the triangles are oriented alike, so this turns round p
       // counter-clockwise seen from outside.
-      FacePoints.clear();
-      int u = t, corner = k;
-      do
+      const Eigen::Vector3d a = point(t);
+      int u = Triangles[t].Neighbors[previous[k]];
+      Eigen::Vector3d b = point(u);
+      for (int steps = 0; steps <= Alive; ++steps)
       {
-        FacePoints.push_back(point(u));
-        constexpr int previous[3] = { 2, 0, 1 };
+        const auto& planes = Triangles[u].Planes;
+        const int corner = planes[0] == p ? 0 : planes[1] == p ? 1 : 2;
         const int next = Triangles[u].Neighbors[previous[corner]];
-        const auto& planes = Triangles[next].Planes;
-        corner = planes[0] == p ? 0 : planes[1] == p ? 1 : 2;
+        if (next == t)
+        {
+          break;
+        }
+        const Eigen::Vector3d c = point(next);
+        triangle(Labels[p], a, b, c);
+        b = c;
         u = next;
-      } while (u != t && static_cast<int>(FacePoints.size()) <= Alive);
-      face(Labels[p], FacePoints.data(), static_cast<int>(FacePoints.size()));
+      }
     }
   }
 }

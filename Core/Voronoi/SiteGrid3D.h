@@ -1,7 +1,7 @@
 // A uniform grid of the sites, for visiting a site's neighbours nearest
 // first: the neighbour search of ClippedVoronoi3D.
 //
-// Cubic grid cells over the sites' bounding box hold about one site each
+// Cubic grid cells over the sites' bounding box hold about two sites each
 // (counting sort: the sites' indices and positions stored cell by cell).
 // Around a query site's cell, the cells within Chebyshev distance K come in
 // levels of growing lower bound on their distance to any point of the
@@ -37,7 +37,8 @@ public:
   /// The levels of cells near a query's cell (see above).
   int numberOfLevels() const { return static_cast<int>(LevelBegin.size()) - 1; }
 
-  /// Calls visit(j, x_j) for every site j in the cells of `level` around `cell`.
+  /// Calls visit(k) for every slot k (site slotSite(k) at slotPoint(k)) in
+  /// the cells of `level` around `cell`.
   template <typename Visit>
   void forEachInLevel(const std::array<int, 3>& cell, int level, Visit&& visit) const;
 
@@ -48,7 +49,7 @@ public:
   /// The first ring beyond the levels (their Chebyshev reach plus one).
   static constexpr int FirstRingAfterLevels = 5;
 
-  /// Calls visit(j, x_j) for every site j in the cells at Chebyshev
+  /// Calls visit(k) for every slot k in the cells at Chebyshev
   /// distance exactly r from `cell`. Returns false when the ring lies wholly
   /// outside the grid (no ring beyond it holds any site).
   template <typename Visit>
@@ -59,7 +60,11 @@ public:
   double certifiedDistance(const Eigen::Vector3d& p, const std::array<int, 3>& cell, int r) const;
 
   /// The sites cell by cell: a spatially coherent order for visiting them.
+  /// Slot k holds site slotSite(k) = siteOrder()[k] at slotPoint(k) (read
+  /// from the slots, a neighbour's position is near the others in memory).
   const std::vector<int>& siteOrder() const { return Order; }
+  int slotSite(int k) const { return Order[k]; }
+  const Eigen::Vector3d& slotPoint(int k) const { return Points[k]; }
 
 private:
   Eigen::Vector3d Lower = Eigen::Vector3d::Zero();
@@ -71,6 +76,7 @@ private:
   // The offsets within Chebyshev distance FirstRingAfterLevels - 1, level
   // by level (level l: [LevelBegin[l], LevelBegin[l + 1])), and the bounds.
   std::vector<std::array<int, 3>> Offsets;
+  std::vector<int> OffsetSteps; // the offsets as steps of the flat cell index
   std::vector<int> LevelBegin;
   std::vector<double> LevelBound, LevelBoundInCells;
 
@@ -82,6 +88,22 @@ private:
 template <typename Visit>
 void SiteGrid3D::forEachInLevel(const std::array<int, 3>& cell, int level, Visit&& visit) const
 {
+  const int reach = FirstRingAfterLevels - 1;
+  if (cell[0] >= reach && cell[1] >= reach && cell[2] >= reach && cell[0] + reach < Size[0] &&
+    cell[1] + reach < Size[1] && cell[2] + reach < Size[2])
+  {
+    // Every cell of every level inside the grid: by flat index steps.
+    const int home = index(cell[0], cell[1], cell[2]);
+    for (int o = LevelBegin[level]; o < LevelBegin[level + 1]; ++o)
+    {
+      const int c = home + OffsetSteps[o];
+      for (int k = CellStart[c]; k < CellStart[c + 1]; ++k)
+      {
+        visit(k);
+      }
+    }
+    return;
+  }
   for (int o = LevelBegin[level]; o < LevelBegin[level + 1]; ++o)
   {
     const int x = cell[0] + Offsets[o][0], y = cell[1] + Offsets[o][1], z = cell[2] + Offsets[o][2];
@@ -92,7 +114,7 @@ void SiteGrid3D::forEachInLevel(const std::array<int, 3>& cell, int level, Visit
     const int c = index(x, y, z);
     for (int k = CellStart[c]; k < CellStart[c + 1]; ++k)
     {
-      visit(Order[k], Points[k]);
+      visit(k);
     }
   }
 }
@@ -117,7 +139,7 @@ bool SiteGrid3D::forEachInRing(const std::array<int, 3>& cell, int r, Visit&& vi
     const int c = index(x, y, z);
     for (int k = CellStart[c]; k < CellStart[c + 1]; ++k)
     {
-      visit(Order[k], Points[k]);
+      visit(k);
     }
   };
   const int z0 = std::max(lo[2], 0), z1 = std::min(hi[2], Size[2] - 1);

@@ -55,15 +55,12 @@ std::pair<double, Point3> moments(ConvexCell& cell)
 {
   double volume = 0.0;
   Point3 first = Point3::Zero();
-  cell.forEachFace(
-    [&](int, const Eigen::Vector3d* v, int count)
+  cell.forEachFanTriangle(
+    [&](int, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
     {
-      for (int k = 1; k + 1 < count; ++k)
-      {
-        const double tet = v[0].dot(v[k].cross(v[k + 1])) / 6.0;
-        volume += tet;
-        first += tet * (v[0] + v[k] + v[k + 1]) / 4.0;
-      }
+      const double tet = a.dot(b.cross(c)) / 6.0;
+      volume += tet;
+      first += tet * (a + b + c) / 4.0;
     });
   return { volume, first };
 }
