@@ -25,8 +25,6 @@ struct Scratch
 {
   ConvexCell Cell;
   std::vector<std::pair<double, int>> Candidates; // (|x_j - x_i|^2, the grid slot of j)
-  std::vector<double> PlaneDistance;              // of x_i inside each face plane
-  std::vector<char> PlaneApplied;
   long long Clips = 0, Tests = 0;
 };
 
@@ -103,12 +101,6 @@ struct ClippedVoronoi3D::Impl
       return false;
     };
     const std::array<int, 3> home = Grid.cellOf(xi);
-    s.PlaneDistance.resize(Planes.size());
-    s.PlaneApplied.assign(Planes.size(), 0);
-    for (std::size_t p = 0; p < Planes.size(); ++p)
-    {
-      s.PlaneDistance[p] = Planes[p][3] - Planes[p].head<3>().dot(xi);
-    }
     // Level by level (the grid's rough distance order), each level's
     // candidates nearest first: the near bisectors shrink the cell early,
     // and sites beyond twice its radius are not even kept.
@@ -158,17 +150,18 @@ struct ClippedVoronoi3D::Impl
           return outcome;
         }
       }
-      // The domain's faces within the cell's reach, once the nearest
-      // sites have made it small (before them, a boundary cell reaches the
-      // box's corners and every face; after, interior cells reach none).
-      // The radius only shrinks: a face out of reach now never cuts.
-      for (std::size_t p = 0; p < Planes.size(); ++p)
+      // The domain's faces within the cell's reach, once the nearest sites
+      // have made it small (before them, a boundary cell reaches the box's
+      // corners and every face; after, interior cells reach none). Once is
+      // enough: the radius only shrinks, so a face out of reach now never
+      // cuts.
+      if (step == 0)
       {
-        const double distance = s.PlaneDistance[p];
-        if (!s.PlaneApplied[p] && (distance < 0.0 || distance * distance < radius2))
+        for (const Eigen::Vector4d& plane : Planes)
         {
-          s.PlaneApplied[p] = 1;
-          if (!cut(Planes[p].head<3>(), distance, -1, Snap * Scale))
+          const double distance = plane[3] - plane.head<3>().dot(xi);
+          if ((distance < 0.0 || distance * distance < radius2) &&
+            !cut(plane.head<3>(), distance, -1, Snap * Scale))
           {
             return outcome;
           }
