@@ -81,6 +81,30 @@ void SiteGrid3D::build(const Eigen::VectorXd& sites)
     Order[k] = i;
     Points[k] = sites.segment<3>(3 * i);
   }
+  constexpr int block = 8;
+  BlockOrder.clear();
+  BlockOrder.reserve(n);
+  for (int bz = 0; bz < Size[2]; bz += block)
+  {
+    for (int by = 0; by < Size[1]; by += block)
+    {
+      for (int bx = 0; bx < Size[0]; bx += block)
+      {
+        for (int z = bz; z < std::min(bz + block, Size[2]); ++z)
+        {
+          for (int y = by; y < std::min(by + block, Size[1]); ++y)
+          {
+            for (int x = bx; x < std::min(bx + block, Size[0]); ++x)
+            {
+              const int c = index(x, y, z);
+              BlockOrder.insert(BlockOrder.end(), Order.begin() + CellStart[c],
+                Order.begin() + CellStart[c + 1]);
+            }
+          }
+        }
+      }
+    }
+  }
 }
 
 void SiteGrid3D::buildLevels()

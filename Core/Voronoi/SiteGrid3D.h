@@ -59,10 +59,12 @@ public:
   /// `cell` (p must lie in `cell`); infinity when those rings cover the grid.
   double certifiedDistance(const Eigen::Vector3d& p, const std::array<int, 3>& cell, int r) const;
 
-  /// The sites cell by cell: a spatially coherent order for visiting them.
-  /// Slot k holds site slotSite(k) = siteOrder()[k] at slotPoint(k) (read
-  /// from the slots, a neighbour's position is near the others in memory).
-  const std::vector<int>& siteOrder() const { return Order; }
+  /// The sites in blocks of 8^3 cells, cell by cell inside each block: an
+  /// order for visiting them whose neighbourhoods stay in cache (row by row,
+  /// the rings of the next site would span 9 planes of the whole grid).
+  const std::vector<int>& siteOrder() const { return BlockOrder; }
+  /// Slot k holds site slotSite(k) at slotPoint(k), cell by cell (read from
+  /// the slots, a neighbour's position is near the others' in memory).
   int slotSite(int k) const { return Order[k]; }
   const Eigen::Vector3d& slotPoint(int k) const { return Points[k]; }
 
@@ -71,7 +73,7 @@ private:
   double Spacing = 1.0;
   std::array<int, 3> Size = { 1, 1, 1 };
   std::vector<int> CellStart; // sites of cell c: [CellStart[c], CellStart[c + 1]) of Order
-  std::vector<int> Order;
+  std::vector<int> Order, BlockOrder;
   std::vector<Eigen::Vector3d> Points; // Points[k]: the position of site Order[k]
   // The offsets within Chebyshev distance FirstRingAfterLevels - 1, level
   // by level (level l: [LevelBegin[l], LevelBegin[l + 1])), and the bounds.
