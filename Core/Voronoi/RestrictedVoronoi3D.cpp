@@ -232,6 +232,9 @@ struct RestrictedVoronoi3D::Impl
   bool TriangulationCurrent = false; // of Sites
   std::unique_ptr<ClippedVoronoi3D> Clipper; // convex mode, rho not piecewise-linear
   bool NeighborClipping = true;
+  // Evaluations left to clip before the triangulation is tried again, and
+  // how many that was last time (doubled, up to 64, while tries rebuild).
+  int ClipCountdown = 1, ClipBackoff = 1;
   Eigen::VectorXd Sites, Masses, Centroids, Energies, FirstMoments;
   double Energy = 0.0;
   std::vector<Eigen::Vector3d> Circumcentres;
@@ -1179,16 +1182,31 @@ RestrictedVoronoi3D::~RestrictedVoronoi3D() = default;
 void RestrictedVoronoi3D::compute(const Eigen::VectorXd& sites, bool withHessian)
 {
   Impl& d = *Internals;
-  if (!withHessian && d.Clipper && d.NeighborClipping &&
-    d.Clipper->compute(sites, d.Masses, d.FirstMoments, d.Energies))
+  // Which path (header): clipping while the triangulation would be
+  // rebuilt, the triangulation while it can be kept or repaired.
+  const bool clip = !withHessian && d.Clipper && d.NeighborClipping && d.ClipCountdown > 0;
+  if (clip && d.Clipper->compute(sites, d.Masses, d.FirstMoments, d.Energies))
   {
+    --d.ClipCountdown;
     d.Sites = sites;
     d.TriangulationCurrent = false;
     d.Interior.clear();
   }
   else
   {
-    d.Triangulation.update(sites);
+    // A try is two evaluations: the first brings the triangulation from
+    // older sites up to date (mostly a rebuild), the second tells.
+    const bool tells = d.TriangulationCurrent;
+    const Delaunay3D::Update update = d.Triangulation.update(sites);
+    if (tells && update == Delaunay3D::Update::Built)
+    {
+      d.ClipBackoff = std::min(2 * d.ClipBackoff, 64);
+      d.ClipCountdown = d.ClipBackoff;
+    }
+    else if (tells)
+    {
+      d.ClipBackoff = 1;
+    }
     d.TriangulationCurrent = true;
     d.Sites = sites;
     d.run(withHessian, nullptr);

@@ -29,11 +29,18 @@
 // order, so results do not depend on the number of threads.
 //
 // In a convex domain (rho constant or a function), an evaluation without
-// the Hessian skips the triangulation: each cell is clipped from the
+// the Hessian can skip the triangulation: each cell clipped from the
 // bisectors of its nearest neighbours (ClippedVoronoi3D), which costs the
 // same whether or not the combinatorics changed since the last call. The
-// triangulation is brought up to date only when something needs it (the
-// Hessian, cellPieces(), neighbors()), or when a clip fails in rounding.
+// triangulation is cheaper where it can be kept or repaired (near
+// convergence; at 2000 sites 4-6 ms against 10-15 ms, BENCHMARKS.md) and
+// dearer where it must be rebuilt (16 ms: every step of an optimisation
+// from random sites). So evaluations clip, and every so often try the
+// triangulation (two evaluations: one to bring it up to date, one to see
+// whether it holds): while it is kept or repaired, it stays; when it
+// must be rebuilt, the next 2, 4, ... 64 evaluations clip again. The
+// triangulation is also brought up to date when something needs it (the
+// Hessian, cellPieces(), neighbors()) or when a clip fails in rounding.
 // setNeighborClipping(false) always takes the Delaunay path.
 #ifndef CVT_VORONOI_RESTRICTEDVORONOI3D_H
 #define CVT_VORONOI_RESTRICTEDVORONOI3D_H

@@ -4,7 +4,9 @@
 // (CGAL triangulation, exact predicates) for random sites, sites outside the
 // domain, a non-box convex domain with a density function, few and flat
 // site sets; the exact CVT of a k^3 grid (co-spherical: every cut passes
-// through vertices); determinism across thread counts; bad inputs.
+// through vertices); determinism across thread counts; bad inputs; and
+// RestrictedVoronoi3D's choice between the two paths (when it clips, when
+// it keeps the triangulation).
 #include "Common/Errors.h"
 #include "Sampling/RandomSitesInVolume.h"
 #include "Voronoi/ClippedVoronoi3D.h"
@@ -331,4 +333,40 @@ TEST(RestrictedVoronoi3D, EvaluatesByClippingAndTriangulatesOnDemand)
   EXPECT_NEAR(rvd.energy(), energy, 1e-14 * energy);
   EXPECT_EQ(rvd.statistics().NeighborClipped, 1);
   EXPECT_EQ(rvd.hessian().rows(), x.size());
+}
+
+TEST(RestrictedVoronoi3D, ClipsWhileTheTriangulationWouldBeRebuiltAndKeepsItOtherwise)
+{
+  const auto domain = cube();
+  RestrictedVoronoi3D rvd(domain, Density());
+  RestrictedVoronoi3D clipOnly(domain, Density());
+  // New random sites at every evaluation: each try of the triangulation
+  // rebuilds it, so the tries thin out (evaluations 2-3, 6-7, 12-13, 22-23).
+  for (int k = 0; k < 30; ++k)
+  {
+    const Eigen::VectorXd x = cvt::randomSitesInVolume(domain, Density(), 300, 100 + k);
+    rvd.compute(x);
+    clipOnly.compute(x);
+    EXPECT_NEAR(rvd.energy(), clipOnly.energy(), 1e-14 * clipOnly.energy());
+  }
+  EXPECT_EQ(rvd.statistics().NeighborClipped, 22);
+  EXPECT_EQ(rvd.statistics().Builds, 8);
+  // The same sites from evaluation 31 on: 16 more evaluations clip (to 39),
+  // the try at 40-41 keeps the triangulation, and it stays (41-60).
+  const Eigen::VectorXd x = cvt::randomSitesInVolume(domain, Density(), 300, 7);
+  for (int k = 0; k < 30; ++k)
+  {
+    rvd.compute(x);
+  }
+  EXPECT_EQ(rvd.statistics().NeighborClipped, 22 + 9);
+  EXPECT_EQ(rvd.statistics().Kept, 20);
+  clipOnly.compute(x);
+  EXPECT_NEAR(rvd.energy(), clipOnly.energy(), 1e-14 * clipOnly.energy());
+  // Without clipping, every evaluation takes the triangulation.
+  RestrictedVoronoi3D delaunay(domain, Density());
+  delaunay.setNeighborClipping(false);
+  delaunay.compute(x);
+  delaunay.compute(x);
+  EXPECT_EQ(delaunay.statistics().NeighborClipped, 0);
+  EXPECT_EQ(delaunay.statistics().Kept, 1);
 }
