@@ -1,8 +1,9 @@
 // Times one energy + gradient evaluation of the 3D CVT in the unit cube
 // (rho = 1, uniform random sites) in the situations an optimizer meets,
-// by nearest-neighbour clipping (the default: every case costs the same
-// work, the "path" column says "clipped") or, with --delaunay, through the
-// kept, repaired or rebuilt triangulation ("delaunay"):
+// with RestrictedVoronoi3D's own choice between nearest-neighbour clipping
+// and the triangulation (the default: the "path" column says "auto"; the
+// statistics say which evaluations took the triangulation) or, with
+// --delaunay, always through the kept, repaired or rebuilt triangulation:
 //   scratch  - a new diagram: Delaunay construction + all cells;
 //   same     - the same sites again: the triangulation is kept (check only);
 //   moved    - every site moved by 1e-3 of the mean spacing (near
@@ -85,7 +86,7 @@ void row(long n, int threads, const char* what, double ms, double cpu,
   const cvt::RestrictedVoronoi3D::Statistics& s, double energy)
 {
   std::printf("| %7ld | %7d | %-8s | %-8s | %10.3f | %10.3f | %6lld | %6lld | %7lld | %.17g |\n", n,
-    threads, delaunayPath ? "delaunay" : "clipped", what, ms, cpu, s.Builds, s.Kept, s.Repairs,
+    threads, delaunayPath ? "delaunay" : "auto", what, ms, cpu, s.Builds, s.Kept, s.Repairs,
     energy);
 }
 
