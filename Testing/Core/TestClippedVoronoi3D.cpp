@@ -35,12 +35,6 @@ using namespace cvt::testing;
 namespace
 {
 
-PolyhedronDomain cube(double lo = 0.0, double hi = 1.0)
-{
-  const Surface s = boxSurface(Point3::Constant(lo), Point3::Constant(hi));
-  return PolyhedronDomain::fromSurface(s.Points, s.Triangles);
-}
-
 // The octahedron |x| + |y| + |z| <= 1: eight planes, none of them the box's.
 PolyhedronDomain octahedron()
 {
@@ -108,24 +102,6 @@ void expectSameDiagram(const Diagram& a, const Diagram& b, double tolerance)
   EXPECT_LT((a.Energies - b.Energies).lpNorm<Eigen::Infinity>(), tolerance * energy);
 }
 
-Eigen::VectorXd gridSites(int k, double lo, double hi)
-{
-  Eigen::VectorXd x(3 * k * k * k);
-  const double h = (hi - lo) / k;
-  int i = 0;
-  for (int a = 0; a < k; ++a)
-  {
-    for (int b = 0; b < k; ++b)
-    {
-      for (int c = 0; c < k; ++c, ++i)
-      {
-        x.segment<3>(3 * i) = Point3(lo + (a + 0.5) * h, lo + (b + 0.5) * h, lo + (c + 0.5) * h);
-      }
-    }
-  }
-  return x;
-}
-
 } // namespace
 
 TEST(ConvexCell, MatchesConvexPolytopeUnderRandomCuts)
@@ -183,7 +159,7 @@ TEST(ConvexCell, DegenerateCutsThroughVerticesAndEdges)
 
 TEST(ClippedVoronoi3D, MatchesTheDelaunayPathForRandomSites)
 {
-  const auto domain = cube();
+  const auto domain = cubeDomain();
   for (int n : { 1, 2, 5, 60, 700 })
   {
     const Eigen::VectorXd x = cvt::randomSitesInVolume(domain, Density(), n, 3 + n);
@@ -196,7 +172,7 @@ TEST(ClippedVoronoi3D, MatchesTheDelaunayPathForRandomSites)
 
 TEST(ClippedVoronoi3D, SitesOutsideTheDomain)
 {
-  const auto domain = cube();
+  const auto domain = cubeDomain();
   Eigen::VectorXd x = cvt::randomSitesInVolume(domain, Density(), 80, 11);
   // Some sites far outside (their cells in the cube may be empty) and some
   // just outside a face.
@@ -235,8 +211,8 @@ TEST(ClippedVoronoi3D, GridIsAnExactCVT)
   // degenerate case near convergence.
   const int k = 6;
   const double lo = -1.0, hi = 2.0, a = 27.0, n = k * k * k;
-  const auto domain = cube(lo, hi);
-  const Eigen::VectorXd x = gridSites(k, lo, hi);
+  const auto domain = cubeDomain(lo, hi);
+  const Eigen::VectorXd x = cubeGridSites(k, lo, hi);
   const Diagram d = clipped(domain, Density(), x);
   const double expected = std::pow(a, 5.0 / 3.0) / (4.0 * std::pow(n, 2.0 / 3.0));
   EXPECT_NEAR(d.Energies.sum(), expected, 1e-13 * expected);
@@ -249,7 +225,7 @@ TEST(ClippedVoronoi3D, GridIsAnExactCVT)
 
 TEST(ClippedVoronoi3D, FlatSiteSets)
 {
-  const auto domain = cube();
+  const auto domain = cubeDomain();
   // Coplanar sites: cells are prisms through the whole height.
   Eigen::VectorXd planar(12);
   planar << 0.5, 0.5, 0.5, 0.9, 0.5, 0.5, 0.5, 0.9, 0.5, 0.8, 0.8, 0.5;
@@ -265,7 +241,7 @@ TEST(ClippedVoronoi3D, FlatSiteSets)
 
 TEST(ClippedVoronoi3D, DeterministicAcrossThreadCounts)
 {
-  const auto domain = cube();
+  const auto domain = cubeDomain();
   const Eigen::VectorXd x = cvt::randomSitesInVolume(domain, Density(), 3000, 2);
   Diagram one, two;
   {
@@ -283,7 +259,7 @@ TEST(ClippedVoronoi3D, DeterministicAcrossThreadCounts)
 
 TEST(ClippedVoronoi3D, BadInputs)
 {
-  const auto domain = cube();
+  const auto domain = cubeDomain();
   ClippedVoronoi3D c(domain, Density());
   Eigen::VectorXd m, f, e;
   Eigen::VectorXd x = cvt::randomSitesInVolume(domain, Density(), 10, 1);
@@ -313,7 +289,7 @@ TEST(ClippedVoronoi3D, BadInputs)
 
 TEST(RestrictedVoronoi3D, EvaluatesByClippingAndTriangulatesOnDemand)
 {
-  const auto domain = cube();
+  const auto domain = cubeDomain();
   const Eigen::VectorXd x = cvt::randomSitesInVolume(domain, Density(), 200, 9);
   RestrictedVoronoi3D rvd(domain, Density());
   rvd.compute(x);
@@ -337,7 +313,7 @@ TEST(RestrictedVoronoi3D, EvaluatesByClippingAndTriangulatesOnDemand)
 
 TEST(RestrictedVoronoi3D, ClipsWhileTheTriangulationWouldBeRebuiltAndKeepsItOtherwise)
 {
-  const auto domain = cube();
+  const auto domain = cubeDomain();
   RestrictedVoronoi3D rvd(domain, Density());
   RestrictedVoronoi3D clipOnly(domain, Density());
   // New random sites at every evaluation: each try of the triangulation

@@ -38,12 +38,6 @@ using namespace cvt::testing;
 namespace
 {
 
-PolyhedronDomain cube(double lo = 0.0, double hi = 1.0)
-{
-  const Surface s = boxSurface(Point3::Constant(lo), Point3::Constant(hi));
-  return PolyhedronDomain::fromSurface(s.Points, s.Triangles);
-}
-
 PolyhedronDomain lPrism()
 {
   const Surface s = lShapedPrism();
@@ -132,24 +126,6 @@ double hessianError(RestrictedVoronoi3D& rvd, const Eigen::VectorXd& x, double h
   return (hessian - fd).norm() / hessian.norm();
 }
 
-Eigen::VectorXd gridSites(int k, double lo, double hi)
-{
-  Eigen::VectorXd x(3 * k * k * k);
-  const double h = (hi - lo) / k;
-  int i = 0;
-  for (int a = 0; a < k; ++a)
-  {
-    for (int b = 0; b < k; ++b)
-    {
-      for (int c = 0; c < k; ++c, ++i)
-      {
-        x.segment<3>(3 * i) = Point3(lo + (a + 0.5) * h, lo + (b + 0.5) * h, lo + (c + 0.5) * h);
-      }
-    }
-  }
-  return x;
-}
-
 // Volume of an output polyhedron by the divergence theorem.
 double polyhedronVolume(const RestrictedVoronoi3D::CellPiece& p)
 {
@@ -223,7 +199,7 @@ double bruteForceCellVolume(const PolyhedronDomain& d, const Eigen::VectorXd& x,
 
 TEST(RestrictedVoronoi3D, GradientInCube)
 {
-  const auto domain = cube();
+  const auto domain = cubeDomain();
   for (const Density& rho : { Density(), cubicDensity() })
   {
     RestrictedVoronoi3D rvd(domain, rho);
@@ -265,7 +241,7 @@ TEST(RestrictedVoronoi3D, HessianAgainstFiniteDifferences)
 {
   CVT_REQUIRE_TETGEN();
   {
-    const auto domain = cube();
+    const auto domain = cubeDomain();
     RestrictedVoronoi3D rvd(domain, Density());
     EXPECT_LT(hessianError(rvd, cvt::randomSitesInVolume(domain, Density(), 15, 21), 1e-6), 1e-5);
   }
@@ -288,10 +264,10 @@ TEST(RestrictedVoronoi3D, GridIsAnExactCVT)
   const int k = 5;
   const double lo = -1.0, hi = 2.0, a = 27.0, n = k * k * k;
   const double expected = std::pow(a, 5.0 / 3.0) / (4.0 * std::pow(n, 2.0 / 3.0));
-  const auto domain = cube(lo, hi);
+  const auto domain = cubeDomain(lo, hi);
   const TetrahedralMesh mesh = boxTetrahedra(Point3::Constant(lo), Point3::Constant(hi), 2);
   const auto meshDomain = PolyhedronDomain::fromTetrahedra(mesh.Points, mesh.Tetrahedra);
-  const Eigen::VectorXd x = gridSites(k, lo, hi);
+  const Eigen::VectorXd x = cubeGridSites(k, lo, hi);
   for (const PolyhedronDomain* d : { &domain, &meshDomain })
   {
     RestrictedVoronoi3D rvd(*d, Density());
@@ -390,7 +366,7 @@ TEST(RestrictedVoronoi3D, StanfordBunnyPartition)
 TEST(RestrictedVoronoi3D, CellPiecesArePolyhedraThatPartitionTheDomain)
 {
   CVT_REQUIRE_TETGEN();
-  for (const PolyhedronDomain& domain : { cube(), lPrism() })
+  for (const PolyhedronDomain& domain : { cubeDomain(), lPrism() })
   {
     RestrictedVoronoi3D rvd(domain, Density());
     const Eigen::VectorXd x = cvt::randomSitesInVolume(domain, Density(), 60, 3);
@@ -561,7 +537,7 @@ TEST(RestrictedVoronoi3D, FewAndDegenerateSites)
 
 TEST(RestrictedVoronoi3D, BadInputs)
 {
-  const auto domain = cube();
+  const auto domain = cubeDomain();
   RestrictedVoronoi3D rvd(domain, Density());
   Eigen::VectorXd x = cvt::randomSitesInVolume(domain, Density(), 10, 1);
   x.segment<3>(3) = x.segment<3>(24);

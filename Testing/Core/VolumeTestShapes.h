@@ -40,6 +40,33 @@ inline Surface boxSurface(const Point3& lo, const Point3& hi)
 
 /// The prism over the L-shaped polygon [0,2]x[0,1] ∪ [0,1]x[0,2], z in
 /// [0, height]: volume 3 * height, not convex.
+/// The cube [lo, hi]^3 as a domain (convex: clipped by its face planes).
+inline PolyhedronDomain cubeDomain(double lo = 0.0, double hi = 1.0)
+{
+  const Surface s = boxSurface(Point3::Constant(lo), Point3::Constant(hi));
+  return PolyhedronDomain::fromSurface(s.Points, s.Triangles);
+}
+
+/// k^3 sites at the centres of the cells of a k^3 grid over [lo, hi]^3:
+/// an exact CVT (co-spherical: the degenerate case).
+inline Eigen::VectorXd cubeGridSites(int k, double lo, double hi)
+{
+  Eigen::VectorXd x(3 * k * k * k);
+  const double h = (hi - lo) / k;
+  int i = 0;
+  for (int a = 0; a < k; ++a)
+  {
+    for (int b = 0; b < k; ++b)
+    {
+      for (int c = 0; c < k; ++c, ++i)
+      {
+        x.segment<3>(3 * i) = Point3(lo + (a + 0.5) * h, lo + (b + 0.5) * h, lo + (c + 0.5) * h);
+      }
+    }
+  }
+  return x;
+}
+
 inline Surface lShapedPrism(double height = 1.0)
 {
   const double xy[6][2] = { { 0, 0 }, { 2, 0 }, { 2, 1 }, { 1, 1 }, { 1, 2 }, { 0, 2 } };
