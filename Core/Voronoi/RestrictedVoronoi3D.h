@@ -116,6 +116,8 @@ public:
   std::vector<CellPiece> cellPieces() const;
 
   /// Delaunay neighbours of each site (the Hessian's sparsity pattern).
+  /// After an evaluation by clipping this triangulates the sites first (as
+  /// cellPieces() does): not for concurrent use with other calls.
   std::vector<std::vector<int>> neighbors() const;
 
   /// Whether evaluations without the Hessian in a convex domain clip cells
