@@ -299,6 +299,10 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
       Created.push_back(created);
     }
   }
+  if (Created.empty())
+  {
+    return ClipResult::Failed; // no boundary: the triangles do not form one sphere
+  }
   // Link the fan: (a, b, plane) meets the new triangle starting at b across
   // (b, plane). Ends must be distinct too, and the fan one cycle.
   for (int created : Created)
