@@ -137,7 +137,9 @@ std::string helpText(Command command)
                "      --switch-tolerance E lloyd-newton: Lloyd until 1/2 sum |x_i - c_i|^2 <= E (L/2)^2\n"
                "                           (sites to their centroids; default 1e-6)\n"
                "      --no-stability       skip the stability test of the result (smallest Hessian\n"
-               "                           eigenvalue)\n";
+               "                           eigenvalue)\n"
+               "      --stability          run it also for a volume of more than 4000 sites\n"
+               "                           (skipped there by default: it takes minutes)\n";
   }
   if (command == Command::Polygon || command == Command::Help)
   {
@@ -332,6 +334,8 @@ Options parseCommandLine(int argc, char* argv[])
     }
     else if (arg == "--no-stability")
       options.Stability = false;
+    else if (arg == "--stability")
+      options.Stability = options.StabilityForced = true;
     else if (arg == "--repair-loops")
       options.RepairLoops = true;
     else if (arg == "-t" || arg == "--tolerance")

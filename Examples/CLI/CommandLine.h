@@ -19,6 +19,11 @@ enum class Command
   Surface  ///< a triangle surface to remesh by constrained CVT
 };
 
+/// Sites above which `cvt volume` skips the stability test unless
+/// --stability asks for it: the sparse LDL^T factorisation of a 3D
+/// Hessian grows like N^3 (measured: 9 s at 3000 sites, 70 s at 6000).
+constexpr long long VolumeStabilityLimit = 4000;
+
 struct Options
 {
   Command Kind = Command::Help;
@@ -34,6 +39,8 @@ struct Options
   int HessianPeriod = 20;           ///< T of P-L-BFGS(M, T)
   double SwitchTolerance = 1e-6;    ///< epsilon of Lloyd-Newton
   bool Stability = true;            ///< test the result's Hessian
+  bool StabilityForced = false;     ///< --stability: also above VolumeStabilityLimit
+  bool StabilitySkipped = false;    ///< volume: not tested, too many sites (said in the summary)
   bool RepairLoops = false;         ///< polygon: even-odd reading of invalid loops
   double Tolerance = 1e-7;          ///< polygon, volume: read by ToleranceMode
   std::string ToleranceMode = "scaled"; ///< scaled (for [-1,1]^d, rho = 1) or absolute

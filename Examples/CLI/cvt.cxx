@@ -165,6 +165,12 @@ int runAndWrite(Filter* filter, const cvtcli::Options& options, const char* what
     std::cout << "  tolerance     " << fieldNumber(fd, "EffectiveGradientTolerance") << " ("
               << rule << ")\n";
   }
+  if (options.StabilitySkipped)
+  {
+    std::cout << "  stable        not tested (" << options.Sites << " sites in a volume: the "
+              << "test factors the Hessian, minutes beyond " << cvtcli::VolumeStabilityLimit
+              << " sites; --stability runs it)\n";
+  }
   if (fd->GetArray("IsStable"))
   {
     std::cout << "  stable        " << (fieldNumber(fd, "IsStable") != 0.0 ? "yes" : "no")
@@ -296,7 +302,14 @@ int volume(const cvtcli::Options& options)
       "' lies in one plane: that is a planar domain, for 'cvt polygon'; 'cvt volume' needs a "
       "closed surface or a tetrahedral mesh");
   }
-  return runCVTFilter(domain, options);
+  cvtcli::Options volumeOptions = options;
+  if (options.Stability && !options.StabilityForced &&
+    options.Sites > cvtcli::VolumeStabilityLimit)
+  {
+    volumeOptions.Stability = false;
+    volumeOptions.StabilitySkipped = true;
+  }
+  return runCVTFilter(domain, volumeOptions);
 }
 
 int surface(const cvtcli::Options& options)

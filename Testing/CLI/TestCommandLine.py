@@ -55,6 +55,24 @@ def octagon(radius=2.0):
     return pd
 
 
+def box_surface():
+    """The closed surface of [0,2]x[0,1]x[0,1]: 12 outward triangles."""
+    points = vtkPoints()
+    points.SetDataTypeToDouble()
+    for k in range(8):
+        points.InsertNextPoint(2.0 * (k & 1), (k >> 1) & 1, (k >> 2) & 1)
+    polys = vtkCellArray()
+    for q in ((0, 2, 3, 1), (4, 5, 7, 6), (0, 1, 5, 4), (2, 6, 7, 3), (0, 4, 6, 2), (1, 3, 7, 5)):
+        for tri in ((q[0], q[1], q[2]), (q[0], q[2], q[3])):
+            polys.InsertNextCell(3)
+            for v in tri:
+                polys.InsertCellPoint(v)
+    pd = vtkPolyData()
+    pd.SetPoints(points)
+    pd.SetPolys(polys)
+    return pd
+
+
 def unit_square_triangles(n=2):
     """[0,1]^2 as 2 n^2 triangles, with the point array rho = 1 + y."""
     points = vtkPoints()
@@ -250,6 +268,18 @@ class Runs(unittest.TestCase):
         r = run("polygon", "-q", "-n", "60", "--no-stability", "-o", path("second.vtp"), domain)
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertNotIn("stable", r.stdout)
+
+    def test_volume_stability_limit(self):
+        # Above 4000 sites a volume's stability test is skipped, and said so;
+        # --stability asks for it (here below the limit: it runs).
+        box = write(vtkXMLPolyDataWriter, box_surface(), "box_stability.vtp")
+        r = run("volume", "-q", "-n", "4001", "-i", "1", "-o", path("box_big.vtu"), box)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("stable        not tested (4001 sites", r.stdout)
+        r = run("volume", "-q", "-n", "40", "-i", "5", "--stability", "-o", path("box_small.vtu"), box)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("smallest Hessian eigenvalue", r.stdout)
+        self.assertNotIn("not tested", r.stdout)
 
     def test_density_array(self):
         domain = write(vtkXMLPolyDataWriter, unit_square_triangles(3), "square_rho.vtp")
