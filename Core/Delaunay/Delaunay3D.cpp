@@ -1,6 +1,7 @@
 #include "Delaunay/Delaunay3D.h"
 
 #include "Common/Errors.h"
+#include "Common/SiteChecks.h"
 #include "Delaunay/CircumsphereFilter.h"
 
 #include <CGAL/Delaunay_triangulation_3.h>
@@ -1012,19 +1013,8 @@ std::size_t Delaunay3D::defaultRepairLimit(Eigen::Index sites)
 
 Delaunay3D::Update Delaunay3D::update(const Eigen::VectorXd& sites)
 {
-  if (sites.size() % 3 != 0 || sites.size() == 0)
-  {
-    throw InvalidSitesError("site coordinates must come in (x, y, z) triples, got " +
-      std::to_string(sites.size()) + " values");
-  }
+  checkSpaceSites(sites);
   const Eigen::Index n = sites.size() / 3;
-  for (Eigen::Index i = 0; i < n; ++i)
-  {
-    if (!sites.segment<3>(3 * i).allFinite())
-    {
-      throw InvalidSitesError("site " + std::to_string(i) + " has a non-finite coordinate");
-    }
-  }
   Impl& d = *Internals;
   FlatIsCurrent = false;
   const auto rebuild = [&]()

@@ -1,6 +1,7 @@
 #include "Voronoi/ClippedVoronoi3D.h"
 
 #include "Common/Errors.h"
+#include "Common/SiteChecks.h"
 #include "Integration/TetrahedronIntegrals.h"
 #include "Voronoi/ConvexCell.h"
 #include "Voronoi/SiteGrid3D.h"
@@ -43,6 +44,7 @@ struct ClippedVoronoi3D::Impl
   Density Rho;
   SiteGrid3D Grid;
   tbb::enumerable_thread_specific<Scratch> Scratches;
+  std::vector<int> Coincident; // per site: a site at the same place, or -1
   Statistics Stats;
   double Scale = 1.0; // the domain's diameter
   // Planes closer than this to a vertex (relative to the cell's size, or to
@@ -54,13 +56,6 @@ struct ClippedVoronoi3D::Impl
 
   Impl(const PolyhedronDomain& domain, const Density& density) : Domain(domain), Rho(density)
   {
-    Scale = (domain.upperCorner() - domain.lowerCorner()).norm();
-    for (const auto& plane : domain.facePlanes())
-    {
-      const double length = plane.Normal.norm();
-      Planes.emplace_back(plane.Normal.x() / length, plane.Normal.y() / length,
-        plane.Normal.z() / length, plane.Offset / length);
-    }
     if (!domain.isConvex())
     {
       throw InvalidDomainError("ClippedVoronoi3D needs a convex domain");
@@ -68,6 +63,13 @@ struct ClippedVoronoi3D::Impl
     if (density.kind() == Density::Kind::PiecewiseLinear)
     {
       throw InvalidDensityError("ClippedVoronoi3D takes a constant density or a function");
+    }
+    Scale = (domain.upperCorner() - domain.lowerCorner()).norm();
+    for (const auto& plane : domain.facePlanes())
+    {
+      const double length = plane.Normal.norm();
+      Planes.emplace_back(plane.Normal.x() / length, plane.Normal.y() / length,
+        plane.Normal.z() / length, plane.Offset / length);
     }
   }
 
@@ -234,25 +236,15 @@ bool ClippedVoronoi3D::compute(const Eigen::VectorXd& sites, Eigen::VectorXd& ma
   Eigen::VectorXd& firstMoments, Eigen::VectorXd& energies)
 {
   Impl& d = *Internals;
-  if (sites.size() % 3 != 0 || sites.size() == 0)
-  {
-    throw InvalidSitesError("site coordinates must come in (x, y, z) triples, got " +
-      std::to_string(sites.size()) + " values");
-  }
+  checkSpaceSites(sites);
   const int n = static_cast<int>(sites.size() / 3);
-  for (int i = 0; i < n; ++i)
-  {
-    if (!sites.segment<3>(3 * i).allFinite())
-    {
-      throw InvalidSitesError("site " + std::to_string(i) + " has a non-finite coordinate");
-    }
-  }
   ++d.Stats.Evaluations;
   d.Grid.build(sites);
   masses.resize(n);
   firstMoments.resize(3 * n);
   energies.resize(n);
-  std::vector<int> coincident(n, -1);
+  std::vector<int>& coincident = d.Coincident;
+  coincident.assign(n, -1);
   std::atomic<bool> failed{ false };
   for (Scratch& s : d.Scratches)
   {

@@ -131,52 +131,18 @@ double ConvexCell::squaredRadius() const
   return r;
 }
 
-double ConvexCell::squaredRadius(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const
+void ConvexCell::bounds(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const
 {
-  const int slots = static_cast<int>(X.size());
-  const double* x = X.data();
-  const double* y = Y.data();
-  const double* z = Z.data();
-  double r = 0.0;
   lo = Eigen::Vector3d::Constant(INFINITY);
   hi = -lo;
-  int t = 0;
-#ifdef __SSE2__
-  // min/max(new, running) keep the running value where new is NaN (free slots).
-  __m128d m = _mm_setzero_pd();
-  __m128d lx = _mm_set1_pd(INFINITY), ly = lx, lz = lx;
-  __m128d hx = _mm_set1_pd(-INFINITY), hy = hx, hz = hx;
-  for (; t + 2 <= slots; t += 2)
-  {
-    const __m128d a = _mm_loadu_pd(x + t), b = _mm_loadu_pd(y + t), c = _mm_loadu_pd(z + t);
-    m = _mm_max_pd(_mm_add_pd(_mm_add_pd(_mm_mul_pd(a, a), _mm_mul_pd(b, b)), _mm_mul_pd(c, c)), m);
-    lx = _mm_min_pd(a, lx);
-    ly = _mm_min_pd(b, ly);
-    lz = _mm_min_pd(c, lz);
-    hx = _mm_max_pd(a, hx);
-    hy = _mm_max_pd(b, hy);
-    hz = _mm_max_pd(c, hz);
-  }
-  double pair[2];
-  const auto reduce = [&](__m128d v, bool max)
-  {
-    _mm_storeu_pd(pair, v);
-    return max ? std::max(pair[0], pair[1]) : std::min(pair[0], pair[1]);
-  };
-  r = reduce(m, true);
-  lo = Eigen::Vector3d(reduce(lx, false), reduce(ly, false), reduce(lz, false));
-  hi = Eigen::Vector3d(reduce(hx, true), reduce(hy, true), reduce(hz, true));
-#endif
-  for (; t < slots; ++t)
+  for (std::size_t t = 0; t < Triangles.size(); ++t)
   {
     if (Triangles[t].Planes[0] >= 0)
     {
-      r = std::max(r, x[t] * x[t] + y[t] * y[t] + z[t] * z[t]);
-      lo = lo.cwiseMin(point(t));
-      hi = hi.cwiseMax(point(t));
+      lo = lo.cwiseMin(point(static_cast<int>(t)));
+      hi = hi.cwiseMax(point(static_cast<int>(t)));
     }
   }
-  return r;
 }
 
 ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double offset, int label,

@@ -56,9 +56,8 @@ public:
 
   /// max |v|^2 over the vertices v.
   double squaredRadius() const;
-  /// The same, and the vertices' bounding box.
-  double squaredRadius(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const;
-  void bounds(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const { squaredRadius(lo, hi); }
+  /// The vertices' bounding box.
+  void bounds(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const;
 
   /// Calls triangle(label, a, b, c) for the fan of every face from its
   /// first vertex a: (a, b, c) counter-clockwise seen from outside, so the

@@ -53,15 +53,11 @@ void SiteGrid3D::build(const Eigen::VectorXd& sites)
   {
     OffsetSteps[o] = (Offsets[o][2] * Size[1] + Offsets[o][1]) * Size[0] + Offsets[o][0];
   }
-  LevelBound.resize(LevelBoundInCells.size());
-  for (std::size_t l = 0; l < LevelBound.size(); ++l)
-  {
-    LevelBound[l] = std::max(LevelBoundInCells[l] * Spacing * (1.0 - 1e-9), 0.0);
-  }
 
   const int total = Size[0] * Size[1] * Size[2];
   CellStart.assign(static_cast<std::size_t>(total) + 1, 0);
-  std::vector<int> cellOfSite(n);
+  std::vector<int>& cellOfSite = SiteCell;
+  cellOfSite.resize(n);
   for (int i = 0; i < n; ++i)
   {
     const std::array<int, 3> c = cellOf(sites.segment<3>(3 * i));
@@ -74,7 +70,8 @@ void SiteGrid3D::build(const Eigen::VectorXd& sites)
   }
   Order.resize(n);
   Points.resize(n);
-  std::vector<int> next(CellStart.begin(), CellStart.end() - 1);
+  std::vector<int>& next = NextSlot;
+  next.assign(CellStart.begin(), CellStart.end() - 1);
   for (int i = 0; i < n; ++i)
   {
     const int k = next[cellOfSite[i]]++;

@@ -44,7 +44,11 @@ public:
 
   /// A lower bound on |x_j - p| for every site j outside levels 0..level
   /// (p in the query's cell).
-  double levelBound(int level) const { return LevelBound[level]; }
+  double levelBound(int level) const
+  {
+    // Less a hair: the cell a site was sorted into was found in rounding.
+    return LevelBoundInCells[level] * Spacing * (1.0 - 1e-9);
+  }
 
   /// The first ring beyond the levels (their Chebyshev reach plus one).
   static constexpr int FirstRingAfterLevels = 5;
@@ -80,7 +84,8 @@ private:
   std::vector<std::array<int, 3>> Offsets;
   std::vector<int> OffsetSteps; // the offsets as steps of the flat cell index
   std::vector<int> LevelBegin;
-  std::vector<double> LevelBound, LevelBoundInCells;
+  std::vector<double> LevelBoundInCells;
+  std::vector<int> SiteCell, NextSlot; // build()'s counting sort, kept to avoid allocations
 
   void buildLevels();
 

@@ -55,22 +55,28 @@ def octagon(radius=2.0):
     return pd
 
 
+def triangles_polydata(points, triangles):
+    """A vtkPolyData of the given vtkPoints and vertex-index triples."""
+    polys = vtkCellArray()
+    for tri in triangles:
+        polys.InsertNextCell(3)
+        for v in tri:
+            polys.InsertCellPoint(v)
+    pd = vtkPolyData()
+    pd.SetPoints(points)
+    pd.SetPolys(polys)
+    return pd
+
+
 def box_surface():
     """The closed surface of [0,2]x[0,1]x[0,1]: 12 outward triangles."""
     points = vtkPoints()
     points.SetDataTypeToDouble()
     for k in range(8):
         points.InsertNextPoint(2.0 * (k & 1), (k >> 1) & 1, (k >> 2) & 1)
-    polys = vtkCellArray()
-    for q in ((0, 2, 3, 1), (4, 5, 7, 6), (0, 1, 5, 4), (2, 6, 7, 3), (0, 4, 6, 2), (1, 3, 7, 5)):
-        for tri in ((q[0], q[1], q[2]), (q[0], q[2], q[3])):
-            polys.InsertNextCell(3)
-            for v in tri:
-                polys.InsertCellPoint(v)
-    pd = vtkPolyData()
-    pd.SetPoints(points)
-    pd.SetPolys(polys)
-    return pd
+    quads = ((0, 2, 3, 1), (4, 5, 7, 6), (0, 1, 5, 4), (2, 6, 7, 3), (0, 4, 6, 2), (1, 3, 7, 5))
+    return triangles_polydata(points, [t for q in quads
+                                       for t in ((q[0], q[1], q[2]), (q[0], q[2], q[3]))])
 
 
 def unit_square_triangles(n=2):
@@ -83,17 +89,12 @@ def unit_square_triangles(n=2):
         for i in range(n + 1):
             points.InsertNextPoint(i / n, j / n, 0.0)
             rho.InsertNextValue(1.0 + j / n)
-    polys = vtkCellArray()
+    triangles = []
     for j in range(n):
         for i in range(n):
             a = j * (n + 1) + i
-            for tri in ((a, a + 1, a + n + 2), (a, a + n + 2, a + n + 1)):
-                polys.InsertNextCell(3)
-                for v in tri:
-                    polys.InsertCellPoint(v)
-    pd = vtkPolyData()
-    pd.SetPoints(points)
-    pd.SetPolys(polys)
+            triangles += [(a, a + 1, a + n + 2), (a, a + n + 2, a + n + 1)]
+    pd = triangles_polydata(points, triangles)
     pd.GetPointData().AddArray(rho)
     return pd
 
