@@ -6,6 +6,10 @@
 #ifdef __SSE2__
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#define CVT_CONVEXCELL_AVX 1
+#endif
 
 namespace cvt
 {
@@ -13,6 +17,150 @@ namespace
 {
 
 constexpr int NextCorner[3] = { 1, 2, 0 };
+
+// The sign pass of clip() and the radius, over slots in blocks of four
+// (free slots and the padding hold NaN, which no comparison counts):
+// side[t] = n . x_t - h, the slots beyond `snap` listed in `conflicts`,
+// their number returned. With AVX where the processor has it (chosen at
+// run time: the library is built for plain x86-64); the same operations
+// in the same order either way, so the results are bit-identical.
+struct SignPassInput
+{
+  const double *X, *Y, *Z;
+  int Slots; // a multiple of 4
+};
+
+int signPassPortable(const SignPassInput& in, const double plane[3], double offset, double snap,
+  double* __restrict side, int* __restrict conflicts)
+{
+  int count = 0;
+  for (int t = 0; t < in.Slots; ++t)
+  {
+    side[t] = plane[0] * in.X[t] + plane[1] * in.Y[t] + plane[2] * in.Z[t] - offset;
+    conflicts[count] = t;
+    count += side[t] > snap;
+  }
+  return count;
+}
+
+double squaredRadiusPortable(const SignPassInput& in)
+{
+  double r = 0.0;
+  for (int t = 0; t < in.Slots; ++t)
+  {
+    const double d = in.X[t] * in.X[t] + in.Y[t] * in.Y[t] + in.Z[t] * in.Z[t];
+    r = d > r ? d : r; // NaN never wins
+  }
+  return r;
+}
+
+#ifdef __SSE2__
+int signPassSSE2(const SignPassInput& in, const double plane[3], double offset, double snap,
+  double* __restrict side, int* __restrict conflicts)
+{
+  const __m128d vx = _mm_set1_pd(plane[0]), vy = _mm_set1_pd(plane[1]), vz = _mm_set1_pd(plane[2]),
+                vh = _mm_set1_pd(offset), vs = _mm_set1_pd(snap);
+  int count = 0;
+  for (int t = 0; t < in.Slots; t += 2)
+  {
+    const __m128d d = _mm_sub_pd(_mm_add_pd(_mm_add_pd(_mm_mul_pd(vx, _mm_loadu_pd(in.X + t)),
+                                              _mm_mul_pd(vy, _mm_loadu_pd(in.Y + t))),
+                                   _mm_mul_pd(vz, _mm_loadu_pd(in.Z + t))),
+      vh);
+    _mm_storeu_pd(side + t, d);
+    int beyond = _mm_movemask_pd(_mm_cmpgt_pd(d, vs));
+    while (beyond != 0)
+    {
+      conflicts[count++] = t + __builtin_ctz(static_cast<unsigned>(beyond));
+      beyond &= beyond - 1;
+    }
+  }
+  return count;
+}
+
+double squaredRadiusSSE2(const SignPassInput& in)
+{
+  __m128d m = _mm_setzero_pd();
+  for (int t = 0; t < in.Slots; t += 2)
+  {
+    const __m128d a = _mm_loadu_pd(in.X + t), b = _mm_loadu_pd(in.Y + t), c = _mm_loadu_pd(in.Z + t);
+    const __m128d d = _mm_add_pd(_mm_add_pd(_mm_mul_pd(a, a), _mm_mul_pd(b, b)), _mm_mul_pd(c, c));
+    m = _mm_max_pd(d, m); // NaN in d: m is kept
+  }
+  double pair[2];
+  _mm_storeu_pd(pair, m);
+  return std::max(pair[0], pair[1]);
+}
+#endif
+
+#ifdef CVT_CONVEXCELL_AVX
+// AVX without FMA: a fused multiply-add would round differently from the
+// SSE2 path.
+__attribute__((target("avx"))) int signPassAVX(const SignPassInput& in, const double plane[3],
+  double offset, double snap, double* __restrict side, int* __restrict conflicts)
+{
+  const __m256d vx = _mm256_set1_pd(plane[0]), vy = _mm256_set1_pd(plane[1]),
+                vz = _mm256_set1_pd(plane[2]), vh = _mm256_set1_pd(offset),
+                vs = _mm256_set1_pd(snap);
+  int count = 0;
+  for (int t = 0; t < in.Slots; t += 4)
+  {
+    const __m256d d =
+      _mm256_sub_pd(_mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(vx, _mm256_loadu_pd(in.X + t)),
+                                    _mm256_mul_pd(vy, _mm256_loadu_pd(in.Y + t))),
+                      _mm256_mul_pd(vz, _mm256_loadu_pd(in.Z + t))),
+        vh);
+    _mm256_storeu_pd(side + t, d);
+    int beyond = _mm256_movemask_pd(_mm256_cmp_pd(d, vs, _CMP_GT_OQ));
+    while (beyond != 0)
+    {
+      conflicts[count++] = t + __builtin_ctz(static_cast<unsigned>(beyond));
+      beyond &= beyond - 1;
+    }
+  }
+  return count;
+}
+
+__attribute__((target("avx"))) double squaredRadiusAVX(const SignPassInput& in)
+{
+  __m256d m = _mm256_setzero_pd();
+  for (int t = 0; t < in.Slots; t += 4)
+  {
+    const __m256d a = _mm256_loadu_pd(in.X + t), b = _mm256_loadu_pd(in.Y + t),
+                  c = _mm256_loadu_pd(in.Z + t);
+    const __m256d d =
+      _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(a, a), _mm256_mul_pd(b, b)), _mm256_mul_pd(c, c));
+    m = _mm256_max_pd(d, m); // NaN in d: m is kept
+  }
+  double quad[4];
+  _mm256_storeu_pd(quad, m);
+  return std::max(std::max(quad[0], quad[1]), std::max(quad[2], quad[3]));
+}
+#endif
+
+struct SignPassKernels
+{
+  int (*SignPass)(const SignPassInput&, const double*, double, double, double*, int*) =
+    signPassPortable;
+  double (*SquaredRadius)(const SignPassInput&) = squaredRadiusPortable;
+
+  SignPassKernels()
+  {
+#ifdef __SSE2__
+    SignPass = signPassSSE2;
+    SquaredRadius = squaredRadiusSSE2;
+#endif
+#ifdef CVT_CONVEXCELL_AVX
+    if (__builtin_cpu_supports("avx"))
+    {
+      SignPass = signPassAVX;
+      SquaredRadius = squaredRadiusAVX;
+    }
+#endif
+  }
+};
+
+const SignPassKernels Kernels;
 
 // The dual of a box: its 8 corners as triangles of the planes 2a + s
 // (axis a, s = 1 for the upper side), counter-clockwise seen from outside
@@ -62,6 +210,8 @@ void ConvexCell::setBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, in
   X.resize(8);
   Y.resize(8);
   Z.resize(8);
+  Side.resize(8);
+  Conflicts.resize(8);
   for (int c = 0; c < 8; ++c)
   {
     Triangles[c].Planes = box.Planes[c];
@@ -97,38 +247,22 @@ int ConvexCell::newSlot()
     return t;
   }
   Triangles.emplace_back();
-  X.push_back(NAN);
-  Y.push_back(NAN);
-  Z.push_back(NAN);
+  if (Triangles.size() > X.size())
+  {
+    // A block of four more slots, NaN until used (the sign pass's width).
+    const std::size_t slots = X.size() + 4;
+    X.resize(slots, NAN);
+    Y.resize(slots, NAN);
+    Z.resize(slots, NAN);
+    Side.resize(slots);
+    Conflicts.resize(slots);
+  }
   return static_cast<int>(Triangles.size()) - 1;
 }
 
 double ConvexCell::squaredRadius() const
 {
-  const int slots = static_cast<int>(X.size());
-  const double* x = X.data();
-  const double* y = Y.data();
-  const double* z = Z.data();
-  double r = 0.0;
-  int t = 0;
-#ifdef __SSE2__
-  __m128d m = _mm_setzero_pd();
-  for (; t + 2 <= slots; t += 2)
-  {
-    const __m128d a = _mm_loadu_pd(x + t), b = _mm_loadu_pd(y + t), c = _mm_loadu_pd(z + t);
-    const __m128d d = _mm_add_pd(_mm_add_pd(_mm_mul_pd(a, a), _mm_mul_pd(b, b)), _mm_mul_pd(c, c));
-    m = _mm_max_pd(d, m); // NaN (free slots) in d: m is kept
-  }
-  double pair[2];
-  _mm_storeu_pd(pair, m);
-  r = std::max(pair[0], pair[1]);
-#endif
-  for (; t < slots; ++t)
-  {
-    const double d = x[t] * x[t] + y[t] * y[t] + z[t] * z[t];
-    r = d > r ? d : r; // NaN (free slots) never wins
-  }
-  return r;
+  return Kernels.SquaredRadius({ X.data(), Y.data(), Z.data(), static_cast<int>(X.size()) });
 }
 
 void ConvexCell::bounds(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const
@@ -152,56 +286,15 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
   {
     return ClipResult::Empty;
   }
-  const int slots = static_cast<int>(Triangles.size());
-  Side.resize(slots);
-  Conflicts.clear();
+  // Most tests end here, with no conflict.
+  const double direction[3] = { normal.x(), normal.y(), normal.z() };
+  const int conflicts = Kernels.SignPass({ X.data(), Y.data(), Z.data(), static_cast<int>(X.size()) },
+    direction, offset, snap, Side.data(), Conflicts.data());
+  if (conflicts == 0)
   {
-    // The sign pass (vectorised), collecting the conflicts: most tests end
-    // here with none.
-    const double nx = normal.x(), ny = normal.y(), nz = normal.z();
-    const double* __restrict x = X.data();
-    const double* __restrict y = Y.data();
-    const double* __restrict z = Z.data();
-    double* __restrict side = Side.data();
-    int t = 0;
-#ifdef __SSE2__
-    const __m128d vx = _mm_set1_pd(nx), vy = _mm_set1_pd(ny), vz = _mm_set1_pd(nz),
-                  vh = _mm_set1_pd(offset), vs = _mm_set1_pd(snap);
-    for (; t + 2 <= slots; t += 2)
-    {
-      const __m128d d = _mm_sub_pd(_mm_add_pd(_mm_add_pd(_mm_mul_pd(vx, _mm_loadu_pd(x + t)),
-                                                _mm_mul_pd(vy, _mm_loadu_pd(y + t))),
-                                     _mm_mul_pd(vz, _mm_loadu_pd(z + t))),
-        vh);
-      _mm_storeu_pd(side + t, d);
-      const int beyond = _mm_movemask_pd(_mm_cmpgt_pd(d, vs)); // NaN (free slots): no
-      if (beyond != 0)
-      {
-        if (beyond & 1)
-        {
-          Conflicts.push_back(t);
-        }
-        if (beyond & 2)
-        {
-          Conflicts.push_back(t + 1);
-        }
-      }
-    }
-#endif
-    for (; t < slots; ++t)
-    {
-      side[t] = nx * x[t] + ny * y[t] + nz * z[t] - offset;
-      if (side[t] > snap)
-      {
-        Conflicts.push_back(t);
-      }
-    }
-    if (Conflicts.empty())
-    {
-      return ClipResult::Unchanged;
-    }
+    return ClipResult::Unchanged;
   }
-  if (static_cast<int>(Conflicts.size()) == Alive)
+  if (conflicts == Alive)
   {
     for (std::size_t t = 0; t < Triangles.size(); ++t)
     {
@@ -234,8 +327,8 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
   // conflict zone they were), keeping the slots few: every sign pass runs
   // over all of them.
   Created.clear();
-  std::size_t reused = 0;
-  for (std::size_t c = 0; c < Conflicts.size(); ++c)
+  int reused = 0;
+  for (int c = 0; c < conflicts; ++c)
   {
     const int t = Conflicts[c];
     for (int k = 0; k < 3; ++k)
@@ -295,14 +388,14 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
   {
     return ClipResult::Failed;
   }
-  for (std::size_t c = reused; c < Conflicts.size(); ++c)
+  for (int c = reused; c < conflicts; ++c)
   {
     const int t = Conflicts[c];
     Triangles[t].Planes[0] = -1;
     X[t] = Y[t] = Z[t] = NAN;
     FreeSlots.push_back(t);
   }
-  Alive += static_cast<int>(Created.size()) - static_cast<int>(Conflicts.size());
+  Alive += static_cast<int>(Created.size()) - conflicts;
   return ClipResult::Clipped;
 }
 

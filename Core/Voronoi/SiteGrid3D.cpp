@@ -48,13 +48,21 @@ void SiteGrid3D::build(const Eigen::VectorXd& sites)
   {
     buildLevels();
   }
+  const double real = static_cast<double>(Size[0]) * Size[1] * Size[2];
+  const int reach = FirstRingAfterLevels - 1;
+  const double padded = (Size[0] + 2.0 * reach) * (Size[1] + 2.0 * reach) * (Size[2] + 2.0 * reach);
+  Pad = padded <= 8.0 * real + 1000.0 ? reach : 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    Stored[k] = Size[k] + 2 * Pad;
+  }
   OffsetSteps.resize(Offsets.size());
   for (std::size_t o = 0; o < Offsets.size(); ++o)
   {
-    OffsetSteps[o] = (Offsets[o][2] * Size[1] + Offsets[o][1]) * Size[0] + Offsets[o][0];
+    OffsetSteps[o] = (Offsets[o][2] * Stored[1] + Offsets[o][1]) * Stored[0] + Offsets[o][0];
   }
 
-  const int total = Size[0] * Size[1] * Size[2];
+  const int total = Stored[0] * Stored[1] * Stored[2];
   CellStart.assign(static_cast<std::size_t>(total) + 1, 0);
   std::vector<int>& cellOfSite = SiteCell;
   cellOfSite.resize(n);

@@ -76,6 +76,12 @@ private:
   Eigen::Vector3d Lower = Eigen::Vector3d::Zero();
   double Spacing = 1.0;
   std::array<int, 3> Size = { 1, 1, 1 };
+  // Empty cells around the grid, as many as the levels reach (or none, if
+  // they would outnumber the grid's cells by far, as for a line of sites):
+  // then every level's cells are visited by flat index steps, without a
+  // bounds check (most cells of a small grid are near its boundary).
+  int Pad = 0;
+  std::array<int, 3> Stored = { 1, 1, 1 }; // Size + 2 Pad
   std::vector<int> CellStart; // sites of cell c: [CellStart[c], CellStart[c + 1]) of Order
   std::vector<int> Order, BlockOrder;
   std::vector<Eigen::Vector3d> Points; // Points[k]: the position of site Order[k]
@@ -89,17 +95,21 @@ private:
 
   void buildLevels();
 
-  int index(int x, int y, int z) const { return (z * Size[1] + y) * Size[0] + x; }
+  int index(int x, int y, int z) const
+  {
+    return ((z + Pad) * Stored[1] + y + Pad) * Stored[0] + x + Pad;
+  }
 };
 
 template <typename Visit>
 void SiteGrid3D::forEachInLevel(const std::array<int, 3>& cell, int level, Visit&& visit) const
 {
-  const int reach = FirstRingAfterLevels - 1;
+  const int reach = FirstRingAfterLevels - 1 - Pad;
   if (cell[0] >= reach && cell[1] >= reach && cell[2] >= reach && cell[0] + reach < Size[0] &&
     cell[1] + reach < Size[1] && cell[2] + reach < Size[2])
   {
-    // Every cell of every level inside the grid: by flat index steps.
+    // Every cell of every level inside the grid or its padding: by flat
+    // index steps.
     const int home = index(cell[0], cell[1], cell[2]);
     for (int o = LevelBegin[level]; o < LevelBegin[level + 1]; ++o)
     {
