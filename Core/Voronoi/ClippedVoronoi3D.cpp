@@ -11,6 +11,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <string>
@@ -22,10 +23,98 @@ namespace cvt
 namespace
 {
 
+struct Candidate
+{
+  double D2; // |x_j - x_i|^2
+  int Slot;  // the grid slot of j
+};
+
+// A block's or ring's candidates in rough distance order: a counting sort into bins
+// of d2 (a comparison sort mispredicts a branch per element or so, which
+// cost more than the sort's instructions), exact for few candidates. Bin 0
+// holds d2 = 0 alone: a coincident site comes first.
+class CandidateOrder
+{
+public:
+  void clear() { Count = 0; }
+
+  /// Adds (d2, slot) if `keep`, branch-free.
+  void add(double d2, int slot, bool keep)
+  {
+    if (Count == static_cast<int>(Gathered.size()))
+    {
+      Gathered.resize(2 * Gathered.size() + 64);
+    }
+    Gathered[Count] = { d2, slot };
+    Count += keep;
+  }
+
+  /// Orders them; then any candidate after one with distance d2 is at
+  /// least d2 - slack().
+  void order()
+  {
+    if (Count <= 12)
+    {
+      for (int a = 1; a < Count; ++a) // insertion sort: stable, exact
+      {
+        const Candidate c = Gathered[a];
+        int b = a;
+        for (; b > 0 && Gathered[b - 1].D2 > c.D2; --b)
+        {
+          Gathered[b] = Gathered[b - 1];
+        }
+        Gathered[b] = c;
+      }
+      Sorted = Gathered.data();
+      Slack = 0.0;
+      return;
+    }
+    double largest = 0.0;
+    for (int c = 0; c < Count; ++c)
+    {
+      largest = std::max(largest, Gathered[c].D2);
+    }
+    const double scale = (Bins - 1) / (largest * (1.0 + 1e-12) + 1e-300);
+    Slack = 1.0 / scale;
+    BinOf.resize(Gathered.size());
+    Start.fill(0);
+    for (int c = 0; c < Count; ++c)
+    {
+      const double d2 = Gathered[c].D2;
+      const int bin = (d2 > 0.0) + std::min(static_cast<int>(d2 * scale), Bins - 2);
+      BinOf[c] = static_cast<unsigned char>(bin);
+      ++Start[bin + 1];
+    }
+    for (int b = 0; b < Bins; ++b)
+    {
+      Start[b + 1] += Start[b];
+    }
+    Output.resize(Gathered.size());
+    for (int c = 0; c < Count; ++c)
+    {
+      Output[Start[BinOf[c]]++] = Gathered[c];
+    }
+    Sorted = Output.data();
+  }
+
+  int size() const { return Count; }
+  const Candidate& operator[](int c) const { return Sorted[c]; }
+  double slack() const { return Slack; }
+
+private:
+  static constexpr int Bins = 64;
+  std::vector<Candidate> Gathered, Output;
+  std::vector<unsigned char> BinOf;
+  std::array<int, Bins + 1> Start;
+  const Candidate* Sorted = nullptr;
+  int Count = 0;
+  double Slack = 0.0;
+};
+
 struct Scratch
 {
   ConvexCell Cell;
-  std::vector<std::pair<double, int>> Candidates; // (|x_j - x_i|^2, the grid slot of j)
+  CandidateOrder Candidates;
   long long Clips = 0, Tests = 0;
 };
 
@@ -103,41 +192,41 @@ struct ClippedVoronoi3D::Impl
       return false;
     };
     const std::array<int, 3> home = Grid.cellOf(xi);
-    // Level by level (the grid's rough distance order), each level's
-    // candidates nearest first: the near bisectors shrink the cell early,
-    // and sites beyond twice its radius are not even kept.
+    // Block and rings (the grid's rough distance order), the candidates of
+    // each nearest first: the near bisectors shrink the cell early, and
+    // sites beyond twice its radius are not even kept.
     auto& candidates = s.Candidates;
     const auto keep = [&](int k)
     {
       const double d2 = (Grid.slotPoint(k) - xi).squaredNorm();
-      if (d2 < 4.0 * radius2 && Grid.slotSite(k) != i) // radius2 only shrinks: the others never cut
-      {
-        candidates.emplace_back(d2, k);
-      }
+      // radius2 only shrinks: the others never cut
+      candidates.add(d2, k, (d2 < 4.0 * radius2) & (Grid.slotSite(k) != i));
     };
-    const int levels = Grid.numberOfLevels();
-    for (int step = 0;; ++step)
+    // The block of Chebyshev distance 1 (the nearest sites, mostly), then
+    // ring after ring.
+    for (int r = 1;; ++r)
     {
       candidates.clear();
-      double bound;
       bool more = true;
-      if (step < levels)
+      if (r == 1)
       {
-        Grid.forEachInLevel(home, step, keep);
-        bound = Grid.levelBound(step);
+        Grid.forEachInBlock(home, 1, keep);
       }
       else
       {
-        const int r = SiteGrid3D::FirstRingAfterLevels + (step - levels);
         more = Grid.forEachInRing(home, r, keep);
-        bound = Grid.certifiedDistance(xi, home, r);
       }
-      std::sort(candidates.begin(), candidates.end());
-      for (const auto& [d2, k] : candidates)
+      candidates.order();
+      for (int c = 0; c < candidates.size(); ++c)
       {
+        const auto [d2, k] = candidates[c];
         if (d2 >= 4.0 * radius2)
         {
-          break;
+          if (d2 - candidates.slack() >= 4.0 * radius2)
+          {
+            break; // and so are all after it
+          }
+          continue;
         }
         const int j = Grid.slotSite(k);
         if (d2 == 0.0)
@@ -157,7 +246,7 @@ struct ClippedVoronoi3D::Impl
       // corners and every face; after, interior cells reach none). Once is
       // enough: the radius only shrinks, so a face out of reach now never
       // cuts.
-      if (step == 0)
+      if (r == 1)
       {
         for (const Eigen::Vector4d& plane : Planes)
         {
@@ -169,6 +258,7 @@ struct ClippedVoronoi3D::Impl
           }
         }
       }
+      const double bound = Grid.certifiedDistance(xi, home, r);
       if (!more || 4.0 * radius2 <= bound * bound)
       {
         break;

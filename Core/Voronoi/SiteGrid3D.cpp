@@ -44,25 +44,8 @@ void SiteGrid3D::build(const Eigen::VectorXd& sites)
     Size[k] = static_cast<int>(std::max(1.0, std::ceil(extent[k] / Spacing)));
   }
   Lower = lo;
-  if (Offsets.empty())
-  {
-    buildLevels();
-  }
-  const double real = static_cast<double>(Size[0]) * Size[1] * Size[2];
-  const int reach = FirstRingAfterLevels - 1;
-  const double padded = (Size[0] + 2.0 * reach) * (Size[1] + 2.0 * reach) * (Size[2] + 2.0 * reach);
-  Pad = padded <= 8.0 * real + 1000.0 ? reach : 0;
-  for (int k = 0; k < 3; ++k)
-  {
-    Stored[k] = Size[k] + 2 * Pad;
-  }
-  OffsetSteps.resize(Offsets.size());
-  for (std::size_t o = 0; o < Offsets.size(); ++o)
-  {
-    OffsetSteps[o] = (Offsets[o][2] * Stored[1] + Offsets[o][1]) * Stored[0] + Offsets[o][0];
-  }
 
-  const int total = Stored[0] * Stored[1] * Stored[2];
+  const int total = Size[0] * Size[1] * Size[2];
   CellStart.assign(static_cast<std::size_t>(total) + 1, 0);
   std::vector<int>& cellOfSite = SiteCell;
   cellOfSite.resize(n);
@@ -109,51 +92,6 @@ void SiteGrid3D::build(const Eigen::VectorXd& sites)
         }
       }
     }
-  }
-}
-
-void SiteGrid3D::buildLevels()
-{
-  // Level key: sum_k max(|o_k| - 1, 0)^2, the squared lower bound in cells.
-  const int reach = FirstRingAfterLevels - 1;
-  std::vector<std::pair<int, std::array<int, 3>>> keyed;
-  for (int z = -reach; z <= reach; ++z)
-  {
-    for (int y = -reach; y <= reach; ++y)
-    {
-      for (int x = -reach; x <= reach; ++x)
-      {
-        int key = 0;
-        for (int o : { x, y, z })
-        {
-          const int gap = std::max(std::abs(o) - 1, 0);
-          key += gap * gap;
-        }
-        keyed.push_back({ key, { x, y, z } });
-      }
-    }
-  }
-  std::stable_sort(keyed.begin(), keyed.end(),
-    [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<int> keys;
-  for (std::size_t k = 0; k < keyed.size(); ++k)
-  {
-    if (k == 0 || keyed[k].first != keyed[k - 1].first)
-    {
-      LevelBegin.push_back(static_cast<int>(k));
-      keys.push_back(keyed[k].first);
-    }
-    Offsets.push_back(keyed[k].second);
-  }
-  LevelBegin.push_back(static_cast<int>(keyed.size()));
-  // After level l, unseen cells are either of a later level (key >= the
-  // next key) or beyond the reach (some |o_k| > reach: key >= reach^2).
-  const int levels = static_cast<int>(keys.size());
-  LevelBoundInCells.resize(levels);
-  for (int l = 0; l < levels; ++l)
-  {
-    const int next = l + 1 < levels ? keys[l + 1] : reach * reach;
-    LevelBoundInCells[l] = std::sqrt(static_cast<double>(std::min(next, reach * reach)));
   }
 }
 

@@ -3,23 +3,23 @@
 //
 // Cubic grid cells over the sites' bounding box hold about two sites each
 // (counting sort: the sites' indices and positions stored cell by cell).
-// Around a query site's cell, the cells within Chebyshev distance K come in
-// levels of growing lower bound on their distance to any point of the
-// query's cell (h |max(|o| - 1, 0)| for offset o: a ball-shaped order), then
-// the rings of cells at Chebyshev distance K + 1, K + 2, ... After each
-// level or ring, every site not yet seen lies at least the level's or
-// ring's bound away. That bound is what lets a Voronoi cell stop clipping:
-// a site farther than twice the cell's radius cannot cut it. Written by
-// hand: CGAL's incremental neighbour search (kd-tree, priority queue)
-// costs several times more per neighbour than this, and the bound is all
-// the clipping needs.
+// Around a query site's cell, the cells come as the block of Chebyshev
+// distance 1, then the rings at distance 2, 3, ...; after each, every site
+// not yet seen lies at least certifiedDistance() away. That bound is what
+// lets a Voronoi cell stop clipping: a site farther than twice the cell's
+// radius cannot cut it. A block or ring is read row by row: the cells of
+// a row along x are consecutive, so are their sites, and a row is one loop
+// (per cell, a loop of about two sites ends in a mispredicted branch).
+// Written by hand: CGAL's incremental neighbour search (kd-tree, priority
+// queue) costs several times more per neighbour than this, and the bound
+// is all the clipping needs.
 #ifndef CVT_VORONOI_SITEGRID3D_H
 #define CVT_VORONOI_SITEGRID3D_H
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <array>
-#include <limits>
 #include <vector>
 
 namespace cvt
@@ -34,24 +34,10 @@ public:
   /// The grid cell of a point (clamped to the grid).
   std::array<int, 3> cellOf(const Eigen::Vector3d& p) const;
 
-  /// The levels of cells near a query's cell (see above).
-  int numberOfLevels() const { return static_cast<int>(LevelBegin.size()) - 1; }
-
   /// Calls visit(k) for every slot k (site slotSite(k) at slotPoint(k)) in
-  /// the cells of `level` around `cell`.
+  /// the cells within Chebyshev distance r of `cell`.
   template <typename Visit>
-  void forEachInLevel(const std::array<int, 3>& cell, int level, Visit&& visit) const;
-
-  /// A lower bound on |x_j - p| for every site j outside levels 0..level
-  /// (p in the query's cell).
-  double levelBound(int level) const
-  {
-    // Less a hair: the cell a site was sorted into was found in rounding.
-    return LevelBoundInCells[level] * Spacing * (1.0 - 1e-9);
-  }
-
-  /// The first ring beyond the levels (their Chebyshev reach plus one).
-  static constexpr int FirstRingAfterLevels = 5;
+  void forEachInBlock(const std::array<int, 3>& cell, int r, Visit&& visit) const;
 
   /// Calls visit(k) for every slot k in the cells at Chebyshev
   /// distance exactly r from `cell`. Returns false when the ring lies wholly
@@ -76,62 +62,36 @@ private:
   Eigen::Vector3d Lower = Eigen::Vector3d::Zero();
   double Spacing = 1.0;
   std::array<int, 3> Size = { 1, 1, 1 };
-  // Empty cells around the grid, as many as the levels reach (or none, if
-  // they would outnumber the grid's cells by far, as for a line of sites):
-  // then every level's cells are visited by flat index steps, without a
-  // bounds check (most cells of a small grid are near its boundary).
-  int Pad = 0;
-  std::array<int, 3> Stored = { 1, 1, 1 }; // Size + 2 Pad
   std::vector<int> CellStart; // sites of cell c: [CellStart[c], CellStart[c + 1]) of Order
   std::vector<int> Order, BlockOrder;
   std::vector<Eigen::Vector3d> Points; // Points[k]: the position of site Order[k]
-  // The offsets within Chebyshev distance FirstRingAfterLevels - 1, level
-  // by level (level l: [LevelBegin[l], LevelBegin[l + 1])), and the bounds.
-  std::vector<std::array<int, 3>> Offsets;
-  std::vector<int> OffsetSteps; // the offsets as steps of the flat cell index
-  std::vector<int> LevelBegin;
-  std::vector<double> LevelBoundInCells;
   std::vector<int> SiteCell, NextSlot; // build()'s counting sort, kept to avoid allocations
 
-  void buildLevels();
+  int index(int x, int y, int z) const { return (z * Size[1] + y) * Size[0] + x; }
 
-  int index(int x, int y, int z) const
+  // The slots of the cells x0..x1 of row (y, z), inside the grid.
+  template <typename Visit>
+  void visitRow(int x0, int x1, int y, int z, Visit& visit) const
   {
-    return ((z + Pad) * Stored[1] + y + Pad) * Stored[0] + x + Pad;
+    const int end = CellStart[index(x1, y, z) + 1];
+    for (int k = CellStart[index(x0, y, z)]; k < end; ++k)
+    {
+      visit(k);
+    }
   }
 };
 
 template <typename Visit>
-void SiteGrid3D::forEachInLevel(const std::array<int, 3>& cell, int level, Visit&& visit) const
+void SiteGrid3D::forEachInBlock(const std::array<int, 3>& cell, int r, Visit&& visit) const
 {
-  const int reach = FirstRingAfterLevels - 1 - Pad;
-  if (cell[0] >= reach && cell[1] >= reach && cell[2] >= reach && cell[0] + reach < Size[0] &&
-    cell[1] + reach < Size[1] && cell[2] + reach < Size[2])
+  const int z0 = std::max(cell[2] - r, 0), z1 = std::min(cell[2] + r, Size[2] - 1);
+  const int y0 = std::max(cell[1] - r, 0), y1 = std::min(cell[1] + r, Size[1] - 1);
+  const int x0 = std::max(cell[0] - r, 0), x1 = std::min(cell[0] + r, Size[0] - 1);
+  for (int z = z0; z <= z1; ++z)
   {
-    // Every cell of every level inside the grid or its padding: by flat
-    // index steps.
-    const int home = index(cell[0], cell[1], cell[2]);
-    for (int o = LevelBegin[level]; o < LevelBegin[level + 1]; ++o)
+    for (int y = y0; y <= y1; ++y)
     {
-      const int c = home + OffsetSteps[o];
-      for (int k = CellStart[c]; k < CellStart[c + 1]; ++k)
-      {
-        visit(k);
-      }
-    }
-    return;
-  }
-  for (int o = LevelBegin[level]; o < LevelBegin[level + 1]; ++o)
-  {
-    const int x = cell[0] + Offsets[o][0], y = cell[1] + Offsets[o][1], z = cell[2] + Offsets[o][2];
-    if (x < 0 || y < 0 || z < 0 || x >= Size[0] || y >= Size[1] || z >= Size[2])
-    {
-      continue;
-    }
-    const int c = index(x, y, z);
-    for (int k = CellStart[c]; k < CellStart[c + 1]; ++k)
-    {
-      visit(k);
+      visitRow(x0, x1, y, z, visit);
     }
   }
 }
@@ -151,14 +111,6 @@ bool SiteGrid3D::forEachInRing(const std::array<int, 3>& cell, int r, Visit&& vi
   {
     return false;
   }
-  const auto visitCell = [&](int x, int y, int z)
-  {
-    const int c = index(x, y, z);
-    for (int k = CellStart[c]; k < CellStart[c + 1]; ++k)
-    {
-      visit(k);
-    }
-  };
   const int z0 = std::max(lo[2], 0), z1 = std::min(hi[2], Size[2] - 1);
   const int y0 = std::max(lo[1], 0), y1 = std::min(hi[1], Size[1] - 1);
   const int x0 = std::max(lo[0], 0), x1 = std::min(hi[0], Size[0] - 1);
@@ -169,20 +121,17 @@ bool SiteGrid3D::forEachInRing(const std::array<int, 3>& cell, int r, Visit&& vi
     {
       if (zFace || y == lo[1] || y == hi[1])
       {
-        for (int x = x0; x <= x1; ++x)
-        {
-          visitCell(x, y, z); // a whole row of the ring's shell
-        }
+        visitRow(x0, x1, y, z, visit); // a whole row of the ring's shell
       }
       else
       {
         if (lo[0] >= 0)
         {
-          visitCell(lo[0], y, z);
+          visitRow(lo[0], lo[0], y, z, visit);
         }
         if (hi[0] < Size[0] && r > 0)
         {
-          visitCell(hi[0], y, z);
+          visitRow(hi[0], hi[0], y, z, visit);
         }
       }
     }
