@@ -94,6 +94,28 @@ double squaredRadiusSSE2(const SignPassInput& in)
 #endif
 
 #ifdef CVT_CONVEXCELL_AVX
+// For each 4-bit mask, the positions of its set bits (then padding).
+struct BitPositionTable
+{
+  std::array<std::array<int, 4>, 16> Positions{};
+  BitPositionTable()
+  {
+    for (int mask = 0; mask < 16; ++mask)
+    {
+      int n = 0;
+      for (int b = 0; b < 4; ++b)
+      {
+        if (mask & (1 << b))
+        {
+          Positions[mask][n++] = b;
+        }
+      }
+    }
+  }
+  const std::array<int, 4>& operator[](int mask) const { return Positions[mask]; }
+};
+const BitPositionTable BitPositions;
+
 // AVX without FMA: a fused multiply-add would round differently from the
 // SSE2 path.
 __attribute__((target("avx"))) int signPassAVX(const SignPassInput& in, const double plane[3],
@@ -111,11 +133,16 @@ __attribute__((target("avx"))) int signPassAVX(const SignPassInput& in, const do
                       _mm256_mul_pd(vz, _mm256_loadu_pd(in.Z + t))),
         vh);
     _mm256_storeu_pd(side + t, d);
-    int beyond = _mm256_movemask_pd(_mm256_cmp_pd(d, vs, _CMP_GT_OQ));
-    while (beyond != 0)
+    const int beyond = _mm256_movemask_pd(_mm256_cmp_pd(d, vs, _CMP_GT_OQ));
+    if (beyond != 0)
     {
-      conflicts[count++] = t + __builtin_ctz(static_cast<unsigned>(beyond));
-      beyond &= beyond - 1;
+      // The set bits' positions, by table: no loop to mispredict.
+      const auto& at = BitPositions[beyond];
+      conflicts[count] = t + at[0];
+      conflicts[count + 1] = t + at[1];
+      conflicts[count + 2] = t + at[2];
+      conflicts[count + 3] = t + at[3];
+      count += __builtin_popcount(static_cast<unsigned>(beyond));
     }
   }
   return count;
@@ -211,7 +238,7 @@ void ConvexCell::setBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, in
   Y.resize(8);
   Z.resize(8);
   Side.resize(8);
-  Conflicts.resize(8);
+  Conflicts.resize(8 + 4); // the sign pass writes four at a time
   for (int c = 0; c < 8; ++c)
   {
     Triangles[c].Planes = box.Planes[c];
@@ -255,7 +282,7 @@ int ConvexCell::newSlot()
     Y.resize(slots, NAN);
     Z.resize(slots, NAN);
     Side.resize(slots);
-    Conflicts.resize(slots);
+    Conflicts.resize(slots + 4);
   }
   return static_cast<int>(Triangles.size()) - 1;
 }
@@ -347,7 +374,7 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
       Triangles[created].Planes = { a, b, plane };
       Triangles[created].Neighbors = { u, -1, -1 };
       auto& back = Triangles[u].Neighbors;
-      (back[0] == t ? back[0] : back[1] == t ? back[1] : back[2]) = created;
+      back[indexOf(back, t)] = created;
       // A vertex snapped onto the plane (0 < side <= snap) counts as on it.
       const double lambda = Side[t] / (Side[t] - std::min(Side[u], 0.0));
       X[created] = X[t] + lambda * (X[u] - X[t]);

@@ -93,6 +93,8 @@ private:
   std::vector<char> FaceDone;
 
   int newSlot();
+  // Where v is in a (which holds it), without a branch to mispredict.
+  static int indexOf(const std::array<int, 3>& a, int v) { return (a[1] == v) + 2 * (a[2] == v); }
   Eigen::Vector3d point(int t) const { return Eigen::Vector3d(X[t], Y[t], Z[t]); }
 };
 
@@ -124,7 +126,7 @@ void ConvexCell::forEachFanTriangle(TriangleFunction&& triangle)
       for (int steps = 0; steps <= Alive; ++steps)
       {
         const auto& planes = Triangles[u].Planes;
-        const int corner = planes[0] == p ? 0 : planes[1] == p ? 1 : 2;
+        const int corner = indexOf(planes, p);
         const int next = Triangles[u].Neighbors[previous[corner]];
         if (next == t)
         {
