@@ -283,8 +283,8 @@ struct ClippedVoronoi3D::Impl
       const double rho = Rho.constantValue();
       double mass = 0.0, second = 0.0;
       Eigen::Vector3d first = Eigen::Vector3d::Zero();
-      cell.forEachFanTriangle(
-        [&](int, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
+      cell.forEachEdgeTriangle(
+        [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
         {
           const double volume = a.dot(b.cross(c));
           const Eigen::Vector3d sum = a + b + c;

@@ -234,11 +234,16 @@ void ConvexCell::setBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, in
 {
   static const BoxTriangles box;
   Triangles.resize(8);
-  X.resize(8);
-  Y.resize(8);
-  Z.resize(8);
-  Side.resize(8);
-  Conflicts.resize(8 + 4); // the sign pass writes four at a time
+  if (X.size() < 8)
+  {
+    reserveSlots(8);
+  }
+  // The previous cell's slots beyond the box's are free again: NaN.
+  for (int t = 8; t < Slots; ++t)
+  {
+    X[t] = Y[t] = Z[t] = NAN;
+  }
+  Slots = 8;
   for (int c = 0; c < 8; ++c)
   {
     Triangles[c].Planes = box.Planes[c];
@@ -248,6 +253,13 @@ void ConvexCell::setBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, in
     Z[c] = c & 4 ? hi.z() : lo.z();
   }
   Labels.assign(6, label);
+  Feet.resize(6);
+  for (int a = 0; a < 3; ++a)
+  {
+    Feet[2 * a] = Feet[2 * a + 1] = Eigen::Vector3d::Zero();
+    Feet[2 * a][a] = lo[a];
+    Feet[2 * a + 1][a] = hi[a];
+  }
   FreeSlots.clear();
   Alive = 8;
 }
@@ -274,22 +286,29 @@ int ConvexCell::newSlot()
     return t;
   }
   Triangles.emplace_back();
-  if (Triangles.size() > X.size())
+  if (static_cast<int>(Triangles.size()) > Slots)
   {
-    // A block of four more slots, NaN until used (the sign pass's width).
-    const std::size_t slots = X.size() + 4;
-    X.resize(slots, NAN);
-    Y.resize(slots, NAN);
-    Z.resize(slots, NAN);
-    Side.resize(slots);
-    Conflicts.resize(slots + 4);
+    Slots += 4; // a block of the sign pass's width, NaN until used
+    if (Slots > static_cast<int>(X.size()))
+    {
+      reserveSlots(2 * Slots);
+    }
   }
   return static_cast<int>(Triangles.size()) - 1;
 }
 
+void ConvexCell::reserveSlots(int slots)
+{
+  X.resize(slots, NAN);
+  Y.resize(slots, NAN);
+  Z.resize(slots, NAN);
+  Side.resize(slots);
+  Conflicts.resize(slots + 4); // the sign pass writes four at a time
+}
+
 double ConvexCell::squaredRadius() const
 {
-  return Kernels.SquaredRadius({ X.data(), Y.data(), Z.data(), static_cast<int>(X.size()) });
+  return Kernels.SquaredRadius({ X.data(), Y.data(), Z.data(), Slots });
 }
 
 void ConvexCell::bounds(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const
@@ -315,7 +334,7 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
   }
   // Most tests end here, with no conflict.
   const double direction[3] = { normal.x(), normal.y(), normal.z() };
-  const int conflicts = Kernels.SignPass({ X.data(), Y.data(), Z.data(), static_cast<int>(X.size()) },
+  const int conflicts = Kernels.SignPass({ X.data(), Y.data(), Z.data(), Slots },
     direction, offset, snap, Side.data(), Conflicts.data());
   if (conflicts == 0)
   {
@@ -334,6 +353,7 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
 
   const int plane = static_cast<int>(Labels.size());
   Labels.push_back(label);
+  Feet.push_back(normal * (offset / normal.squaredNorm()));
   if (StartsAt.size() < Labels.size())
   {
     StartsAt.resize(Labels.size());

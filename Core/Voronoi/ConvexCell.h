@@ -67,6 +67,16 @@ public:
   template <typename TriangleFunction>
   void forEachFanTriangle(TriangleFunction&& triangle);
 
+  /// Calls triangle(f, a, b) for every edge a -> b of every face, taken
+  /// counter-clockwise seen from outside, with f the point of the face's
+  /// plane nearest the origin: the triangles (f, a, b) of a face are a
+  /// signed fan of it (f may lie outside the face), so the tetrahedra
+  /// (0, f, a, b) add up to the cone from the origin, as those of
+  /// forEachFanTriangle do, but without walking round the faces (3 per
+  /// vertex, instead of 2 per vertex less 4).
+  template <typename TriangleFunction>
+  void forEachEdgeTriangle(TriangleFunction&& triangle) const;
+
   /// The mean of the vertices (inside the cell: it is convex).
   Eigen::Vector3d vertexMean() const;
 
@@ -78,9 +88,13 @@ private:
   };
   std::vector<Triangle> Triangles;
   // The vertex of each triangle, by coordinate (a free slot holds NaN, which
-  // no plane test counts as beyond): the sign pass is one branch-free loop.
+  // no plane test counts as beyond): the sign pass is one branch-free loop,
+  // over the first Slots entries (a multiple of four, NaN beyond the
+  // triangles; all entries past Slots are NaN too).
   std::vector<double> X, Y, Z;
+  int Slots = 0;
   std::vector<int> Labels;             // per plane
+  std::vector<Eigen::Vector3d> Feet;   // per plane: the point nearest the origin
   std::vector<int> FreeSlots;
   int Alive = 0;
 
@@ -93,6 +107,7 @@ private:
   std::vector<char> FaceDone;
 
   int newSlot();
+  void reserveSlots(int slots);
   // Where v is in a (which holds it), without a branch to mispredict.
   static int indexOf(const std::array<int, 3>& a, int v) { return (a[1] == v) + 2 * (a[2] == v); }
   Eigen::Vector3d point(int t) const { return Eigen::Vector3d(X[t], Y[t], Z[t]); }
@@ -137,6 +152,25 @@ void ConvexCell::forEachFanTriangle(TriangleFunction&& triangle)
         b = c;
         u = next;
       }
+    }
+  }
+}
+
+template <typename TriangleFunction>
+void ConvexCell::forEachEdgeTriangle(TriangleFunction&& triangle) const
+{
+  // Across edge k of triangle t (planes k, k + 1) lies the next vertex
+  // counter-clockwise round the face of plane k + 1 (see forEachFanTriangle).
+  for (int t = 0; t < static_cast<int>(Triangles.size()); ++t)
+  {
+    if (Triangles[t].Planes[0] < 0)
+    {
+      continue;
+    }
+    const Eigen::Vector3d a = point(t);
+    for (int k = 0; k < 3; ++k)
+    {
+      triangle(Feet[Triangles[t].Planes[k == 2 ? 0 : k + 1]], a, point(Triangles[t].Neighbors[k]));
     }
   }
 }
