@@ -36,15 +36,19 @@ struct Candidate
 class CandidateOrder
 {
 public:
-  void clear() { Count = 0; }
+  /// Empties the list, for at most `sites` candidates.
+  void clear(int sites)
+  {
+    Count = 0;
+    if (static_cast<int>(Gathered.size()) <= sites)
+    {
+      Gathered.resize(sites + 1);
+    }
+  }
 
   /// Adds (d2, slot) if `keep`, branch-free.
   void add(double d2, int slot, bool keep)
   {
-    if (Count == static_cast<int>(Gathered.size()))
-    {
-      Gathered.resize(2 * Gathered.size() + 64);
-    }
     Gathered[Count] = { d2, slot };
     Count += keep;
   }
@@ -162,12 +166,13 @@ struct ClippedVoronoi3D::Impl
     }
   }
 
-  // Cuts cell i (relative to x_i) by the bisectors of its neighbours,
-  // nearest first, and by the domain's face planes within its reach, until
-  // no other site can reach it. `other` receives a coincident site.
-  CellOutcome clipCell(int i, const Eigen::VectorXd& sites, Scratch& s, int& other) const
+  // Cuts the cell of the site in grid slot `self` (relative to the site)
+  // by the bisectors of its neighbours, nearest first, and by the domain's
+  // face planes within its reach, until no other site can reach it.
+  // `other` receives a coincident site.
+  CellOutcome clipCell(int self, Scratch& s, int& other) const
   {
-    const Eigen::Vector3d xi = sites.segment<3>(3 * i);
+    const Eigen::Vector3d xi = Grid.slotPoint(self);
     ConvexCell& cell = s.Cell;
     cell.setBox(Domain.lowerCorner() - xi, Domain.upperCorner() - xi, -1);
     double radius2 = cell.squaredRadius();
@@ -200,13 +205,13 @@ struct ClippedVoronoi3D::Impl
     {
       const double d2 = (Grid.slotPoint(k) - xi).squaredNorm();
       // radius2 only shrinks: the others never cut
-      candidates.add(d2, k, (d2 < 4.0 * radius2) & (Grid.slotSite(k) != i));
+      candidates.add(d2, k, (d2 < 4.0 * radius2) & (k != self));
     };
     // The block of Chebyshev distance 1 (the nearest sites, mostly), then
     // ring after ring.
     for (int r = 1;; ++r)
     {
-      candidates.clear();
+      candidates.clear(Grid.numberOfSites()); // a block or ring holds each site once at most
       bool more = true;
       if (r == 1)
       {
@@ -340,15 +345,15 @@ bool ClippedVoronoi3D::compute(const Eigen::VectorXd& sites, Eigen::VectorXd& ma
   {
     s.Clips = s.Tests = 0;
   }
-  const std::vector<int>& order = d.Grid.siteOrder();
+  const std::vector<int>& order = d.Grid.slotOrder();
   const auto cells = [&](int begin, int end)
   {
     Scratch& s = d.Scratches.local();
     for (int k = begin; k < end && !failed.load(std::memory_order_relaxed); ++k)
     {
-      const int i = order[k];
+      const int i = d.Grid.slotSite(order[k]);
       int other = -1;
-      const CellOutcome outcome = d.clipCell(i, sites, s, other);
+      const CellOutcome outcome = d.clipCell(order[k], s, other);
       if (outcome == CellOutcome::Failed)
       {
         failed = true;

@@ -85,8 +85,10 @@ void SiteGrid3D::build(const Eigen::VectorXd& sites)
             for (int x = bx; x < std::min(bx + block, Size[0]); ++x)
             {
               const int c = index(x, y, z);
-              BlockOrder.insert(BlockOrder.end(), Order.begin() + CellStart[c],
-                Order.begin() + CellStart[c + 1]);
+              for (int k = CellStart[c]; k < CellStart[c + 1]; ++k)
+              {
+                BlockOrder.push_back(k);
+              }
             }
           }
         }

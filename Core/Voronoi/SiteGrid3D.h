@@ -49,13 +49,14 @@ public:
   /// `cell` (p must lie in `cell`); infinity when those rings cover the grid.
   double certifiedDistance(const Eigen::Vector3d& p, const std::array<int, 3>& cell, int r) const;
 
-  /// The sites in blocks of 8^3 cells, cell by cell inside each block: an
-  /// order for visiting them whose neighbourhoods stay in cache (row by row,
-  /// the rings of the next site would span 9 planes of the whole grid).
-  const std::vector<int>& siteOrder() const { return BlockOrder; }
+  /// The slots in blocks of 8^3 cells, cell by cell inside each block: an
+  /// order for visiting the sites whose neighbourhoods stay in cache (row
+  /// by row, the rings of the next site would span 9 planes of the grid).
+  const std::vector<int>& slotOrder() const { return BlockOrder; }
   /// Slot k holds site slotSite(k) at slotPoint(k), cell by cell (read from
   /// the slots, a neighbour's position is near the others' in memory).
   int slotSite(int k) const { return Order[k]; }
+  int numberOfSites() const { return static_cast<int>(Order.size()); }
   const Eigen::Vector3d& slotPoint(int k) const { return Points[k]; }
 
 private:
