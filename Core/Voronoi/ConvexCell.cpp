@@ -373,37 +373,46 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
   // with (their Side stays > snap, so those still to come see them as the
   // conflict zone they were), keeping the slots few: every sign pass runs
   // over all of them.
-  Created.clear();
-  int reused = 0;
+  // First the boundary edges (conflict c, edge k) as 4 c + k, listed
+  // without a branch (whether a neighbour is kept is a coin toss to the
+  // branch predictor), then the new triangles.
+  Boundary.resize(3 * conflicts + 1);
+  int edges = 0;
   for (int c = 0; c < conflicts; ++c)
   {
+    const auto& across = Triangles[Conflicts[c]].Neighbors;
+    Boundary[edges] = 4 * c;
+    edges += !(Side[across[0]] > snap);
+    Boundary[edges] = 4 * c + 1;
+    edges += !(Side[across[1]] > snap);
+    Boundary[edges] = 4 * c + 2;
+    edges += !(Side[across[2]] > snap);
+  }
+  Created.clear();
+  int reused = 0;
+  for (int e = 0; e < edges; ++e)
+  {
+    const int c = Boundary[e] >> 2, k = Boundary[e] & 3;
     const int t = Conflicts[c];
-    for (int k = 0; k < 3; ++k)
+    const int u = Triangles[t].Neighbors[k];
+    const int a = Triangles[t].Planes[k], b = Triangles[t].Planes[NextCorner[k]];
+    if (StartStamp[a] == Round)
     {
-      const int u = Triangles[t].Neighbors[k];
-      if (Side[u] > snap)
-      {
-        continue;
-      }
-      const int a = Triangles[t].Planes[k], b = Triangles[t].Planes[NextCorner[k]];
-      if (StartStamp[a] == Round)
-      {
-        return ClipResult::Failed; // the zone's boundary passes a plane twice: not a disk
-      }
-      const int created = reused < c ? Conflicts[reused++] : newSlot();
-      Triangles[created].Planes = { a, b, plane };
-      Triangles[created].Neighbors = { u, -1, -1 };
-      auto& back = Triangles[u].Neighbors;
-      back[indexOf(back, t)] = created;
-      // A vertex snapped onto the plane (0 < side <= snap) counts as on it.
-      const double lambda = Side[t] / (Side[t] - std::min(Side[u], 0.0));
-      X[created] = X[t] + lambda * (X[u] - X[t]);
-      Y[created] = Y[t] + lambda * (Y[u] - Y[t]);
-      Z[created] = Z[t] + lambda * (Z[u] - Z[t]);
-      StartStamp[a] = Round;
-      StartsAt[a] = created;
-      Created.push_back(created);
+      return ClipResult::Failed; // the zone's boundary passes a plane twice: not a disk
     }
+    const int created = reused < c ? Conflicts[reused++] : newSlot();
+    Triangles[created].Planes = { a, b, plane };
+    Triangles[created].Neighbors = { u, -1, -1 };
+    auto& back = Triangles[u].Neighbors;
+    back[indexOf(back, t)] = created;
+    // A vertex snapped onto the plane (0 < side <= snap) counts as on it.
+    const double lambda = Side[t] / (Side[t] - std::min(Side[u], 0.0));
+    X[created] = X[t] + lambda * (X[u] - X[t]);
+    Y[created] = Y[t] + lambda * (Y[u] - Y[t]);
+    Z[created] = Z[t] + lambda * (Z[u] - Z[t]);
+    StartStamp[a] = Round;
+    StartsAt[a] = created;
+    Created.push_back(created);
   }
   if (Created.empty())
   {
