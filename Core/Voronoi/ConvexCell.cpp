@@ -115,6 +115,7 @@ struct BitPositionTable
   const std::array<int, 4>& operator[](int mask) const { return Positions[mask]; }
 };
 const BitPositionTable BitPositions;
+constexpr int BitCounts[16] = { 0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4 };
 
 // AVX without FMA: a fused multiply-add would round differently from the
 // SSE2 path.
@@ -134,16 +135,13 @@ __attribute__((target("avx"))) int signPassAVX(const SignPassInput& in, const do
         vh);
     _mm256_storeu_pd(side + t, d);
     const int beyond = _mm256_movemask_pd(_mm256_cmp_pd(d, vs, _CMP_GT_OQ));
-    if (beyond != 0)
-    {
-      // The set bits' positions, by table: no loop to mispredict.
-      const auto& at = BitPositions[beyond];
-      conflicts[count] = t + at[0];
-      conflicts[count + 1] = t + at[1];
-      conflicts[count + 2] = t + at[2];
-      conflicts[count + 3] = t + at[3];
-      count += __builtin_popcount(static_cast<unsigned>(beyond));
-    }
+    // The set bits' positions, by table: no branch to mispredict.
+    const auto& at = BitPositions[beyond];
+    conflicts[count] = t + at[0];
+    conflicts[count + 1] = t + at[1];
+    conflicts[count + 2] = t + at[2];
+    conflicts[count + 3] = t + at[3];
+    count += BitCounts[beyond];
   }
   return count;
 }
