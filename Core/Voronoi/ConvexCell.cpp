@@ -386,8 +386,7 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
     Boundary[edges] = 4 * c + 2;
     edges += !(Side[across[2]] > snap);
   }
-  Created.clear();
-  int reused = 0;
+  int reused = 0, first = -1, created = 0;
   for (int e = 0; e < edges; ++e)
   {
     const int c = Boundary[e] >> 2, k = Boundary[e] & 3;
@@ -398,29 +397,32 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
     {
       return ClipResult::Failed; // the zone's boundary passes a plane twice: not a disk
     }
-    const int created = reused < c ? Conflicts[reused++] : newSlot();
-    Triangles[created].Planes = { a, b, plane };
-    Triangles[created].Neighbors = { u, -1, -1 };
+    const int n = reused < c ? Conflicts[reused++] : newSlot();
+    Triangles[n].Planes = { a, b, plane };
+    Triangles[n].Neighbors = { u, -1, -1 };
     auto& back = Triangles[u].Neighbors;
-    back[indexOf(back, t)] = created;
+    back[indexOf(back, t)] = n;
     // A vertex snapped onto the plane (0 < side <= snap) counts as on it.
     const double lambda = Side[t] / (Side[t] - std::min(Side[u], 0.0));
-    X[created] = X[t] + lambda * (X[u] - X[t]);
-    Y[created] = Y[t] + lambda * (Y[u] - Y[t]);
-    Z[created] = Z[t] + lambda * (Z[u] - Z[t]);
+    X[n] = X[t] + lambda * (X[u] - X[t]);
+    Y[n] = Y[t] + lambda * (Y[u] - Y[t]);
+    Z[n] = Z[t] + lambda * (Z[u] - Z[t]);
     StartStamp[a] = Round;
-    StartsAt[a] = created;
-    Created.push_back(created);
+    StartsAt[a] = n;
+    first = created++ == 0 ? n : first;
   }
-  if (Created.empty())
+  if (created == 0)
   {
     return ClipResult::Failed; // no boundary: the triangles do not form one sphere
   }
-  // Link the fan: (a, b, plane) meets the new triangle starting at b across
-  // (b, plane). Ends must be distinct too, and the fan one cycle.
-  for (int created : Created)
+  // Link the fan, walking it from the first new triangle: (a, b, plane)
+  // meets the new triangle starting at b across (b, plane). Each must have
+  // one, none may be reached twice, and the walk must close after all of
+  // them: one cycle, the zone a disk.
+  int u = first, steps = 0;
+  do
   {
-    const int b = Triangles[created].Planes[1];
+    const int b = Triangles[u].Planes[1];
     if (StartStamp[b] != Round)
     {
       return ClipResult::Failed;
@@ -430,15 +432,11 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
     {
       return ClipResult::Failed;
     }
-    Triangles[created].Neighbors[1] = next;
-    Triangles[next].Neighbors[2] = created;
-  }
-  std::size_t cycle = 1;
-  for (int u = Triangles[Created[0]].Neighbors[1]; u != Created[0]; u = Triangles[u].Neighbors[1])
-  {
-    ++cycle;
-  }
-  if (cycle != Created.size())
+    Triangles[u].Neighbors[1] = next;
+    Triangles[next].Neighbors[2] = u;
+    u = next;
+  } while (++steps < created && u != first);
+  if (u != first || steps != created)
   {
     return ClipResult::Failed;
   }
@@ -449,7 +447,7 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
     X[t] = Y[t] = Z[t] = NAN;
     FreeSlots.push_back(t);
   }
-  Alive += static_cast<int>(Created.size()) - conflicts;
+  Alive += created - conflicts;
   return ClipResult::Clipped;
 }
 

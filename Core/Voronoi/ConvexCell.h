@@ -100,7 +100,7 @@ private:
 
   // Scratch, kept between calls.
   std::vector<double> Side;          // n . x - h per triangle
-  std::vector<int> Conflicts, Boundary, Created;
+  std::vector<int> Conflicts, Boundary;
   std::vector<int> StartsAt;         // per plane: the new triangle whose cut edge starts there
   std::vector<unsigned> StartStamp;  // StartsAt[p] is valid where StartStamp[p] == Round
   unsigned Round = 0;
