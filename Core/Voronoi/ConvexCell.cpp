@@ -169,14 +169,18 @@ struct SignPassKernels
     signPassPortable;
   double (*SquaredRadius)(const SignPassInput&) = squaredRadiusPortable;
 
-  SignPassKernels()
+  explicit SignPassKernels(ConvexCell::Simd simd)
   {
+    if (simd == ConvexCell::Simd::Portable)
+    {
+      return;
+    }
 #ifdef __SSE2__
     SignPass = signPassSSE2;
     SquaredRadius = squaredRadiusSSE2;
 #endif
 #ifdef CVT_CONVEXCELL_AVX
-    if (__builtin_cpu_supports("avx"))
+    if (simd == ConvexCell::Simd::Widest && __builtin_cpu_supports("avx"))
     {
       SignPass = signPassAVX;
       SquaredRadius = squaredRadiusAVX;
@@ -185,7 +189,7 @@ struct SignPassKernels
   }
 };
 
-const SignPassKernels Kernels;
+SignPassKernels Kernels(ConvexCell::Simd::Widest);
 
 // The dual of a box: its 8 corners as triangles of the planes 2a + s
 // (axis a, s = 1 for the upper side), counter-clockwise seen from outside
@@ -227,6 +231,11 @@ struct BoxTriangles
 };
 
 } // namespace
+
+void ConvexCell::selectSimd(Simd simd)
+{
+  Kernels = SignPassKernels(simd);
+}
 
 void ConvexCell::setBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int label)
 {

@@ -54,6 +54,18 @@ public:
 
   bool empty() const { return Alive == 0; }
 
+  /// The kernels of the sign pass and the radius: the widest the processor
+  /// has (AVX, else SSE2; the default), or for tests a narrower one. All
+  /// give bit-identical results (the same operations in the same order).
+  /// Not while any cell is being clipped.
+  enum class Simd
+  {
+    Portable,
+    SSE2,
+    Widest
+  };
+  static void selectSimd(Simd simd);
+
   /// max |v|^2 over the vertices v.
   double squaredRadius() const;
   /// The vertices' bounding box.

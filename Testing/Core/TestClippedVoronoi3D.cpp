@@ -4,9 +4,9 @@
 // (CGAL triangulation, exact predicates) for random sites, sites outside the
 // domain, a non-box convex domain with a density function, few and flat
 // site sets; the exact CVT of a k^3 grid (co-spherical: every cut passes
-// through vertices); determinism across thread counts; bad inputs; and
-// RestrictedVoronoi3D's choice between the two paths (when it clips, when
-// it keeps the triangulation).
+// through vertices); determinism across thread counts and SIMD kernels;
+// bad inputs; and RestrictedVoronoi3D's choice between the two paths (when
+// it clips, when it keeps the triangulation).
 #include "Common/Errors.h"
 #include "Sampling/RandomSitesInVolume.h"
 #include "Voronoi/ClippedVoronoi3D.h"
@@ -57,6 +57,22 @@ std::pair<double, Point3> moments(ConvexCell& cell)
       const double tet = a.dot(b.cross(c)) / 6.0;
       volume += tet;
       first += tet * (a + b + c) / 4.0;
+    });
+  return { volume, first };
+}
+
+// The same by forEachEdgeTriangle: the tetrahedra (0, f, a, b) over the
+// faces' edges, f the point of the face's plane nearest the origin.
+std::pair<double, Point3> edgeMoments(const ConvexCell& cell)
+{
+  double volume = 0.0;
+  Point3 first = Point3::Zero();
+  cell.forEachEdgeTriangle(
+    [&](const Eigen::Vector3d& f, const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+    {
+      const double tet = f.dot(a.cross(b)) / 6.0;
+      volume += tet;
+      first += tet * (f + a + b) / 4.0;
     });
   return { volume, first };
 }
@@ -125,6 +141,9 @@ TEST(ConvexCell, MatchesConvexPolytopeUnderRandomCuts)
     }
     const auto [volume, first] = moments(cell);
     EXPECT_NEAR(volume, polytope.volume(), 1e-13);
+    const auto [edgeVolume, edgeFirst] = edgeMoments(cell);
+    EXPECT_NEAR(edgeVolume, volume, 1e-13);
+    EXPECT_LT((edgeFirst - first).norm(), 1e-13);
     // The polytope's vertices are the cell's (without repeats): same box.
     Eigen::Vector3d lo, hi, plo, phi;
     cell.bounds(lo, hi);
@@ -151,8 +170,12 @@ TEST(ConvexCell, DegenerateCutsThroughVerticesAndEdges)
   EXPECT_EQ(cell.clip(Point3(0, 0, 1), 0.0, 3), ConvexCell::ClipResult::Clipped);
   EXPECT_NEAR(moments(cell).first, 1.0, 1e-14);
   const auto [volume, first] = moments(cell);
-  // The quarter-prism x <= -|y|, z <= 0: centroid (-2/3, 0, -1/2).
+  // The quarter-prism x <= -|y|, z <= 0: centroid (-2/3, 0, -1/2). Its
+  // faces through the origin have their foot there: zero tetrahedra.
   EXPECT_LT((first / volume - Point3(-2.0 / 3.0, 0.0, -0.5)).norm(), 1e-14);
+  const auto [edgeVolume, edgeFirst] = edgeMoments(cell);
+  EXPECT_NEAR(edgeVolume, 1.0, 1e-14);
+  EXPECT_LT((edgeFirst / edgeVolume - Point3(-2.0 / 3.0, 0.0, -0.5)).norm(), 1e-14);
   EXPECT_EQ(cell.clip(Point3(1, 0, 0), -2.0, 4), ConvexCell::ClipResult::Empty);
   EXPECT_TRUE(cell.empty());
 }
@@ -255,6 +278,27 @@ TEST(ClippedVoronoi3D, DeterministicAcrossThreadCounts)
   EXPECT_EQ(one.Masses, two.Masses);
   EXPECT_EQ(one.First, two.First);
   EXPECT_EQ(one.Energies, two.Energies);
+}
+
+TEST(ClippedVoronoi3D, EverySimdKernelGivesTheSameBits)
+{
+  // Random sites, and a grid (every cut through vertices: the snap
+  // decides), with the widest kernels, SSE2 and plain C++.
+  const auto domain = cubeDomain();
+  for (const Eigen::VectorXd& x :
+    { Eigen::VectorXd(cvt::randomSitesInVolume(domain, Density(), 700, 9)), cubeGridSites(6, 0.0, 1.0) })
+  {
+    const Diagram widest = clipped(domain, Density(), x);
+    for (ConvexCell::Simd simd : { ConvexCell::Simd::SSE2, ConvexCell::Simd::Portable })
+    {
+      ConvexCell::selectSimd(simd);
+      const Diagram narrow = clipped(domain, Density(), x);
+      EXPECT_TRUE(narrow.Masses == widest.Masses);
+      EXPECT_TRUE(narrow.First == widest.First);
+      EXPECT_TRUE(narrow.Energies == widest.Energies);
+    }
+    ConvexCell::selectSimd(ConvexCell::Simd::Widest);
+  }
 }
 
 TEST(ClippedVoronoi3D, BadInputs)
