@@ -22,7 +22,9 @@
 // non-convex domains keep the Delaunay path (exact CGAL predicates).
 //
 // Moments per cell (about x_i): constant rho in closed form over the cone
-// from the site (signed volumes: exact even for a site outside its cell),
+// from the site, by the faces' edge triangles (ConvexCell::
+// forEachEdgeTriangle; signed volumes: exact even for a site outside its
+// cell),
 // a density function by the degree-5 rule over the fan from the cell's
 // vertex mean. Rounding can make a cut inconsistent (ConvexCell::clip
 // fails): compute() then reports failure and the caller takes the Delaunay

@@ -33,7 +33,7 @@
 // bisectors of its nearest neighbours (ClippedVoronoi3D), which costs the
 // same whether or not the combinatorics changed since the last call. The
 // triangulation is cheaper where it can be kept or repaired (near
-// convergence; at 2000 sites 4-6 ms against 10-15 ms, BENCHMARKS.md) and
+// convergence; at 2000 sites 4-6 ms against 7-9 ms, BENCHMARKS.md) and
 // dearer where it must be rebuilt (16 ms: every step of an optimisation
 // from random sites). So evaluations clip, and every so often try the
 // triangulation (two evaluations: one to bring it up to date, one to see
