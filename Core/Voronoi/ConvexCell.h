@@ -17,6 +17,12 @@
 // grown: this is what makes it cheaper than ConvexPolytope, which keeps
 // face cycles (for output and for the Hessian's face integrals).
 //
+// The loops over all vertices (the sign pass of a clip, the radius) are
+// SIMD kernels (ConvexCellKernels); the rest avoids branches whose outcome
+// is a coin toss to the processor (whether a neighbour is kept, where an
+// index is among three): at 2000 random sites mispredicted branches, not
+// instructions, were half the cost (BENCHMARKS.md).
+//
 // Signs are evaluated in floating point; should rounding make a conflict
 // zone that is not a disk, clip() says so (Failed) and leaves the cell
 // unusable: the caller recomputes that cell with ConvexPolytope. Written by
@@ -54,18 +60,6 @@ public:
 
   bool empty() const { return Alive == 0; }
 
-  /// The kernels of the sign pass and the radius: the widest the processor
-  /// has (AVX, else SSE2; the default), or for tests a narrower one. All
-  /// give bit-identical results (the same operations in the same order).
-  /// Not while any cell is being clipped.
-  enum class Simd
-  {
-    Portable,
-    SSE2,
-    Widest
-  };
-  static void selectSimd(Simd simd);
-
   /// max |v|^2 over the vertices v.
   double squaredRadius() const;
   /// The vertices' bounding box.
@@ -100,9 +94,9 @@ private:
   };
   std::vector<Triangle> Triangles;
   // The vertex of each triangle, by coordinate (a free slot holds NaN, which
-  // no plane test counts as beyond): the sign pass is one branch-free loop,
-  // over the first Slots entries (a multiple of four, NaN beyond the
-  // triangles; all entries past Slots are NaN too).
+  // no plane test counts as beyond): the kernels run over the first Slots
+  // entries (a multiple of four, NaN beyond the triangles; all entries past
+  // Slots are NaN too).
   std::vector<double> X, Y, Z;
   int Slots = 0;
   std::vector<int> Labels;             // per plane

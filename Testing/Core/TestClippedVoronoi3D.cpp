@@ -11,6 +11,7 @@
 #include "Sampling/RandomSitesInVolume.h"
 #include "Voronoi/ClippedVoronoi3D.h"
 #include "Voronoi/ConvexCell.h"
+#include "Voronoi/ConvexCellKernels.h"
 #include "Voronoi/ConvexPolytope.h"
 #include "Voronoi/RestrictedVoronoi3D.h"
 
@@ -289,15 +290,15 @@ TEST(ClippedVoronoi3D, EverySimdKernelGivesTheSameBits)
     { Eigen::VectorXd(cvt::randomSitesInVolume(domain, Density(), 700, 9)), cubeGridSites(6, 0.0, 1.0) })
   {
     const Diagram widest = clipped(domain, Density(), x);
-    for (ConvexCell::Simd simd : { ConvexCell::Simd::SSE2, ConvexCell::Simd::Portable })
+    for (cvt::CellSimd simd : { cvt::CellSimd::SSE2, cvt::CellSimd::Portable })
     {
-      ConvexCell::selectSimd(simd);
+      cvt::selectCellSimd(simd);
       const Diagram narrow = clipped(domain, Density(), x);
       EXPECT_TRUE(narrow.Masses == widest.Masses);
       EXPECT_TRUE(narrow.First == widest.First);
       EXPECT_TRUE(narrow.Energies == widest.Energies);
     }
-    ConvexCell::selectSimd(ConvexCell::Simd::Widest);
+    cvt::selectCellSimd(cvt::CellSimd::Widest);
   }
 }
 
