@@ -211,7 +211,7 @@ struct ClippedVoronoi3D::Impl
     // ring after ring.
     for (int r = 1;; ++r)
     {
-      candidates.clear(Grid.numberOfSites()); // a block or ring holds each site once at most
+      candidates.clear(r == 1 ? Grid.mostInBlock(1) : Grid.mostInRing(r));
       bool more = true;
       if (r == 1)
       {

@@ -230,7 +230,7 @@ struct RestrictedVoronoi3D::Impl
 
   Delaunay3D Triangulation;
   bool TriangulationCurrent = false; // of Sites
-  std::unique_ptr<ClippedVoronoi3D> Clipper; // convex mode, rho not piecewise-linear
+  std::unique_ptr<ClippedVoronoi3D> Clipper; // convex mode, rho constant
   bool NeighborClipping = true;
   // Evaluations left to clip before the triangulation is tried again, and
   // how many that was last time (doubled, up to 64, while tries rebuild).
@@ -281,7 +281,14 @@ struct RestrictedVoronoi3D::Impl
     ConvexMode = domain.isConvex() && density.kind() != Density::Kind::PiecewiseLinear;
     if (ConvexMode)
     {
-      Clipper = std::make_unique<ClippedVoronoi3D>(domain, density);
+      // Constant rho only: with a density function the two paths integrate
+      // by quadrature over different tetrahedra, which differ by the rule's
+      // error (1e-4 of the energy for a steep Gaussian at 2000 sites), and
+      // an optimizer must not see the energy jump as the path changes.
+      if (density.kind() == Density::Kind::Constant)
+      {
+        Clipper = std::make_unique<ClippedVoronoi3D>(domain, density);
+      }
       // The box cut by the distinct face planes: one face per plane (the
       // boundary triangles of one flat side would give coplanar faces).
       const Eigen::Vector3d margin = Eigen::Vector3d::Constant(0.01 * Scale);

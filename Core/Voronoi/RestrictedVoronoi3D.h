@@ -28,10 +28,13 @@
 // Cells are computed in parallel (TBB) into per-site slots; sums run in site
 // order, so results do not depend on the number of threads.
 //
-// In a convex domain (rho constant or a function), an evaluation without
-// the Hessian can skip the triangulation: each cell clipped from the
-// bisectors of its nearest neighbours (ClippedVoronoi3D), which costs the
-// same whether or not the combinatorics changed since the last call. The
+// In a convex domain with constant rho, an evaluation without the Hessian
+// can skip the triangulation: each cell clipped from the bisectors of its
+// nearest neighbours (ClippedVoronoi3D), which costs the same whether or
+// not the combinatorics changed since the last call. (Not with a density
+// function: the two paths' quadratures, over different tetrahedra, differ
+// by the rule's error, and the energy must not jump when the path
+// changes.) The
 // triangulation is cheaper where it can be kept or repaired (near
 // convergence; at 2000 sites 4-6 ms against 7-9 ms, BENCHMARKS.md) and
 // dearer where it must be rebuilt (16 ms: every step of an optimisation

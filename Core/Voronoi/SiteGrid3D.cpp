@@ -55,8 +55,10 @@ void SiteGrid3D::build(const Eigen::VectorXd& sites)
     cellOfSite[i] = index(c[0], c[1], c[2]);
     ++CellStart[cellOfSite[i] + 1];
   }
+  MostInCell = 0;
   for (int c = 0; c < total; ++c)
   {
+    MostInCell = std::max(MostInCell, CellStart[c + 1]);
     CellStart[c + 1] += CellStart[c];
   }
   Order.resize(n);

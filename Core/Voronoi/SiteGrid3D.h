@@ -56,7 +56,11 @@ public:
   /// Slot k holds site slotSite(k) at slotPoint(k), cell by cell (read from
   /// the slots, a neighbour's position is near the others' in memory).
   int slotSite(int k) const { return Order[k]; }
-  int numberOfSites() const { return static_cast<int>(Order.size()); }
+  /// Bounds on the sites a block (forEachInBlock) or a ring
+  /// (forEachInRing) of radius r holds: its cells times the most in a cell,
+  /// and at most all sites. For sizing a scan's buffer.
+  int mostInBlock(int r) const { return boundedCount(cube(2 * r + 1)); }
+  int mostInRing(int r) const { return boundedCount(cube(2 * r + 1) - (r > 0 ? cube(2 * r - 1) : 0)); }
   const Eigen::Vector3d& slotPoint(int k) const { return Points[k]; }
 
 private:
@@ -67,6 +71,13 @@ private:
   std::vector<int> Order, BlockOrder;
   std::vector<Eigen::Vector3d> Points; // Points[k]: the position of site Order[k]
   std::vector<int> SiteCell, NextSlot; // build()'s counting sort, kept to avoid allocations
+  int MostInCell = 0;                  // the most sites in one cell
+
+  static long long cube(long long k) { return k * k * k; }
+  int boundedCount(long long cells) const
+  {
+    return static_cast<int>(std::min<long long>(cells * MostInCell, static_cast<long long>(Order.size())));
+  }
 
   int index(int x, int y, int z) const { return (z * Size[1] + y) * Size[0] + x; }
 

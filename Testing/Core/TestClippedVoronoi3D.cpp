@@ -194,6 +194,21 @@ TEST(ClippedVoronoi3D, MatchesTheDelaunayPathForRandomSites)
   }
 }
 
+TEST(ClippedVoronoi3D, ClusteredSites)
+{
+  // 400 sites in a ball of radius 0.01 and 20 spread out: most of the
+  // grid's cells are empty and one holds the cluster.
+  const auto domain = cubeDomain();
+  Eigen::VectorXd x = cvt::randomSitesInVolume(domain, Density(), 420, 21);
+  for (int i = 0; i < 400; ++i)
+  {
+    x.segment<3>(3 * i) = Point3(0.3, 0.6, 0.4) + 0.01 * (x.segment<3>(3 * i) - Point3::Constant(0.5));
+  }
+  const Diagram a = clipped(domain, Density(), x), b = delaunay(domain, Density(), x);
+  expectSameDiagram(a, b, 1e-11);
+  EXPECT_NEAR(a.Masses.sum(), 1.0, 1e-13);
+}
+
 TEST(ClippedVoronoi3D, SitesOutsideTheDomain)
 {
   const auto domain = cubeDomain();
@@ -354,6 +369,28 @@ TEST(RestrictedVoronoi3D, EvaluatesByClippingAndTriangulatesOnDemand)
   EXPECT_NEAR(rvd.energy(), energy, 1e-14 * energy);
   EXPECT_EQ(rvd.statistics().NeighborClipped, 1);
   EXPECT_EQ(rvd.hessian().rows(), x.size());
+}
+
+TEST(RestrictedVoronoi3D, WithADensityFunctionKeepsToTheTriangulation)
+{
+  // Its quadrature and the clipping path's differ by the rule's error: an
+  // optimization must not see the energy jump between evaluations.
+  const auto domain = cubeDomain();
+  const Density rho = Density::function(
+    [](const Point3& p) { return std::exp(-50.0 * (p - Point3::Constant(0.5)).squaredNorm()); });
+  const Eigen::VectorXd x = cvt::randomSitesInVolume(domain, rho, 300, 4);
+  RestrictedVoronoi3D rvd(domain, rho), delaunayOnly(domain, rho);
+  delaunayOnly.setNeighborClipping(false);
+  for (int k = 0; k < 3; ++k)
+  {
+    rvd.compute(x);
+  }
+  delaunayOnly.compute(x);
+  EXPECT_EQ(rvd.statistics().NeighborClipped, 0);
+  EXPECT_EQ(rvd.energy(), delaunayOnly.energy());
+  // The clipping path's own quadrature agrees to the rule's error.
+  const Diagram clippedCells = clipped(domain, rho, x);
+  EXPECT_NEAR(clippedCells.Energies.sum(), rvd.energy(), 1e-2 * rvd.energy());
 }
 
 TEST(RestrictedVoronoi3D, ClipsWhileTheTriangulationWouldBeRebuiltAndKeepsItOtherwise)
