@@ -152,32 +152,33 @@ __attribute__((target("avx"))) double squaredRadiusAVX(const VertexSlots& in)
 
 } // namespace
 
-CellKernels::CellKernels(CellSimd simd)
-{
-  SignPass = signPassPortable;
-  SquaredRadius = squaredRadiusPortable;
-  if (simd == CellSimd::Portable)
-  {
-    return;
-  }
-#ifdef __SSE2__
-  SignPass = signPassSSE2;
-  SquaredRadius = squaredRadiusSSE2;
-#endif
-#ifdef CVT_CONVEXCELL_AVX
-  if (simd == CellSimd::Widest && __builtin_cpu_supports("avx"))
-  {
-    SignPass = signPassAVX;
-    SquaredRadius = squaredRadiusAVX;
-  }
-#endif
-}
-
-CellKernels ActiveCellKernels(CellSimd::Widest);
+// Constant-initialised to the plain kernels, so that a cell clipped by
+// another file's static initialiser (before the choice below runs) still
+// finds working ones; all give the same bits.
+CellKernels ActiveCellKernels = { signPassPortable, squaredRadiusPortable };
 
 void selectCellSimd(CellSimd simd)
 {
-  ActiveCellKernels = CellKernels(simd);
+  CellKernels k = { signPassPortable, squaredRadiusPortable };
+  if (simd != CellSimd::Portable)
+  {
+#ifdef __SSE2__
+    k = { signPassSSE2, squaredRadiusSSE2 };
+#endif
+#ifdef CVT_CONVEXCELL_AVX
+    if (simd == CellSimd::Widest && __builtin_cpu_supports("avx"))
+    {
+      k = { signPassAVX, squaredRadiusAVX };
+    }
+#endif
+  }
+  ActiveCellKernels = k;
 }
+
+namespace
+{
+// The widest kernels, chosen when the library is loaded.
+const bool WidestSelected = (selectCellSimd(CellSimd::Widest), true);
+} // namespace
 
 } // namespace cvt

@@ -32,17 +32,16 @@ enum class CellSimd
 
 struct CellKernels
 {
-  explicit CellKernels(CellSimd simd);
   int (*SignPass)(const VertexSlots& slots, const double direction[3], double offset, double snap,
     double* side, int* conflicts);
   double (*SquaredRadius)(const VertexSlots& slots);
 };
 
-/// The kernels in use (the widest by default).
+/// The kernels in use: the widest, chosen when the library is loaded.
 extern CellKernels ActiveCellKernels;
 
-/// Selects narrower kernels, for tests (all give the same bits). Not while
-/// any cell is being clipped.
+/// Selects the kernels; narrower ones are for tests (all give the same
+/// bits). Not while any cell is being clipped.
 void selectCellSimd(CellSimd simd);
 
 } // namespace cvt
