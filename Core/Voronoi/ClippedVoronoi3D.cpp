@@ -43,6 +43,8 @@ public:
     if (static_cast<int>(Gathered.size()) <= sites)
     {
       Gathered.resize(sites + 1);
+      Output.resize(sites + 1);
+      BinOf.resize(sites + 1);
     }
   }
 
@@ -80,7 +82,6 @@ public:
     }
     const double scale = (Bins - 1) / (largest * (1.0 + 1e-12) + 1e-300);
     Slack = 1.0 / scale;
-    BinOf.resize(Gathered.size());
     Start.fill(0);
     for (int c = 0; c < Count; ++c)
     {
@@ -93,7 +94,6 @@ public:
     {
       Start[b + 1] += Start[b];
     }
-    Output.resize(Gathered.size());
     for (int c = 0; c < Count; ++c)
     {
       Output[Start[BinOf[c]]++] = Gathered[c];

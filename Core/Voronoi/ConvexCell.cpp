@@ -129,6 +129,7 @@ void ConvexCell::reserveSlots(int slots)
   Z.resize(slots, NAN);
   Side.resize(slots);
   Conflicts.resize(slots + 4); // the sign pass writes four at a time
+  Boundary.resize(3 * slots + 1); // three edges per conflict, one written past
 }
 
 double ConvexCell::squaredRadius() const
@@ -201,7 +202,6 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
   // First the boundary edges (conflict c, edge k) as 4 c + k, listed
   // without a branch (whether a neighbour is kept is a coin toss to the
   // branch predictor), then the new triangles.
-  Boundary.resize(3 * conflicts + 1);
   int edges = 0;
   for (int c = 0; c < conflicts; ++c)
   {
