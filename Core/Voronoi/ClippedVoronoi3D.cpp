@@ -286,20 +286,10 @@ struct ClippedVoronoi3D::Impl
       // The cone from the site, in closed form (addConstantDensityTetrahedron
       // with one corner at the origin).
       const double rho = Rho.constantValue();
-      double mass = 0.0, second = 0.0;
-      Eigen::Vector3d first = Eigen::Vector3d::Zero();
-      cell.forEachEdgeTriangle(
-        [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
-        {
-          const double volume = a.dot(b.cross(c));
-          const Eigen::Vector3d sum = a + b + c;
-          mass += volume;
-          first += volume * sum;
-          second += volume * (a.squaredNorm() + b.squaredNorm() + c.squaredNorm() + sum.squaredNorm());
-        });
-      m.Mass = rho * mass / 6.0;
-      m.FirstMoment = (rho / 24.0) * first;
-      m.SecondMoment = (rho / 120.0) * second;
+      const ConeMoments cone = cell.coneMoments();
+      m.Mass = rho * cone.Volume6 / 6.0;
+      m.FirstMoment = (rho / 24.0) * Eigen::Vector3d(cone.First24[0], cone.First24[1], cone.First24[2]);
+      m.SecondMoment = (rho / 120.0) * cone.Second120;
       return m;
     }
     // A density function: the degree-5 rule over the fan of positive

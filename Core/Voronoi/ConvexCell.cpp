@@ -1,7 +1,5 @@
 #include "Voronoi/ConvexCell.h"
 
-#include "Voronoi/ConvexCellKernels.h"
-
 #include <algorithm>
 #include <cmath>
 
@@ -58,17 +56,17 @@ struct BoxTriangles
 void ConvexCell::setBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int label)
 {
   static const BoxTriangles box;
-  Triangles.resize(8);
   if (X.size() < 8)
   {
     reserveSlots(8);
   }
-  // The previous cell's slots beyond the box's are free again: NaN.
-  for (int t = 8; t < Slots; ++t)
+  // The previous cell's slots beyond the box's are free again.
+  for (int t = 8; t < Used; ++t)
   {
+    Triangles[t].Planes[0] = -1;
     X[t] = Y[t] = Z[t] = NAN;
   }
-  Slots = 8;
+  Used = Slots = 8;
   for (int c = 0; c < 8; ++c)
   {
     Triangles[c].Planes = box.Planes[c];
@@ -85,49 +83,32 @@ void ConvexCell::setBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, in
     Feet[2 * a][a] = lo[a];
     Feet[2 * a + 1][a] = hi[a];
   }
-  FreeSlots.clear();
+  FreeTop = 0;
   Alive = 8;
 }
 
 Eigen::Vector3d ConvexCell::vertexMean() const
 {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (std::size_t t = 0; t < Triangles.size(); ++t)
+  for (int t = 0; t < Used; ++t)
   {
     if (Triangles[t].Planes[0] >= 0)
     {
-      sum += point(static_cast<int>(t));
+      sum += point(t);
     }
   }
   return sum / std::max(Alive, 1);
 }
 
-int ConvexCell::newSlot()
-{
-  if (!FreeSlots.empty())
-  {
-    const int t = FreeSlots.back();
-    FreeSlots.pop_back();
-    return t;
-  }
-  Triangles.emplace_back();
-  if (static_cast<int>(Triangles.size()) > Slots)
-  {
-    Slots += 4; // a block of the sign pass's width, NaN until used
-    if (Slots > static_cast<int>(X.size()))
-    {
-      reserveSlots(2 * Slots);
-    }
-  }
-  return static_cast<int>(Triangles.size()) - 1;
-}
-
 void ConvexCell::reserveSlots(int slots)
 {
+  slots = (slots + 3) & ~3; // the kernels read whole blocks of four
+  Triangles.resize(slots);
   X.resize(slots, NAN);
   Y.resize(slots, NAN);
   Z.resize(slots, NAN);
   Side.resize(slots);
+  FreeSlots.resize(slots + 1);
   Conflicts.resize(slots + 4); // the sign pass writes four at a time
   Boundary.resize(3 * slots + 1); // three edges per conflict, one written past
 }
@@ -137,16 +118,25 @@ double ConvexCell::squaredRadius() const
   return ActiveCellKernels.SquaredRadius({ X.data(), Y.data(), Z.data(), Slots });
 }
 
+ConeMoments ConvexCell::coneMoments() const
+{
+  // The kernel reads a triangle as six ints, its planes then its neighbours.
+  static_assert(sizeof(Triangle) == 6 * sizeof(int), "Triangle is six ints");
+  static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double), "a foot is three doubles");
+  return ActiveCellKernels.Moments({ X.data(), Y.data(), Z.data(), Slots },
+    { reinterpret_cast<const int*>(Triangles.data()), Feet.data()->data() });
+}
+
 void ConvexCell::bounds(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const
 {
   lo = Eigen::Vector3d::Constant(INFINITY);
   hi = -lo;
-  for (std::size_t t = 0; t < Triangles.size(); ++t)
+  for (int t = 0; t < Used; ++t)
   {
     if (Triangles[t].Planes[0] >= 0)
     {
-      lo = lo.cwiseMin(point(static_cast<int>(t)));
-      hi = hi.cwiseMax(point(static_cast<int>(t)));
+      lo = lo.cwiseMin(point(t));
+      hi = hi.cwiseMax(point(t));
     }
   }
 }
@@ -168,7 +158,7 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
   }
   if (conflicts == Alive)
   {
-    for (std::size_t t = 0; t < Triangles.size(); ++t)
+    for (int t = 0; t < Used; ++t)
     {
       Triangles[t].Planes[0] = -1;
       X[t] = Y[t] = Z[t] = NAN;
@@ -213,7 +203,18 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
     Boundary[edges] = 4 * c + 2;
     edges += !(Side[across[2]] > snap);
   }
-  int reused = 0, first = -1, created = 0;
+  if (edges == 0)
+  {
+    return ClipResult::Failed; // no boundary: the triangles do not form one sphere
+  }
+  if (Used + edges > static_cast<int>(X.size()))
+  {
+    reserveSlots(2 * (Used + edges));
+  }
+  // A conflict triangle's slot is reused once its edges are all listed
+  // (reused < c), else a free slot is taken, else a new one: chosen without
+  // a branch.
+  int reused = 0, created = 0, last = -1;
   for (int e = 0; e < edges; ++e)
   {
     const int c = Boundary[e] >> 2, k = Boundary[e] & 3;
@@ -224,7 +225,12 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
     {
       return ClipResult::Failed; // the zone's boundary passes a plane twice: not a disk
     }
-    const int n = reused < c ? Conflicts[reused++] : newSlot();
+    const bool reuse = reused < c, fromStack = FreeTop > 0;
+    const int spare = fromStack ? FreeSlots[FreeTop] : Used; // FreeSlots[0] is readable
+    const int n = reuse ? Conflicts[reused] : spare;
+    reused += reuse;
+    FreeTop -= !reuse & fromStack;
+    Used += !reuse & !fromStack;
     Triangles[n].Planes = { a, b, plane };
     Triangles[n].Neighbors = { u, -1, -1 };
     auto& back = Triangles[u].Neighbors;
@@ -236,17 +242,15 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
     Z[n] = Z[t] + lambda * (Z[u] - Z[t]);
     StartStamp[a] = Round;
     StartsAt[a] = n;
-    first = created++ == 0 ? n : first;
+    last = n;
+    ++created;
   }
-  if (created == 0)
-  {
-    return ClipResult::Failed; // no boundary: the triangles do not form one sphere
-  }
-  // Link the fan, walking it from the first new triangle: (a, b, plane)
+  Slots = std::max(Slots, (Used + 3) & ~3);
+  // Link the fan, walking it from the last new triangle: (a, b, plane)
   // meets the new triangle starting at b across (b, plane). Each must have
   // one, none may be reached twice, and the walk must close after all of
   // them: one cycle, the zone a disk.
-  int u = first, steps = 0;
+  int u = last, steps = 0;
   do
   {
     const int b = Triangles[u].Planes[1];
@@ -262,8 +266,8 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
     Triangles[u].Neighbors[1] = next;
     Triangles[next].Neighbors[2] = u;
     u = next;
-  } while (++steps < created && u != first);
-  if (u != first || steps != created)
+  } while (++steps < created && u != last);
+  if (u != last || steps != created)
   {
     return ClipResult::Failed;
   }
@@ -272,7 +276,7 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
     const int t = Conflicts[c];
     Triangles[t].Planes[0] = -1;
     X[t] = Y[t] = Z[t] = NAN;
-    FreeSlots.push_back(t);
+    FreeSlots[++FreeTop] = t;
   }
   Alive += created - conflicts;
   return ClipResult::Clipped;

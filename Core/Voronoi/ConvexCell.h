@@ -31,6 +31,8 @@
 #ifndef CVT_VORONOI_CONVEXCELL_H
 #define CVT_VORONOI_CONVEXCELL_H
 
+#include "Voronoi/ConvexCellKernels.h"
+
 #include <Eigen/Core>
 
 #include <array>
@@ -83,25 +85,32 @@ public:
   template <typename TriangleFunction>
   void forEachEdgeTriangle(TriangleFunction&& triangle) const;
 
+  /// The sums of forEachEdgeTriangle's tetrahedra (0, f, a, b) that give
+  /// the cone's volume, first and second moments about the origin (times
+  /// 6, 24 and 120), by a SIMD kernel (ConvexCellKernels).
+  ConeMoments coneMoments() const;
+
   /// The mean of the vertices (inside the cell: it is convex).
   Eigen::Vector3d vertexMean() const;
 
 private:
   struct Triangle
   {
-    std::array<int, 3> Planes;    // counter-clockwise seen from outside; Planes[0] < 0: free slot
-    std::array<int, 3> Neighbors; // Neighbors[k]: across the edge (Planes[k], Planes[k + 1])
+    std::array<int, 3> Planes{ -1, -1, -1 }; // counter-clockwise seen from outside; Planes[0] < 0: free slot
+    std::array<int, 3> Neighbors{};          // Neighbors[k]: across the edge (Planes[k], Planes[k + 1])
   };
+  // Slots [0, Used) hold the triangles and the free slots between them;
+  // every slot from Used on is free, up to the capacity (X.size()).
   std::vector<Triangle> Triangles;
   // The vertex of each triangle, by coordinate (a free slot holds NaN, which
   // no plane test counts as beyond): the kernels run over the first Slots
-  // entries (a multiple of four, NaN beyond the triangles; all entries past
-  // Slots are NaN too).
+  // entries (Used rounded up to a multiple of four).
   std::vector<double> X, Y, Z;
-  int Slots = 0;
+  int Used = 0, Slots = 0;
   std::vector<int> Labels;             // per plane
   std::vector<Eigen::Vector3d> Feet;   // per plane: the point nearest the origin
-  std::vector<int> FreeSlots;
+  std::vector<int> FreeSlots;          // a stack of the free slots below Used, from FreeSlots[1]
+  int FreeTop = 0;                     // FreeSlots[FreeTop] is the top; 0: empty
   int Alive = 0;
 
   // Scratch, kept between calls.
@@ -112,7 +121,6 @@ private:
   unsigned Round = 0;
   std::vector<char> FaceDone;
 
-  int newSlot();
   void reserveSlots(int slots);
   // Where v is in a (which holds it), without a branch to mispredict.
   static int indexOf(const std::array<int, 3>& a, int v) { return (a[1] == v) + 2 * (a[2] == v); }
@@ -124,7 +132,7 @@ void ConvexCell::forEachFanTriangle(TriangleFunction&& triangle)
 {
   FaceDone.assign(Labels.size(), 0);
   constexpr int previous[3] = { 2, 0, 1 };
-  for (int t = 0; t < static_cast<int>(Triangles.size()); ++t)
+  for (int t = 0; t < Used; ++t)
   {
     if (Triangles[t].Planes[0] < 0)
     {
@@ -167,7 +175,7 @@ void ConvexCell::forEachEdgeTriangle(TriangleFunction&& triangle) const
 {
   // Across edge k of triangle t (planes k, k + 1) lies the next vertex
   // counter-clockwise round the face of plane k + 1 (see forEachFanTriangle).
-  for (int t = 0; t < static_cast<int>(Triangles.size()); ++t)
+  for (int t = 0; t < Used; ++t)
   {
     if (Triangles[t].Planes[0] < 0)
     {

@@ -41,6 +41,46 @@ double squaredRadiusPortable(const VertexSlots& in)
   return r;
 }
 
+// Each lane of four accumulates the slots t = lane (mod 4); the lanes are
+// added as (0 + 1) + (2 + 3). A free slot's a, b and f are zero (its
+// indices are replaced by 0 and its vertex by the origin), so it adds 0.
+ConeMoments coneMomentsPortable(const VertexSlots& in, const TriangleSlots& cells)
+{
+  double volume[4] = {}, fx[4] = {}, fy[4] = {}, fz[4] = {}, second[4] = {};
+  for (int t = 0; t < in.Count; ++t)
+  {
+    const int lane = t & 3;
+    const int* triangle = cells.Triangles + 6 * t;
+    const bool alive = triangle[0] >= 0;
+    const double ax = alive ? in.X[t] : 0.0, ay = alive ? in.Y[t] : 0.0, az = alive ? in.Z[t] : 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const int u = alive ? triangle[3 + k] : 0;
+      const double* f = cells.Feet + 3 * (alive ? triangle[k == 2 ? 0 : k + 1] : 0);
+      const double bx = alive ? in.X[u] : 0.0, by = alive ? in.Y[u] : 0.0, bz = alive ? in.Z[u] : 0.0;
+      const double gx = alive ? f[0] : 0.0, gy = alive ? f[1] : 0.0, gz = alive ? f[2] : 0.0;
+      const double cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
+      const double v = (gx * cx + gy * cy) + gz * cz;
+      const double sx = (gx + ax) + bx, sy = (gy + ay) + by, sz = (gz + az) + bz;
+      const double q = (((gx * gx + gy * gy) + gz * gz) + ((ax * ax + ay * ay) + az * az)) +
+        (((bx * bx + by * by) + bz * bz) + ((sx * sx + sy * sy) + sz * sz));
+      volume[lane] += v;
+      fx[lane] += v * sx;
+      fy[lane] += v * sy;
+      fz[lane] += v * sz;
+      second[lane] += v * q;
+    }
+  }
+  const auto total = [](const double (&l)[4]) { return (l[0] + l[1]) + (l[2] + l[3]); };
+  ConeMoments m;
+  m.Volume6 = total(volume);
+  m.First24[0] = total(fx);
+  m.First24[1] = total(fy);
+  m.First24[2] = total(fz);
+  m.Second120 = total(second);
+  return m;
+}
+
 #ifdef __SSE2__
 int signPassSSE2(const VertexSlots& in, const double plane[3], double offset, double snap,
   double* __restrict side, int* __restrict conflicts)
@@ -148,6 +188,81 @@ __attribute__((target("avx"))) double squaredRadiusAVX(const VertexSlots& in)
   _mm256_storeu_pd(quad, m);
   return std::max(std::max(quad[0], quad[1]), std::max(quad[2], quad[3]));
 }
+
+__attribute__((target("avx"))) inline __m256d squaredNormAVX(__m256d x, __m256d y, __m256d z)
+{
+  return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(x, x), _mm256_mul_pd(y, y)), _mm256_mul_pd(z, z));
+}
+
+__attribute__((target("avx"))) inline double laneSumAVX(__m256d x)
+{
+  double l[4];
+  _mm256_storeu_pd(l, x);
+  return (l[0] + l[1]) + (l[2] + l[3]);
+}
+
+// The portable kernel's operations, four slots at a time; a, b and f are
+// gathered by slot and plane, and zeroed for free slots by a mask.
+__attribute__((target("avx"))) ConeMoments coneMomentsAVX(const VertexSlots& in,
+  const TriangleSlots& cells)
+{
+  const __m256d zero = _mm256_setzero_pd();
+  __m256d volume = zero, fx = zero, fy = zero, fz = zero, second = zero;
+  for (int t = 0; t < in.Count; t += 4)
+  {
+    const int* triangles = cells.Triangles + 6 * t;
+    int alive[4];
+    for (int l = 0; l < 4; ++l)
+    {
+      alive[l] = triangles[6 * l] >= 0;
+    }
+    const __m256d live = _mm256_castsi256_pd(_mm256_set_epi64x(-static_cast<long long>(alive[3]),
+      -static_cast<long long>(alive[2]), -static_cast<long long>(alive[1]),
+      -static_cast<long long>(alive[0])));
+    const __m256d ax = _mm256_and_pd(live, _mm256_loadu_pd(in.X + t));
+    const __m256d ay = _mm256_and_pd(live, _mm256_loadu_pd(in.Y + t));
+    const __m256d az = _mm256_and_pd(live, _mm256_loadu_pd(in.Z + t));
+    for (int k = 0; k < 3; ++k)
+    {
+      int u[4];
+      const double* f[4];
+      for (int l = 0; l < 4; ++l)
+      {
+        // Masked, not selected: whether a slot is free must not be a branch.
+        u[l] = triangles[6 * l + 3 + k] & -alive[l];
+        f[l] = cells.Feet + 3 * (triangles[6 * l + (k == 2 ? 0 : k + 1)] & -alive[l]);
+      }
+      const __m256d bx = _mm256_and_pd(live, _mm256_set_pd(in.X[u[3]], in.X[u[2]], in.X[u[1]], in.X[u[0]]));
+      const __m256d by = _mm256_and_pd(live, _mm256_set_pd(in.Y[u[3]], in.Y[u[2]], in.Y[u[1]], in.Y[u[0]]));
+      const __m256d bz = _mm256_and_pd(live, _mm256_set_pd(in.Z[u[3]], in.Z[u[2]], in.Z[u[1]], in.Z[u[0]]));
+      const __m256d gx = _mm256_and_pd(live, _mm256_set_pd(f[3][0], f[2][0], f[1][0], f[0][0]));
+      const __m256d gy = _mm256_and_pd(live, _mm256_set_pd(f[3][1], f[2][1], f[1][1], f[0][1]));
+      const __m256d gz = _mm256_and_pd(live, _mm256_set_pd(f[3][2], f[2][2], f[1][2], f[0][2]));
+      const __m256d cx = _mm256_sub_pd(_mm256_mul_pd(ay, bz), _mm256_mul_pd(az, by));
+      const __m256d cy = _mm256_sub_pd(_mm256_mul_pd(az, bx), _mm256_mul_pd(ax, bz));
+      const __m256d cz = _mm256_sub_pd(_mm256_mul_pd(ax, by), _mm256_mul_pd(ay, bx));
+      const __m256d v = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(gx, cx), _mm256_mul_pd(gy, cy)),
+        _mm256_mul_pd(gz, cz));
+      const __m256d sx = _mm256_add_pd(_mm256_add_pd(gx, ax), bx);
+      const __m256d sy = _mm256_add_pd(_mm256_add_pd(gy, ay), by);
+      const __m256d sz = _mm256_add_pd(_mm256_add_pd(gz, az), bz);
+      const __m256d q = _mm256_add_pd(_mm256_add_pd(squaredNormAVX(gx, gy, gz), squaredNormAVX(ax, ay, az)),
+        _mm256_add_pd(squaredNormAVX(bx, by, bz), squaredNormAVX(sx, sy, sz)));
+      volume = _mm256_add_pd(volume, v);
+      fx = _mm256_add_pd(fx, _mm256_mul_pd(v, sx));
+      fy = _mm256_add_pd(fy, _mm256_mul_pd(v, sy));
+      fz = _mm256_add_pd(fz, _mm256_mul_pd(v, sz));
+      second = _mm256_add_pd(second, _mm256_mul_pd(v, q));
+    }
+  }
+  ConeMoments m;
+  m.Volume6 = laneSumAVX(volume);
+  m.First24[0] = laneSumAVX(fx);
+  m.First24[1] = laneSumAVX(fy);
+  m.First24[2] = laneSumAVX(fz);
+  m.Second120 = laneSumAVX(second);
+  return m;
+}
 #endif
 
 } // namespace
@@ -155,20 +270,20 @@ __attribute__((target("avx"))) double squaredRadiusAVX(const VertexSlots& in)
 // Constant-initialised to the plain kernels, so that a cell clipped by
 // another file's static initialiser (before the choice below runs) still
 // finds working ones; all give the same bits.
-CellKernels ActiveCellKernels = { signPassPortable, squaredRadiusPortable };
+CellKernels ActiveCellKernels = { signPassPortable, squaredRadiusPortable, coneMomentsPortable };
 
 void selectCellSimd(CellSimd simd)
 {
-  CellKernels k = { signPassPortable, squaredRadiusPortable };
+  CellKernels k = { signPassPortable, squaredRadiusPortable, coneMomentsPortable };
   if (simd != CellSimd::Portable)
   {
 #ifdef __SSE2__
-    k = { signPassSSE2, squaredRadiusSSE2 };
+    k = { signPassSSE2, squaredRadiusSSE2, coneMomentsPortable };
 #endif
 #ifdef CVT_CONVEXCELL_AVX
     if (simd == CellSimd::Widest && __builtin_cpu_supports("avx"))
     {
-      k = { signPassAVX, squaredRadiusAVX };
+      k = { signPassAVX, squaredRadiusAVX, coneMomentsAVX };
     }
 #endif
   }

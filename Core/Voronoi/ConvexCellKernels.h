@@ -1,15 +1,17 @@
-// The two loops of ConvexCell that run over all its vertex slots, as SIMD
+// The loops of ConvexCell that run over all its vertex slots, as SIMD
 // kernels: the sign pass of a clip (side[t] = n . x_t - h for every slot,
 // the slots beyond `snap` listed, in ascending order, in `conflicts`, their
 // number returned; it writes `conflicts` four entries at a time, so it
-// needs four spare) and the squared radius max |x_t|^2.
+// needs four spare), the squared radius max |x_t|^2, and the moments of
+// the cone from the origin (ConeMoments).
 //
 // Slots come in blocks of four; free slots hold NaN, which no comparison
 // counts. With AVX where the processor has it, chosen at run time (the
 // library is built for plain x86-64), else SSE2, else plain C++: the same
 // operations in the same order (no fused multiply-add), so all give the
 // same bits. Written by hand: the loops are the cell's hot path, and the
-// compiler vectorises neither the conflict list nor the NaN-ignoring max.
+// compiler vectorises neither the conflict list, nor the NaN-ignoring max,
+// nor the moments' gathers.
 #ifndef CVT_VORONOI_CONVEXCELLKERNELS_H
 #define CVT_VORONOI_CONVEXCELLKERNELS_H
 
@@ -21,6 +23,28 @@ struct VertexSlots
 {
   const double *X, *Y, *Z;
   int Count; // a multiple of 4
+};
+
+/// A cell's dual triangles by slot, as ConvexCell stores them: six ints
+/// each, its three planes (the first negative for a free slot) and the
+/// three slots across its edges; and every plane's foot, the point of the
+/// plane nearest the origin (three doubles each).
+struct TriangleSlots
+{
+  const int* Triangles;
+  const double* Feet;
+};
+
+/// Sums over the tetrahedra (0, f, a, b), one per edge a -> b of every
+/// face (f the face's foot), of V = f . (a x b), V (f + a + b) and
+/// V (|f|^2 + |a|^2 + |b|^2 + |f + a + b|^2): six times the cone's volume,
+/// 24 times its first moment and 120 times its second (ConvexCell's
+/// forEachEdgeTriangle).
+struct ConeMoments
+{
+  double Volume6 = 0.0;
+  double First24[3] = { 0.0, 0.0, 0.0 };
+  double Second120 = 0.0;
 };
 
 enum class CellSimd
@@ -35,6 +59,7 @@ struct CellKernels
   int (*SignPass)(const VertexSlots& slots, const double direction[3], double offset, double snap,
     double* side, int* conflicts);
   double (*SquaredRadius)(const VertexSlots& slots);
+  ConeMoments (*Moments)(const VertexSlots& slots, const TriangleSlots& triangles);
 };
 
 /// The kernels in use: the widest, chosen when the library is loaded.

@@ -145,6 +145,25 @@ TEST(ConvexCell, MatchesConvexPolytopeUnderRandomCuts)
     const auto [edgeVolume, edgeFirst] = edgeMoments(cell);
     EXPECT_NEAR(edgeVolume, volume, 1e-13);
     EXPECT_LT((edgeFirst - first).norm(), 1e-13);
+    // The SIMD kernel's sums are those of the edge triangles, whichever
+    // kernel (and the second moment, about the origin, that of the fans).
+    double fanSecond = 0.0;
+    cell.forEachFanTriangle(
+      [&](int, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
+      {
+        const Eigen::Vector3d s = a + b + c;
+        fanSecond += a.dot(b.cross(c)) *
+          (a.squaredNorm() + b.squaredNorm() + c.squaredNorm() + s.squaredNorm()) / 120.0;
+      });
+    for (cvt::CellSimd simd : { cvt::CellSimd::Widest, cvt::CellSimd::SSE2, cvt::CellSimd::Portable })
+    {
+      cvt::selectCellSimd(simd);
+      const cvt::ConeMoments cone = cell.coneMoments();
+      EXPECT_NEAR(cone.Volume6 / 6.0, volume, 1e-13);
+      EXPECT_LT((Point3(cone.First24[0], cone.First24[1], cone.First24[2]) / 24.0 - first).norm(), 1e-13);
+      EXPECT_NEAR(cone.Second120 / 120.0, fanSecond, 1e-13);
+    }
+    cvt::selectCellSimd(cvt::CellSimd::Widest);
     // The polytope's vertices are the cell's (without repeats): same box.
     Eigen::Vector3d lo, hi, plo, phi;
     cell.bounds(lo, hi);
