@@ -225,12 +225,13 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
     {
       return ClipResult::Failed; // the zone's boundary passes a plane twice: not a disk
     }
-    const bool reuse = reused < c, fromStack = FreeTop > 0;
-    const int spare = fromStack ? FreeSlots[FreeTop] : Used; // FreeSlots[0] is readable
-    const int n = reuse ? Conflicts[reused] : spare;
+    // Masks, not selects: the compiler turns those into branches.
+    const int reuse = reused < c, fromStack = FreeTop > 0;
+    const int spare = (FreeSlots[FreeTop] & -fromStack) | (Used & (fromStack - 1)); // FreeSlots[0] is readable
+    const int n = (Conflicts[reused] & -reuse) | (spare & (reuse - 1));
     reused += reuse;
-    FreeTop -= !reuse & fromStack;
-    Used += !reuse & !fromStack;
+    FreeTop -= (1 - reuse) & fromStack;
+    Used += (1 - reuse) & (1 - fromStack);
     Triangles[n].Planes = { a, b, plane };
     Triangles[n].Neighbors = { u, -1, -1 };
     auto& back = Triangles[u].Neighbors;
