@@ -48,11 +48,24 @@ public:
     }
   }
 
-  /// Adds (d2, slot) if `keep`, branch-free.
-  void add(double d2, int slot, bool keep)
+  /// Adds the slots k in [begin, end) but `self` whose points p_k have
+  /// d2 = |p_k - x|^2 < limit2, branch-free. A loop of its own: with the
+  /// count a member, every store could change it, and the compiler would
+  /// reload it for every site.
+  void addRange(const Eigen::Vector3d* __restrict points, int begin, int end,
+    const Eigen::Vector3d& x, double limit2, int self)
   {
-    Gathered[Count] = { d2, slot };
-    Count += keep;
+    Candidate* __restrict out = Gathered.data();
+    const double x0 = x.x(), x1 = x.y(), x2 = x.z();
+    int count = Count;
+    for (int k = begin; k < end; ++k)
+    {
+      const double d0 = points[k].x() - x0, d1 = points[k].y() - x1, d2 = points[k].z() - x2;
+      const double distance2 = d0 * d0 + d1 * d1 + d2 * d2;
+      out[count] = { distance2, k };
+      count += (distance2 < limit2) & (k != self);
+    }
+    Count = count;
   }
 
   /// Orders them; then any candidate after one with distance d2 is at
@@ -201,12 +214,9 @@ struct ClippedVoronoi3D::Impl
     // each nearest first: the near bisectors shrink the cell early, and
     // sites beyond twice its radius are not even kept.
     auto& candidates = s.Candidates;
-    const auto keep = [&](int k)
-    {
-      const double d2 = (Grid.slotPoint(k) - xi).squaredNorm();
-      // radius2 only shrinks: the others never cut
-      candidates.add(d2, k, (d2 < 4.0 * radius2) & (k != self));
-    };
+    // Only sites within twice the radius: it only shrinks, the others never cut.
+    const auto keep = [&](int begin, int end)
+    { candidates.addRange(&Grid.slotPoint(0), begin, end, xi, 4.0 * radius2, self); };
     // The block of Chebyshev distance 1 (the nearest sites, mostly), then
     // ring after ring.
     for (int r = 1;; ++r)

@@ -34,14 +34,15 @@ public:
   /// The grid cell of a point (clamped to the grid).
   std::array<int, 3> cellOf(const Eigen::Vector3d& p) const;
 
-  /// Calls visit(k) for every slot k (site slotSite(k) at slotPoint(k)) in
-  /// the cells within Chebyshev distance r of `cell`.
+  /// Calls visit(begin, end) for the slots k in [begin, end) (site
+  /// slotSite(k) at slotPoint(k)) of every row of the cells within
+  /// Chebyshev distance r of `cell`.
   template <typename Visit>
   void forEachInBlock(const std::array<int, 3>& cell, int r, Visit&& visit) const;
 
-  /// Calls visit(k) for every slot k in the cells at Chebyshev
-  /// distance exactly r from `cell`. Returns false when the ring lies wholly
-  /// outside the grid (no ring beyond it holds any site).
+  /// Calls visit(begin, end) for the slots of every row of the cells at
+  /// Chebyshev distance exactly r from `cell`. Returns false when the ring
+  /// lies wholly outside the grid (no ring beyond it holds any site).
   template <typename Visit>
   bool forEachInRing(const std::array<int, 3>& cell, int r, Visit&& visit) const;
 
@@ -85,11 +86,7 @@ private:
   template <typename Visit>
   void visitRow(int x0, int x1, int y, int z, Visit& visit) const
   {
-    const int end = CellStart[index(x1, y, z) + 1];
-    for (int k = CellStart[index(x0, y, z)]; k < end; ++k)
-    {
-      visit(k);
-    }
+    visit(CellStart[index(x0, y, z)], CellStart[index(x1, y, z) + 1]);
   }
 };
 
