@@ -40,32 +40,22 @@ public:
   void clear(int sites)
   {
     Count = 0;
-    if (static_cast<int>(Gathered.size()) <= sites)
+    if (static_cast<int>(D2s.size()) < sites + 4) // NearSites writes four at a time
     {
-      Gathered.resize(sites + 1);
-      Output.resize(sites + 1);
-      BinOf.resize(sites + 1);
+      D2s.resize(sites + 4);
+      Slots.resize(sites + 4);
+      Output.resize(sites + 4);
+      BinOf.resize(sites + 4);
     }
   }
 
   /// Adds the slots k in [begin, end) but `self` whose points p_k have
-  /// d2 = |p_k - x|^2 < limit2, branch-free. A loop of its own: with the
-  /// count a member, every store could change it, and the compiler would
-  /// reload it for every site.
-  void addRange(const Eigen::Vector3d* __restrict points, int begin, int end,
-    const Eigen::Vector3d& x, double limit2, int self)
+  /// |p_k - x|^2 < limit2 (the NearSites kernel).
+  void addRange(const SitePoints& points, int begin, int end, const double x[3], double limit2,
+    int self)
   {
-    Candidate* __restrict out = Gathered.data();
-    const double x0 = x.x(), x1 = x.y(), x2 = x.z();
-    int count = Count;
-    for (int k = begin; k < end; ++k)
-    {
-      const double d0 = points[k].x() - x0, d1 = points[k].y() - x1, d2 = points[k].z() - x2;
-      const double distance2 = d0 * d0 + d1 * d1 + d2 * d2;
-      out[count] = { distance2, k };
-      count += (distance2 < limit2) & (k != self);
-    }
-    Count = count;
+    Count = ActiveCellKernels.NearSites(points, begin, end, x, limit2, self, D2s.data(),
+      Slots.data(), Count);
   }
 
   /// Orders them; then any candidate after one with distance d2 is at
@@ -74,31 +64,30 @@ public:
   {
     if (Count <= 12)
     {
-      for (int a = 1; a < Count; ++a) // insertion sort: stable, exact
+      for (int a = 0; a < Count; ++a) // insertion sort: stable, exact
       {
-        const Candidate c = Gathered[a];
+        const Candidate c = { D2s[a], Slots[a] };
         int b = a;
-        for (; b > 0 && Gathered[b - 1].D2 > c.D2; --b)
+        for (; b > 0 && Output[b - 1].D2 > c.D2; --b)
         {
-          Gathered[b] = Gathered[b - 1];
+          Output[b] = Output[b - 1];
         }
-        Gathered[b] = c;
+        Output[b] = c;
       }
-      Sorted = Gathered.data();
       Slack = 0.0;
       return;
     }
     double largest = 0.0;
     for (int c = 0; c < Count; ++c)
     {
-      largest = std::max(largest, Gathered[c].D2);
+      largest = std::max(largest, D2s[c]);
     }
     const double scale = (Bins - 1) / (largest * (1.0 + 1e-12) + 1e-300);
     Slack = 1.0 / scale;
     Start.fill(0);
     for (int c = 0; c < Count; ++c)
     {
-      const double d2 = Gathered[c].D2;
+      const double d2 = D2s[c];
       const int bin = (d2 > 0.0) + std::min(static_cast<int>(d2 * scale), Bins - 2);
       BinOf[c] = static_cast<unsigned char>(bin);
       ++Start[bin + 1];
@@ -109,21 +98,21 @@ public:
     }
     for (int c = 0; c < Count; ++c)
     {
-      Output[Start[BinOf[c]]++] = Gathered[c];
+      Output[Start[BinOf[c]]++] = { D2s[c], Slots[c] };
     }
-    Sorted = Output.data();
   }
 
   int size() const { return Count; }
-  const Candidate& operator[](int c) const { return Sorted[c]; }
+  const Candidate& operator[](int c) const { return Output[c]; }
   double slack() const { return Slack; }
 
 private:
   static constexpr int Bins = 64;
-  std::vector<Candidate> Gathered, Output;
+  std::vector<double> D2s; // as gathered
+  std::vector<int> Slots;
+  std::vector<Candidate> Output; // in order
   std::vector<unsigned char> BinOf;
   std::array<int, Bins + 1> Start;
-  const Candidate* Sorted = nullptr;
   int Count = 0;
   double Slack = 0.0;
 };
@@ -215,8 +204,10 @@ struct ClippedVoronoi3D::Impl
     // sites beyond twice its radius are not even kept.
     auto& candidates = s.Candidates;
     // Only sites within twice the radius: it only shrinks, the others never cut.
+    const SitePoints points = Grid.slotPoints();
+    const double x[3] = { xi.x(), xi.y(), xi.z() };
     const auto keep = [&](int begin, int end)
-    { candidates.addRange(&Grid.slotPoint(0), begin, end, xi, 4.0 * radius2, self); };
+    { candidates.addRange(points, begin, end, x, 4.0 * radius2, self); };
     // The block of Chebyshev distance 1 (the nearest sites, mostly), then
     // ring after ring.
     for (int r = 1;; ++r)

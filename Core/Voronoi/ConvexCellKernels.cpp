@@ -81,6 +81,21 @@ ConeMoments coneMomentsPortable(const VertexSlots& in, const TriangleSlots& cell
   return m;
 }
 
+// d2 = (dx^2 + dy^2) + dz^2 in every kernel.
+int nearSitesPortable(const SitePoints& p, int begin, int end, const double x[3], double limit2,
+  int self, double* __restrict d2s, int* __restrict slots, int count)
+{
+  for (int k = begin; k < end; ++k)
+  {
+    const double dx = p.X[k] - x[0], dy = p.Y[k] - x[1], dz = p.Z[k] - x[2];
+    const double d2 = (dx * dx + dy * dy) + dz * dz;
+    d2s[count] = d2;
+    slots[count] = k;
+    count += (d2 < limit2) & (k != self);
+  }
+  return count;
+}
+
 #ifdef __SSE2__
 int signPassSSE2(const VertexSlots& in, const double plane[3], double offset, double snap,
   double* __restrict side, int* __restrict conflicts)
@@ -189,6 +204,39 @@ __attribute__((target("avx"))) double squaredRadiusAVX(const VertexSlots& in)
   return std::max(std::max(quad[0], quad[1]), std::max(quad[2], quad[3]));
 }
 
+// The lanes of a block of four that lie before the end of a range.
+constexpr int LanesBefore[5] = { 0, 1, 3, 7, 15 };
+
+__attribute__((target("avx"))) int nearSitesAVX(const SitePoints& p, int begin, int end,
+  const double x[3], double limit2, int self, double* __restrict d2s, int* __restrict slots,
+  int count)
+{
+  const __m256d vx = _mm256_set1_pd(x[0]), vy = _mm256_set1_pd(x[1]), vz = _mm256_set1_pd(x[2]),
+                vl = _mm256_set1_pd(limit2);
+  for (int k = begin; k < end; k += 4)
+  {
+    const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(p.X + k), vx);
+    const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(p.Y + k), vy);
+    const __m256d dz = _mm256_sub_pd(_mm256_loadu_pd(p.Z + k), vz);
+    const __m256d d2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)),
+      _mm256_mul_pd(dz, dz));
+    const unsigned selfLane = static_cast<unsigned>(self - k);
+    const int keep = _mm256_movemask_pd(_mm256_cmp_pd(d2, vl, _CMP_LT_OQ)) &
+      LanesBefore[std::min(end - k, 4)] & ~(static_cast<int>(selfLane < 4u) << (selfLane & 3u));
+    double lane[4];
+    _mm256_storeu_pd(lane, d2);
+    // The kept lanes' positions, by table: no branch to mispredict.
+    const auto& at = BitPositions[keep];
+    for (int j = 0; j < 4; ++j)
+    {
+      d2s[count + j] = lane[at[j]];
+      slots[count + j] = k + at[j];
+    }
+    count += BitCounts[keep];
+  }
+  return count;
+}
+
 __attribute__((target("avx"))) inline __m256d squaredNormAVX(__m256d x, __m256d y, __m256d z)
 {
   return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(x, x), _mm256_mul_pd(y, y)), _mm256_mul_pd(z, z));
@@ -270,20 +318,21 @@ __attribute__((target("avx"))) ConeMoments coneMomentsAVX(const VertexSlots& in,
 // Constant-initialised to the plain kernels, so that a cell clipped by
 // another file's static initialiser (before the choice below runs) still
 // finds working ones; all give the same bits.
-CellKernels ActiveCellKernels = { signPassPortable, squaredRadiusPortable, coneMomentsPortable };
+CellKernels ActiveCellKernels = { signPassPortable, squaredRadiusPortable, coneMomentsPortable,
+  nearSitesPortable };
 
 void selectCellSimd(CellSimd simd)
 {
-  CellKernels k = { signPassPortable, squaredRadiusPortable, coneMomentsPortable };
+  CellKernels k = { signPassPortable, squaredRadiusPortable, coneMomentsPortable, nearSitesPortable };
   if (simd != CellSimd::Portable)
   {
 #ifdef __SSE2__
-    k = { signPassSSE2, squaredRadiusSSE2, coneMomentsPortable };
+    k = { signPassSSE2, squaredRadiusSSE2, coneMomentsPortable, nearSitesPortable };
 #endif
 #ifdef CVT_CONVEXCELL_AVX
     if (simd == CellSimd::Widest && __builtin_cpu_supports("avx"))
     {
-      k = { signPassAVX, squaredRadiusAVX, coneMomentsAVX };
+      k = { signPassAVX, squaredRadiusAVX, coneMomentsAVX, nearSitesAVX };
     }
 #endif
   }

@@ -1,9 +1,10 @@
-// The loops of ConvexCell that run over all its vertex slots, as SIMD
-// kernels: the sign pass of a clip (side[t] = n . x_t - h for every slot,
-// the slots beyond `snap` listed, in ascending order, in `conflicts`, their
-// number returned; it writes `conflicts` four entries at a time, so it
-// needs four spare), the squared radius max |x_t|^2, and the moments of
-// the cone from the origin (ConeMoments).
+// The hot loops of the clipping path as SIMD kernels: those of ConvexCell
+// that run over all its vertex slots (the sign pass of a clip: side[t] =
+// n . x_t - h for every slot, the slots beyond `snap` listed, in ascending
+// order, in `conflicts`, their number returned; the squared radius max
+// |x_t|^2; the moments of the cone from the origin, ConeMoments), and the
+// scan of a row of grid slots for a cell's candidate neighbours (NearSites).
+// Lists are written four entries at a time: they need four spare.
 //
 // Slots come in blocks of four; free slots hold NaN, which no comparison
 // counts. With AVX where the processor has it, chosen at run time (the
@@ -47,6 +48,12 @@ struct ConeMoments
   double Second120 = 0.0;
 };
 
+/// Site positions by grid slot, four readable entries past the last.
+struct SitePoints
+{
+  const double *X, *Y, *Z;
+};
+
 enum class CellSimd
 {
   Portable, ///< plain C++
@@ -60,6 +67,11 @@ struct CellKernels
     double* side, int* conflicts);
   double (*SquaredRadius)(const VertexSlots& slots);
   ConeMoments (*Moments)(const VertexSlots& slots, const TriangleSlots& triangles);
+  /// Appends (d2, k), d2 = |p_k - x|^2, for the slots k in [begin, end)
+  /// but `self` with d2 < limit2, to d2s and slots from `count` on;
+  /// returns the new count.
+  int (*NearSites)(const SitePoints& points, int begin, int end, const double x[3], double limit2,
+    int self, double* d2s, int* slots, int count);
 };
 
 /// The kernels in use: the widest, chosen when the library is loaded.

@@ -62,14 +62,19 @@ void SiteGrid3D::build(const Eigen::VectorXd& sites)
     CellStart[c + 1] += CellStart[c];
   }
   Order.resize(n);
-  Points.resize(n);
+  // Four past the last, for the kernels' blocks of four.
+  X.assign(n + 4, 0.0);
+  Y.assign(n + 4, 0.0);
+  Z.assign(n + 4, 0.0);
   std::vector<int>& next = NextSlot;
   next.assign(CellStart.begin(), CellStart.end() - 1);
   for (int i = 0; i < n; ++i)
   {
     const int k = next[cellOfSite[i]]++;
     Order[k] = i;
-    Points[k] = sites.segment<3>(3 * i);
+    X[k] = sites[3 * i];
+    Y[k] = sites[3 * i + 1];
+    Z[k] = sites[3 * i + 2];
   }
   constexpr int block = 8;
   BlockOrder.clear();

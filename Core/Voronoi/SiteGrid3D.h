@@ -16,6 +16,8 @@
 #ifndef CVT_VORONOI_SITEGRID3D_H
 #define CVT_VORONOI_SITEGRID3D_H
 
+#include "Voronoi/ConvexCellKernels.h"
+
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -62,7 +64,9 @@ public:
   /// and at most all sites. For sizing a scan's buffer.
   int mostInBlock(int r) const { return boundedCount(cube(2 * r + 1)); }
   int mostInRing(int r) const { return boundedCount(cube(2 * r + 1) - (r > 0 ? cube(2 * r - 1) : 0)); }
-  const Eigen::Vector3d& slotPoint(int k) const { return Points[k]; }
+  Eigen::Vector3d slotPoint(int k) const { return Eigen::Vector3d(X[k], Y[k], Z[k]); }
+  /// The slots' coordinates, four readable entries past the last.
+  SitePoints slotPoints() const { return { X.data(), Y.data(), Z.data() }; }
 
 private:
   Eigen::Vector3d Lower = Eigen::Vector3d::Zero();
@@ -70,7 +74,7 @@ private:
   std::array<int, 3> Size = { 1, 1, 1 };
   std::vector<int> CellStart; // sites of cell c: [CellStart[c], CellStart[c + 1]) of Order
   std::vector<int> Order, BlockOrder;
-  std::vector<Eigen::Vector3d> Points; // Points[k]: the position of site Order[k]
+  std::vector<double> X, Y, Z; // (X[k], Y[k], Z[k]): the position of site Order[k]
   std::vector<int> SiteCell, NextSlot; // build()'s counting sort, kept to avoid allocations
   int MostInCell = 0;                  // the most sites in one cell
 
