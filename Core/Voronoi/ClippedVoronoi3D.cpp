@@ -223,28 +223,45 @@ struct ClippedVoronoi3D::Impl
         more = Grid.forEachInRing(home, r, keep);
       }
       candidates.order();
-      for (int c = 0; c < candidates.size(); ++c)
+      // Four at a time, tested against the cell in one pass over its
+      // vertices: most bisectors cut nothing, and one that misses the cell
+      // misses every cell clipped from it. Those that hit are clipped in
+      // order (each clip tests again, against the cell as it is by then).
+      // A batch is the next four whatever their distance (one beyond twice
+      // the radius only misses): which to take is then no branch.
+      for (int c = 0; c < candidates.size(); c += 4)
       {
-        const auto [d2, k] = candidates[c];
-        if (d2 >= 4.0 * radius2)
+        if (candidates[c].D2 - candidates.slack() >= 4.0 * radius2)
         {
-          if (d2 - candidates.slack() >= 4.0 * radius2)
+          break; // this and all after it lie beyond twice the radius
+        }
+        const int count = std::min(4, candidates.size() - c);
+        double batch[4][5];
+        for (int b = 0; b < 4; ++b)
+        {
+          const auto [d2, k] = candidates[c + std::min(b, count - 1)];
+          const Eigen::Vector3d d = Grid.slotPoint(k) - xi;
+          batch[b][0] = d.x();
+          batch[b][1] = d.y();
+          batch[b][2] = d.z();
+          batch[b][3] = 0.5 * d2;
+          batch[b][4] = Snap * d2;
+          if (d2 == 0.0)
           {
-            break; // and so are all after it
+            other = Grid.slotSite(k);
+            return CellOutcome::Coincident;
           }
-          continue;
         }
-        const int j = Grid.slotSite(k);
-        if (d2 == 0.0)
+        s.Tests += count;
+        const int beyond = cell.planesBeyond(batch);
+        for (int b = 0; b < count; ++b)
         {
-          other = j;
-          return CellOutcome::Coincident;
-        }
-        const Eigen::Vector3d d = Grid.slotPoint(k) - xi;
-        ++s.Tests;
-        if (!cut(d, 0.5 * d2, j, Snap * d2))
-        {
-          return outcome;
+          if ((beyond >> b & 1) != 0 &&
+            !cut(Eigen::Vector3d(batch[b][0], batch[b][1], batch[b][2]), batch[b][3],
+              Grid.slotSite(candidates[c + b].Slot), batch[b][4]))
+          {
+            return outcome;
+          }
         }
       }
       // The domain's faces within the cell's reach, once the nearest sites

@@ -60,6 +60,15 @@ public:
   /// the plane: rounding's slivers are not cut.
   ClipResult clip(const Eigen::Vector3d& normal, double offset, int label, double snap = 0.0);
 
+  /// Bit p set: clip(normal_p, offset_p, _, snap_p) would not leave the
+  /// cell Unchanged, for planes[p] = { normal_p, offset_p, snap_p } (one
+  /// pass over the vertices for all four). A plane beyond no vertex is
+  /// beyond none of any cell clipped from this one.
+  int planesBeyond(const double planes[4][5]) const
+  {
+    return ActiveCellKernels.PlanesBeyond({ X.data(), Y.data(), Z.data(), Slots }, planes);
+  }
+
   bool empty() const { return Alive == 0; }
 
   /// max |v|^2 over the vertices v.

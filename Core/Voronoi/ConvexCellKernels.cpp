@@ -81,6 +81,22 @@ ConeMoments coneMomentsPortable(const VertexSlots& in, const TriangleSlots& cell
   return m;
 }
 
+int planesBeyondPortable(const VertexSlots& in, const double planes[4][5])
+{
+  int beyond = 0;
+  for (int p = 0; p < 4; ++p)
+  {
+    bool any = false;
+    for (int t = 0; t < in.Count; ++t)
+    {
+      any |= planes[p][0] * in.X[t] + planes[p][1] * in.Y[t] + planes[p][2] * in.Z[t] - planes[p][3] >
+        planes[p][4];
+    }
+    beyond |= static_cast<int>(any) << p;
+  }
+  return beyond;
+}
+
 // d2 = (dx^2 + dy^2) + dz^2 in every kernel.
 int nearSitesPortable(const SitePoints& p, int begin, int end, const double x[3], double limit2,
   int self, double* __restrict d2s, int* __restrict slots, int count)
@@ -204,6 +220,35 @@ __attribute__((target("avx"))) double squaredRadiusAVX(const VertexSlots& in)
   return std::max(std::max(quad[0], quad[1]), std::max(quad[2], quad[3]));
 }
 
+__attribute__((target("avx"))) int planesBeyondAVX(const VertexSlots& in, const double planes[4][5])
+{
+  __m256d any[4];
+  for (int p = 0; p < 4; ++p)
+  {
+    any[p] = _mm256_setzero_pd();
+  }
+  for (int t = 0; t < in.Count; t += 4)
+  {
+    const __m256d x = _mm256_loadu_pd(in.X + t), y = _mm256_loadu_pd(in.Y + t),
+                  z = _mm256_loadu_pd(in.Z + t);
+    for (int p = 0; p < 4; ++p)
+    {
+      const __m256d d = _mm256_sub_pd(
+        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(planes[p][0]), x),
+                        _mm256_mul_pd(_mm256_set1_pd(planes[p][1]), y)),
+          _mm256_mul_pd(_mm256_set1_pd(planes[p][2]), z)),
+        _mm256_set1_pd(planes[p][3]));
+      any[p] = _mm256_or_pd(any[p], _mm256_cmp_pd(d, _mm256_set1_pd(planes[p][4]), _CMP_GT_OQ));
+    }
+  }
+  int beyond = 0;
+  for (int p = 0; p < 4; ++p)
+  {
+    beyond |= static_cast<int>(_mm256_movemask_pd(any[p]) != 0) << p;
+  }
+  return beyond;
+}
+
 // The lanes of a block of four that lie before the end of a range.
 constexpr int LanesBefore[5] = { 0, 1, 3, 7, 15 };
 
@@ -318,21 +363,22 @@ __attribute__((target("avx"))) ConeMoments coneMomentsAVX(const VertexSlots& in,
 // Constant-initialised to the plain kernels, so that a cell clipped by
 // another file's static initialiser (before the choice below runs) still
 // finds working ones; all give the same bits.
-CellKernels ActiveCellKernels = { signPassPortable, squaredRadiusPortable, coneMomentsPortable,
-  nearSitesPortable };
+CellKernels ActiveCellKernels = { signPassPortable, squaredRadiusPortable, planesBeyondPortable,
+  coneMomentsPortable, nearSitesPortable };
 
 void selectCellSimd(CellSimd simd)
 {
-  CellKernels k = { signPassPortable, squaredRadiusPortable, coneMomentsPortable, nearSitesPortable };
+  CellKernels k = { signPassPortable, squaredRadiusPortable, planesBeyondPortable, coneMomentsPortable,
+    nearSitesPortable };
   if (simd != CellSimd::Portable)
   {
 #ifdef __SSE2__
-    k = { signPassSSE2, squaredRadiusSSE2, coneMomentsPortable, nearSitesPortable };
+    k = { signPassSSE2, squaredRadiusSSE2, planesBeyondPortable, coneMomentsPortable, nearSitesPortable };
 #endif
 #ifdef CVT_CONVEXCELL_AVX
     if (simd == CellSimd::Widest && __builtin_cpu_supports("avx"))
     {
-      k = { signPassAVX, squaredRadiusAVX, coneMomentsAVX, nearSitesAVX };
+      k = { signPassAVX, squaredRadiusAVX, planesBeyondAVX, coneMomentsAVX, nearSitesAVX };
     }
 #endif
   }

@@ -2,7 +2,8 @@
 // that run over all its vertex slots (the sign pass of a clip: side[t] =
 // n . x_t - h for every slot, the slots beyond `snap` listed, in ascending
 // order, in `conflicts`, their number returned; the squared radius max
-// |x_t|^2; the moments of the cone from the origin, ConeMoments), and the
+// |x_t|^2; which of four planes have any slot beyond, in one pass; the
+// moments of the cone from the origin, ConeMoments), and the
 // scan of a row of grid slots for a cell's candidate neighbours (NearSites).
 // Lists are written four entries at a time: they need four spare.
 //
@@ -66,6 +67,10 @@ struct CellKernels
   int (*SignPass)(const VertexSlots& slots, const double direction[3], double offset, double snap,
     double* side, int* conflicts);
   double (*SquaredRadius)(const VertexSlots& slots);
+  /// Bit p set: some slot x_t has n_p . x_t - h_p > snap_p (the sign
+  /// pass's test, to the bit), for the planes (n_p, h_p, snap_p) given as
+  /// planes[p] = { n_x, n_y, n_z, h, snap }.
+  int (*PlanesBeyond)(const VertexSlots& slots, const double planes[4][5]);
   ConeMoments (*Moments)(const VertexSlots& slots, const TriangleSlots& triangles);
   /// Appends (d2, k), d2 = |p_k - x|^2, for the slots k in [begin, end)
   /// but `self` with d2 < limit2, to d2s and slots from `count` on;
