@@ -135,7 +135,28 @@ TEST(ConvexCell, MatchesConvexPolytopeUnderRandomCuts)
     {
       const Point3 n = Point3(u(rng), u(rng), u(rng)).normalized();
       const double offset = h(rng);
+      // The batch test says which of four planes would cut: this one, and
+      // three that may or may not.
+      double planes[4][5];
+      for (int p = 0; p < 4; ++p)
+      {
+        const Point3 m = p == 0 ? n : Point3(u(rng), u(rng), u(rng)).normalized();
+        const double o = p == 0 ? offset : 2.0 * h(rng);
+        planes[p][0] = m.x();
+        planes[p][1] = m.y();
+        planes[p][2] = m.z();
+        planes[p][3] = o;
+        planes[p][4] = 0.0;
+      }
+      const int beyond = cell.planesBeyond(planes);
+      for (int p = 1; p < 4; ++p)
+      {
+        ConvexCell copy = cell;
+        const auto r = copy.clip(Point3(planes[p][0], planes[p][1], planes[p][2]), planes[p][3], 99);
+        EXPECT_EQ((beyond >> p & 1) != 0, r != ConvexCell::ClipResult::Unchanged);
+      }
       const auto result = cell.clip(n, offset, k);
+      EXPECT_EQ((beyond & 1) != 0, result != ConvexCell::ClipResult::Unchanged);
       ASSERT_NE(result, ConvexCell::ClipResult::Failed);
       ASSERT_NE(result, ConvexCell::ClipResult::Empty); // the origin stays inside
       polytope.clip(n, offset, k);
