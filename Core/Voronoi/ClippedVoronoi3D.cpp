@@ -177,7 +177,19 @@ struct ClippedVoronoi3D::Impl
     const Eigen::Vector3d xi = Grid.slotPoint(self);
     ConvexCell& cell = s.Cell;
     cell.setBox(Domain.lowerCorner() - xi, Domain.upperCorner() - xi, -1);
+    // The squared radius; after a clip, stale (an upper bound: the cell
+    // only shrinks, so every test against it stays sound) until the next
+    // batch test gives it, or it is needed exactly.
     double radius2 = cell.squaredRadius();
+    bool stale = false;
+    const auto refreshRadius = [&]()
+    {
+      if (stale)
+      {
+        radius2 = cell.squaredRadius();
+        stale = false;
+      }
+    };
     // Cuts the cell; false when that ends the cell (emptied: Done; failed).
     CellOutcome outcome = CellOutcome::Done;
     const auto cut = [&](const Eigen::Vector3d& normal, double offset, int label, double snap)
@@ -188,7 +200,7 @@ struct ClippedVoronoi3D::Impl
           return true;
         case ConvexCell::ClipResult::Clipped:
           ++s.Clips;
-          radius2 = cell.squaredRadius();
+          stale = true;
           return true;
         case ConvexCell::ClipResult::Empty:
           return false;
@@ -212,6 +224,7 @@ struct ClippedVoronoi3D::Impl
     // ring after ring.
     for (int r = 1;; ++r)
     {
+      refreshRadius();
       candidates.clear(r == 1 ? Grid.mostInBlock(1) : Grid.mostInRing(r));
       bool more = true;
       if (r == 1)
@@ -253,7 +266,8 @@ struct ClippedVoronoi3D::Impl
           }
         }
         s.Tests += count;
-        const int beyond = cell.planesBeyond(batch);
+        const int beyond = cell.planesBeyond(batch, radius2);
+        stale = false;
         for (int b = 0; b < count; ++b)
         {
           if ((beyond >> b & 1) != 0 &&
@@ -269,6 +283,7 @@ struct ClippedVoronoi3D::Impl
       // corners and every face; after, interior cells reach none). Once is
       // enough: the radius only shrinks, so a face out of reach now never
       // cuts.
+      refreshRadius();
       if (r == 1)
       {
         for (const Eigen::Vector4d& plane : Planes)
@@ -281,6 +296,7 @@ struct ClippedVoronoi3D::Impl
           }
         }
       }
+      refreshRadius();
       const double bound = Grid.certifiedDistance(xi, home, r);
       if (!more || 4.0 * radius2 <= bound * bound)
       {

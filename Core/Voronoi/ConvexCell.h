@@ -62,11 +62,12 @@ public:
 
   /// Bit p set: clip(normal_p, offset_p, _, snap_p) would not leave the
   /// cell Unchanged, for planes[p] = { normal_p, offset_p, snap_p } (one
-  /// pass over the vertices for all four). A plane beyond no vertex is
-  /// beyond none of any cell clipped from this one.
-  int planesBeyond(const double planes[4][5]) const
+  /// pass over the vertices for all four, which also gives
+  /// squaredRadius()). A plane beyond no vertex is beyond none of any cell
+  /// clipped from this one.
+  int planesBeyond(const double planes[4][5], double& squaredRadius) const
   {
-    return ActiveCellKernels.PlanesBeyond({ X.data(), Y.data(), Z.data(), Slots }, planes);
+    return ActiveCellKernels.PlanesBeyond({ X.data(), Y.data(), Z.data(), Slots }, planes, squaredRadius);
   }
 
   bool empty() const { return Alive == 0; }

@@ -81,8 +81,9 @@ ConeMoments coneMomentsPortable(const VertexSlots& in, const TriangleSlots& cell
   return m;
 }
 
-int planesBeyondPortable(const VertexSlots& in, const double planes[4][5])
+int planesBeyondPortable(const VertexSlots& in, const double planes[4][5], double& squaredRadius)
 {
+  squaredRadius = squaredRadiusPortable(in);
   int beyond = 0;
   for (int p = 0; p < 4; ++p)
   {
@@ -220,8 +221,10 @@ __attribute__((target("avx"))) double squaredRadiusAVX(const VertexSlots& in)
   return std::max(std::max(quad[0], quad[1]), std::max(quad[2], quad[3]));
 }
 
-__attribute__((target("avx"))) int planesBeyondAVX(const VertexSlots& in, const double planes[4][5])
+__attribute__((target("avx"))) int planesBeyondAVX(const VertexSlots& in, const double planes[4][5],
+  double& squaredRadius)
 {
+  __m256d radius = _mm256_setzero_pd();
   __m256d any[4];
   for (int p = 0; p < 4; ++p)
   {
@@ -231,6 +234,9 @@ __attribute__((target("avx"))) int planesBeyondAVX(const VertexSlots& in, const 
   {
     const __m256d x = _mm256_loadu_pd(in.X + t), y = _mm256_loadu_pd(in.Y + t),
                   z = _mm256_loadu_pd(in.Z + t);
+    const __m256d r =
+      _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(x, x), _mm256_mul_pd(y, y)), _mm256_mul_pd(z, z));
+    radius = _mm256_max_pd(r, radius); // NaN in r: radius is kept
     for (int p = 0; p < 4; ++p)
     {
       const __m256d d = _mm256_sub_pd(
@@ -241,6 +247,9 @@ __attribute__((target("avx"))) int planesBeyondAVX(const VertexSlots& in, const 
       any[p] = _mm256_or_pd(any[p], _mm256_cmp_pd(d, _mm256_set1_pd(planes[p][4]), _CMP_GT_OQ));
     }
   }
+  double quad[4];
+  _mm256_storeu_pd(quad, radius);
+  squaredRadius = std::max(std::max(quad[0], quad[1]), std::max(quad[2], quad[3]));
   int beyond = 0;
   for (int p = 0; p < 4; ++p)
   {

@@ -69,8 +69,9 @@ struct CellKernels
   double (*SquaredRadius)(const VertexSlots& slots);
   /// Bit p set: some slot x_t has n_p . x_t - h_p > snap_p (the sign
   /// pass's test, to the bit), for the planes (n_p, h_p, snap_p) given as
-  /// planes[p] = { n_x, n_y, n_z, h, snap }.
-  int (*PlanesBeyond)(const VertexSlots& slots, const double planes[4][5]);
+  /// planes[p] = { n_x, n_y, n_z, h, snap }; and the squared radius, as
+  /// SquaredRadius gives it, in the same pass.
+  int (*PlanesBeyond)(const VertexSlots& slots, const double planes[4][5], double& squaredRadius);
   ConeMoments (*Moments)(const VertexSlots& slots, const TriangleSlots& triangles);
   /// Appends (d2, k), d2 = |p_k - x|^2, for the slots k in [begin, end)
   /// but `self` with d2 < limit2, to d2s and slots from `count` on;

@@ -148,7 +148,9 @@ TEST(ConvexCell, MatchesConvexPolytopeUnderRandomCuts)
         planes[p][3] = o;
         planes[p][4] = 0.0;
       }
-      const int beyond = cell.planesBeyond(planes);
+      double radius2 = -1.0;
+      const int beyond = cell.planesBeyond(planes, radius2);
+      EXPECT_EQ(radius2, cell.squaredRadius());
       for (int p = 1; p < 4; ++p)
       {
         ConvexCell copy = cell;
