@@ -40,12 +40,12 @@ public:
   void clear(int sites)
   {
     Count = 0;
-    if (static_cast<int>(D2s.size()) < sites + 4) // NearSites writes four at a time
+    if (static_cast<int>(D2s.size()) < sites + 8) // NearSites writes up to eight at a time
     {
-      D2s.resize(sites + 4);
-      Slots.resize(sites + 4);
-      Output.resize(sites + 4);
-      BinOf.resize(sites + 4);
+      D2s.resize(sites + 8);
+      Slots.resize(sites + 8);
+      Output.resize(sites + 8);
+      BinOf.resize(sites + 8);
     }
   }
 

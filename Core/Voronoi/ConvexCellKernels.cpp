@@ -291,6 +291,40 @@ __attribute__((target("avx"))) int nearSitesAVX(const SitePoints& p, int begin, 
   return count;
 }
 
+// With AVX-512 (F and VL): eight lanes, masked loads for the row's tail,
+// and the kept lanes packed by compress (in registers: compress to memory
+// is slow on some processors), so up to eight entries are written.
+// AVX-512F has fused multiply-adds, which the compiler would contract the
+// products and sums into: they round differently, so not here.
+constexpr unsigned LanesBefore8[9] = { 0x00, 0x01, 0x03, 0x07, 0x0f, 0x1f, 0x3f, 0x7f, 0xff };
+
+__attribute__((target("avx512f,avx512vl"), optimize("fp-contract=off"))) int nearSitesAVX512(const SitePoints& p, int begin,
+  int end, const double x[3], double limit2, int self, double* __restrict d2s, int* __restrict slots,
+  int count)
+{
+  const __m512d vx = _mm512_set1_pd(x[0]), vy = _mm512_set1_pd(x[1]), vz = _mm512_set1_pd(x[2]),
+                vl = _mm512_set1_pd(limit2);
+  const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  for (int k = begin; k < end; k += 8)
+  {
+    const __mmask8 valid = static_cast<__mmask8>(LanesBefore8[std::min(end - k, 8)]);
+    const __m512d dx = _mm512_sub_pd(_mm512_maskz_loadu_pd(valid, p.X + k), vx);
+    const __m512d dy = _mm512_sub_pd(_mm512_maskz_loadu_pd(valid, p.Y + k), vy);
+    const __m512d dz = _mm512_sub_pd(_mm512_maskz_loadu_pd(valid, p.Z + k), vz);
+    const __m512d d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)),
+      _mm512_mul_pd(dz, dz));
+    const unsigned selfLane = static_cast<unsigned>(self - k);
+    const unsigned notSelf = ~(static_cast<unsigned>(selfLane < 8u) << (selfLane & 7u));
+    const __mmask8 keep =
+      static_cast<__mmask8>(_mm512_mask_cmp_pd_mask(valid, d2, vl, _CMP_LT_OQ) & notSelf);
+    _mm512_storeu_pd(d2s + count, _mm512_maskz_compress_pd(keep, d2));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(slots + count),
+      _mm256_maskz_compress_epi32(keep, _mm256_add_epi32(_mm256_set1_epi32(k), lanes)));
+    count += __builtin_popcount(keep);
+  }
+  return count;
+}
+
 __attribute__((target("avx"))) inline __m256d squaredNormAVX(__m256d x, __m256d y, __m256d z)
 {
   return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(x, x), _mm256_mul_pd(y, y)), _mm256_mul_pd(z, z));
@@ -388,6 +422,10 @@ void selectCellSimd(CellSimd simd)
     if (simd == CellSimd::Widest && __builtin_cpu_supports("avx"))
     {
       k = { signPassAVX, squaredRadiusAVX, planesBeyondAVX, coneMomentsAVX, nearSitesAVX };
+      if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl"))
+      {
+        k.NearSites = nearSitesAVX512;
+      }
     }
 #endif
   }
