@@ -14,6 +14,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -121,7 +122,7 @@ struct Scratch
 {
   ConvexCell Cell;
   CandidateOrder Candidates;
-  long long Clips = 0, Tests = 0;
+  long long Clips = 0, Tests = 0, Changed = 0;
 };
 
 enum class CellOutcome
@@ -140,6 +141,7 @@ struct ClippedVoronoi3D::Impl
   SiteGrid3D Grid;
   tbb::enumerable_thread_specific<Scratch> Scratches;
   std::vector<int> Coincident; // per site: a site at the same place, or -1
+  std::vector<std::uint64_t> FaceHashes; // per site, of the last compute()
   Statistics Stats;
   double Scale = 1.0; // the domain's diameter
   // Planes closer than this to a vertex (relative to the cell's size, or to
@@ -367,8 +369,10 @@ bool ClippedVoronoi3D::compute(const Eigen::VectorXd& sites, Eigen::VectorXd& ma
   std::atomic<bool> failed{ false };
   for (Scratch& s : d.Scratches)
   {
-    s.Clips = s.Tests = 0;
+    s.Clips = s.Tests = s.Changed = 0;
   }
+  const bool compare = static_cast<int>(d.FaceHashes.size()) == n;
+  d.FaceHashes.resize(n);
   const std::vector<int>& order = d.Grid.slotOrder();
   const auto cells = [&](int begin, int end)
   {
@@ -388,6 +392,9 @@ bool ClippedVoronoi3D::compute(const Eigen::VectorXd& sites, Eigen::VectorXd& ma
         coincident[i] = other;
         continue;
       }
+      const std::uint64_t hash = s.Cell.faceHash();
+      s.Changed += !compare || hash != d.FaceHashes[i];
+      d.FaceHashes[i] = hash;
       const CellMoments m = d.integrate(sites.segment<3>(3 * i), s.Cell);
       masses[i] = m.Mass;
       firstMoments.segment<3>(3 * i) = m.FirstMoment;
@@ -411,11 +418,12 @@ bool ClippedVoronoi3D::compute(const Eigen::VectorXd& sites, Eigen::VectorXd& ma
         std::to_string(std::max(i, coincident[i])) + " coincide");
     }
   }
-  d.Stats.Clips = d.Stats.Tests = 0;
+  d.Stats.Clips = d.Stats.Tests = d.Stats.ChangedCells = 0;
   for (const Scratch& s : d.Scratches)
   {
     d.Stats.Clips += s.Clips;
     d.Stats.Tests += s.Tests;
+    d.Stats.ChangedCells += s.Changed;
   }
   if (failed)
   {

@@ -62,6 +62,10 @@ public:
     long long Failures = 0;    ///< compute() calls that failed
     long long Clips = 0;       ///< in the last compute(): planes (bisectors, faces) that cut a cell
     long long Tests = 0;       ///< in the last compute(): bisectors tested
+    /// In the last compute(): cells whose faces' neighbours (a hash of them)
+    /// differ from those of the compute() before (all, if the number of
+    /// sites changed): how far the Delaunay triangulation has moved.
+    long long ChangedCells = 0;
   };
   const Statistics& statistics() const;
 

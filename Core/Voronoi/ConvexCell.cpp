@@ -127,6 +127,25 @@ ConeMoments ConvexCell::coneMoments() const
     { reinterpret_cast<const int*>(Triangles.data()), Feet.data()->data() });
 }
 
+std::uint64_t ConvexCell::faceHash() const
+{
+  // A sum of mixed labels: independent of the order of the triangles.
+  std::uint64_t hash = 0;
+  for (int t = 0; t < Used; ++t)
+  {
+    const std::uint64_t alive = Triangles[t].Planes[0] >= 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const int plane = Triangles[t].Planes[k] & -static_cast<int>(alive);
+      std::uint64_t m = static_cast<std::uint64_t>(static_cast<std::int64_t>(Labels[plane]) + 2) *
+        0x9E3779B97F4A7C15ull;
+      m ^= m >> 29;
+      hash += m & (0 - alive);
+    }
+  }
+  return hash;
+}
+
 void ConvexCell::bounds(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const
 {
   lo = Eigen::Vector3d::Constant(INFINITY);

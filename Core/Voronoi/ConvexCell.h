@@ -36,6 +36,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 namespace cvt
@@ -99,6 +100,10 @@ public:
   /// the cone's volume, first and second moments about the origin (times
   /// 6, 24 and 120), by a SIMD kernel (ConvexCellKernels).
   ConeMoments coneMoments() const;
+
+  /// A hash of the faces' labels, each counted once per vertex of its face:
+  /// the same for cells with the same neighbours and face sizes.
+  std::uint64_t faceHash() const;
 
   /// The mean of the vertices (inside the cell: it is convex).
   Eigen::Vector3d vertexMean() const;

@@ -235,6 +235,12 @@ struct RestrictedVoronoi3D::Impl
   // Evaluations left to clip before the triangulation is tried again, and
   // how many that was last time (doubled, up to 64, while tries rebuild).
   int ClipCountdown = 1, ClipBackoff = 1;
+  // And a try waits until the clipped cells' neighbours have settled: at
+  // most this fraction of the cells changed since the evaluation before.
+  // Before, a triangulation is rebuilt at every try (measured at 2000
+  // sites: hundreds of cells change per L-BFGS step early on, a few or
+  // none once a kept triangulation pays).
+  static constexpr double SettledFraction = 1.0 / 200.0;
   Eigen::VectorXd Sites, Masses, Centroids, Energies, FirstMoments;
   double Energy = 0.0;
   std::vector<Eigen::Vector3d> Circumcentres;
@@ -1191,7 +1197,10 @@ void RestrictedVoronoi3D::compute(const Eigen::VectorXd& sites, bool withHessian
   Impl& d = *Internals;
   // Which path (header): clipping while the triangulation would be
   // rebuilt, the triangulation while it can be kept or repaired.
-  const bool clip = !withHessian && d.Clipper && d.NeighborClipping && d.ClipCountdown > 0;
+  const bool settled = d.Clipper &&
+    d.Clipper->statistics().ChangedCells <= Impl::SettledFraction * static_cast<double>(sites.size() / 3);
+  const bool clip =
+    !withHessian && d.Clipper && d.NeighborClipping && (d.ClipCountdown > 0 || !settled);
   if (clip && d.Clipper->compute(sites, d.Masses, d.FirstMoments, d.Energies))
   {
     --d.ClipCountdown;

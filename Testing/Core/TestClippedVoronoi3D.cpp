@@ -359,6 +359,26 @@ TEST(ClippedVoronoi3D, EverySimdKernelGivesTheSameBits)
   }
 }
 
+TEST(ClippedVoronoi3D, CountsTheCellsWhoseNeighboursChanged)
+{
+  const auto domain = cubeDomain();
+  ClippedVoronoi3D c(domain, Density());
+  Eigen::VectorXd m, f, e;
+  Eigen::VectorXd x = cvt::randomSitesInVolume(domain, Density(), 200, 5);
+  ASSERT_TRUE(c.compute(x, m, f, e));
+  EXPECT_EQ(c.statistics().ChangedCells, 200); // nothing to compare with
+  ASSERT_TRUE(c.compute(x, m, f, e));
+  EXPECT_EQ(c.statistics().ChangedCells, 0);
+  // One site jumps across the cube: its cell, and the cells it left and
+  // joins, change; the far ones do not.
+  x.segment<3>(0) = Point3::Constant(1.0) - x.segment<3>(0);
+  ASSERT_TRUE(c.compute(x, m, f, e));
+  EXPECT_GE(c.statistics().ChangedCells, 10);
+  EXPECT_LE(c.statistics().ChangedCells, 60);
+  ASSERT_TRUE(c.compute(x, m, f, e));
+  EXPECT_EQ(c.statistics().ChangedCells, 0);
+}
+
 TEST(ClippedVoronoi3D, BadInputs)
 {
   const auto domain = cubeDomain();
@@ -440,8 +460,8 @@ TEST(RestrictedVoronoi3D, ClipsWhileTheTriangulationWouldBeRebuiltAndKeepsItOthe
   const auto domain = cubeDomain();
   RestrictedVoronoi3D rvd(domain, Density());
   RestrictedVoronoi3D clipOnly(domain, Density());
-  // New random sites at every evaluation: each try of the triangulation
-  // rebuilds it, so the tries thin out (evaluations 2-3, 6-7, 12-13, 22-23).
+  // New random sites at every evaluation: every cell's neighbours change,
+  // so the triangulation is never tried (a try would rebuild it).
   for (int k = 0; k < 30; ++k)
   {
     const Eigen::VectorXd x = cvt::randomSitesInVolume(domain, Density(), 300, 100 + k);
@@ -449,17 +469,19 @@ TEST(RestrictedVoronoi3D, ClipsWhileTheTriangulationWouldBeRebuiltAndKeepsItOthe
     clipOnly.compute(x);
     EXPECT_NEAR(rvd.energy(), clipOnly.energy(), 1e-14 * clipOnly.energy());
   }
-  EXPECT_EQ(rvd.statistics().NeighborClipped, 22);
-  EXPECT_EQ(rvd.statistics().Builds, 8);
-  // The same sites from evaluation 31 on: 16 more evaluations clip (to 39),
-  // the try at 40-41 keeps the triangulation, and it stays (41-60).
+  EXPECT_EQ(rvd.statistics().NeighborClipped, 30);
+  EXPECT_EQ(rvd.statistics().Builds, 0);
+  // The same sites from evaluation 31 on: 31 clips (its cells differ from
+  // 30's), 32 clips and finds no cell changed, the try at 33-34 keeps the
+  // triangulation, and it stays (34-60).
   const Eigen::VectorXd x = cvt::randomSitesInVolume(domain, Density(), 300, 7);
   for (int k = 0; k < 30; ++k)
   {
     rvd.compute(x);
   }
-  EXPECT_EQ(rvd.statistics().NeighborClipped, 22 + 9);
-  EXPECT_EQ(rvd.statistics().Kept, 20);
+  EXPECT_EQ(rvd.statistics().NeighborClipped, 30 + 2);
+  EXPECT_EQ(rvd.statistics().Builds, 1);
+  EXPECT_EQ(rvd.statistics().Kept, 27);
   clipOnly.compute(x);
   EXPECT_NEAR(rvd.energy(), clipOnly.energy(), 1e-14 * clipOnly.energy());
   // Without clipping, every evaluation takes the triangulation.
