@@ -76,6 +76,7 @@ void ConvexCell::setBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, in
     Z[c] = c & 4 ? hi.z() : lo.z();
   }
   Labels.assign(6, label);
+  LabelMixes.assign(6, mixLabel(label));
   Feet.resize(6);
   for (int a = 0; a < 3; ++a)
   {
@@ -129,19 +130,16 @@ ConeMoments ConvexCell::coneMoments() const
 
 std::uint64_t ConvexCell::faceHash() const
 {
-  // A sum of mixed labels: independent of the order of the triangles.
+  // A sum of mixed labels: independent of the order of the triangles. A
+  // free slot reads plane 0's and adds nothing (masks: no branch).
   std::uint64_t hash = 0;
   for (int t = 0; t < Used; ++t)
   {
-    const std::uint64_t alive = Triangles[t].Planes[0] >= 0;
-    for (int k = 0; k < 3; ++k)
-    {
-      const int plane = Triangles[t].Planes[k] & -static_cast<int>(alive);
-      std::uint64_t m = static_cast<std::uint64_t>(static_cast<std::int64_t>(Labels[plane]) + 2) *
-        0x9E3779B97F4A7C15ull;
-      m ^= m >> 29;
-      hash += m & (0 - alive);
-    }
+    const auto& planes = Triangles[t].Planes;
+    const int alive = -static_cast<int>(planes[0] >= 0);
+    const std::uint64_t sum =
+      LabelMixes[planes[0] & alive] + LabelMixes[planes[1] & alive] + LabelMixes[planes[2] & alive];
+    hash += sum & static_cast<std::uint64_t>(static_cast<std::int64_t>(alive));
   }
   return hash;
 }
@@ -188,6 +186,7 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
 
   const int plane = static_cast<int>(Labels.size());
   Labels.push_back(label);
+  LabelMixes.push_back(mixLabel(label));
   Feet.push_back(normal * (offset / normal.squaredNorm()));
   if (StartsAt.size() < Labels.size())
   {

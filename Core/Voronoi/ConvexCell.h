@@ -123,6 +123,7 @@ private:
   std::vector<double> X, Y, Z;
   int Used = 0, Slots = 0;
   std::vector<int> Labels;             // per plane
+  std::vector<std::uint64_t> LabelMixes; // per plane: its label, mixed (faceHash)
   std::vector<Eigen::Vector3d> Feet;   // per plane: the point nearest the origin
   std::vector<int> FreeSlots;          // a stack of the free slots below Used, from FreeSlots[1]
   int FreeTop = 0;                     // FreeSlots[FreeTop] is the top; 0: empty
@@ -140,6 +141,11 @@ private:
   // Where v is in a (which holds it), without a branch to mispredict.
   static int indexOf(const std::array<int, 3>& a, int v) { return (a[1] == v) + 2 * (a[2] == v); }
   Eigen::Vector3d point(int t) const { return Eigen::Vector3d(X[t], Y[t], Z[t]); }
+  static std::uint64_t mixLabel(int label)
+  {
+    std::uint64_t m = static_cast<std::uint64_t>(static_cast<std::int64_t>(label) + 2) * 0x9E3779B97F4A7C15ull;
+    return m ^ (m >> 29);
+  }
 };
 
 template <typename TriangleFunction>
