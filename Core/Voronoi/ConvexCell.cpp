@@ -191,6 +191,7 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
   if (StartsAt.size() < Labels.size())
   {
     StartsAt.resize(Labels.size());
+    EndsAt.resize(Labels.size());
     StartStamp.resize(Labels.size(), 0);
   }
   if (++Round == 0) // wrapped: no stamp may look current
@@ -261,32 +262,33 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
     Z[n] = Z[t] + lambda * (Z[u] - Z[t]);
     StartStamp[a] = Round;
     StartsAt[a] = n;
+    EndsAt[a] = b;
     last = n;
     ++created;
   }
   Slots = std::max(Slots, (Used + 3) & ~3);
-  // Link the fan, walking it from the last new triangle: (a, b, plane)
-  // meets the new triangle starting at b across (b, plane). Each must have
-  // one, none may be reached twice, and the walk must close after all of
-  // them: one cycle, the zone a disk.
-  int u = last, steps = 0;
+  // Link the fan, walking round it by plane from the last new triangle's
+  // start: the edge (a, b) is followed by the one starting at b, and
+  // (a, b, plane) meets that one's triangle across (b, plane). Each edge
+  // must have a follower, and the walk must come back to its start after
+  // all of them, not before: then no plane was passed twice, the boundary
+  // is one cycle, the zone a disk. (By plane, one load a step: by
+  // triangle, the walk was a chain of three.)
+  const int start = Triangles[last].Planes[0];
+  int p = start, steps = 0;
   do
   {
-    const int b = Triangles[u].Planes[1];
-    if (StartStamp[b] != Round)
+    const int q = EndsAt[p];
+    if (StartStamp[q] != Round)
     {
       return ClipResult::Failed;
     }
-    const int next = StartsAt[b];
-    if (Triangles[next].Neighbors[2] >= 0)
-    {
-      return ClipResult::Failed;
-    }
-    Triangles[u].Neighbors[1] = next;
-    Triangles[next].Neighbors[2] = u;
-    u = next;
-  } while (++steps < created && u != last);
-  if (u != last || steps != created)
+    const int n = StartsAt[p], m = StartsAt[q];
+    Triangles[n].Neighbors[1] = m;
+    Triangles[m].Neighbors[2] = n;
+    p = q;
+  } while (++steps < created && p != start);
+  if (p != start || steps != created)
   {
     return ClipResult::Failed;
   }

@@ -133,6 +133,7 @@ private:
   std::vector<double> Side;          // n . x - h per triangle
   std::vector<int> Conflicts, Boundary;
   std::vector<int> StartsAt;         // per plane: the new triangle whose cut edge starts there
+  std::vector<int> EndsAt;           // per plane: where that cut edge ends (the next plane round the fan)
   std::vector<unsigned> StartStamp;  // StartsAt[p] is valid where StartStamp[p] == Round
   unsigned Round = 0;
   std::vector<char> FaceDone;
