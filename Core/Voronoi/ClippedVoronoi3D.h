@@ -6,9 +6,12 @@
 // ∩ domain. The neighbours come nearest first from a grid (SiteGrid3D);
 // clipping stops as soon as every site not yet used lies farther than
 // twice the cell's radius max |v - x_i| (its bisector cannot reach the
-// cell), which the grid certifies. The domain's face planes within the
-// cell's radius cut it as soon as the nearest sites have made it small.
-// Each cell is independent of the others: computed
+// cell), which the grid certifies. Bisectors are tested four at a time
+// against the cell in one pass over its vertices (one that misses it
+// misses every smaller cell); those that hit clip it, in order. The
+// domain's face planes within the cell's radius cut it as soon as the
+// nearest sites have made it small. Each cell is independent of the
+// others: computed
 // in parallel (TBB), in the grid's spatial order, into per-site slots, so
 // results do not depend on the number of threads. Coordinates are taken
 // relative to the site, as the integrals are.
@@ -22,11 +25,11 @@
 // non-convex domains keep the Delaunay path (exact CGAL predicates).
 //
 // Moments per cell (about x_i): constant rho in closed form over the cone
-// from the site, by the faces' edge triangles (ConvexCell::
-// forEachEdgeTriangle; signed volumes: exact even for a site outside its
-// cell),
+// from the site, by the faces' edge triangles (ConvexCell::coneMoments, a
+// SIMD kernel; signed volumes: exact even for a site outside its cell),
 // a density function by the degree-5 rule over the fan from the cell's
-// vertex mean. Rounding can make a cut inconsistent (ConvexCell::clip
+// vertex mean. The SIMD loops (ConvexCellKernels) give the same bits with
+// AVX-512, AVX, SSE2 or plain C++: results do not depend on the processor. Rounding can make a cut inconsistent (ConvexCell::clip
 // fails): compute() then reports failure and the caller takes the Delaunay
 // path for that evaluation.
 #ifndef CVT_VORONOI_CLIPPEDVORONOI3D_H

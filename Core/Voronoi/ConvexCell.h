@@ -17,8 +17,9 @@
 // grown: this is what makes it cheaper than ConvexPolytope, which keeps
 // face cycles (for output and for the Hessian's face integrals).
 //
-// The loops over all vertices (the sign pass of a clip, the radius) are
-// SIMD kernels (ConvexCellKernels); the rest avoids branches whose outcome
+// The loops over all vertices (the sign pass of a clip, the batch test of
+// four planes, the radius, the moments) are SIMD kernels
+// (ConvexCellKernels); the rest avoids branches whose outcome
 // is a coin toss to the processor (whether a neighbour is kept, where an
 // index is among three): at 2000 random sites mispredicted branches, not
 // instructions, were half the cost (BENCHMARKS.md).
