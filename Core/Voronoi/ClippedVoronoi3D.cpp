@@ -50,13 +50,16 @@ public:
     }
   }
 
-  /// Adds the slots k in [begin, end) but `self` whose points p_k have
-  /// |p_k - x|^2 < limit2 (the NearSites kernel).
-  void addRange(const SitePoints& points, int begin, int end, const double x[3], double limit2,
-    int self)
+  /// Notes the slots [begin, end), for gather().
+  void addRange(int begin, int end) { Ranges.push_back({ begin, end }); }
+
+  /// Adds the noted slots k but `self` whose points p_k have |p_k - x|^2 <
+  /// limit2 (the NearSites kernel, once for all rows), and forgets them.
+  void gather(const SitePoints& points, const double x[3], double limit2, int self)
   {
-    Count = ActiveCellKernels.NearSites(points, begin, end, x, limit2, self, D2s.data(),
-      Slots.data(), Count);
+    Count = ActiveCellKernels.NearSites(points, Ranges.data(), static_cast<int>(Ranges.size()), x,
+      limit2, self, D2s.data(), Slots.data(), Count);
+    Ranges.clear();
   }
 
   /// Orders them; then any candidate after one with distance d2 is at
@@ -109,7 +112,8 @@ public:
 
 private:
   static constexpr int Bins = 64;
-  std::vector<double> D2s; // as gathered
+  std::vector<SlotRange> Ranges; // noted, not yet gathered
+  std::vector<double> D2s;       // as gathered
   std::vector<int> Slots;
   std::vector<Candidate> Output; // in order
   std::vector<unsigned char> BinOf;
@@ -220,8 +224,7 @@ struct ClippedVoronoi3D::Impl
     // Only sites within twice the radius: it only shrinks, the others never cut.
     const SitePoints points = Grid.slotPoints();
     const double x[3] = { xi.x(), xi.y(), xi.z() };
-    const auto keep = [&](int begin, int end)
-    { candidates.addRange(points, begin, end, x, 4.0 * radius2, self); };
+    const auto keep = [&](int begin, int end) { candidates.addRange(begin, end); };
     // The block of Chebyshev distance 1 (the nearest sites, mostly), then
     // ring after ring.
     for (int r = 1;; ++r)
@@ -237,6 +240,7 @@ struct ClippedVoronoi3D::Impl
       {
         more = Grid.forEachInRing(home, r, keep);
       }
+      candidates.gather(points, x, 4.0 * radius2, self);
       candidates.order();
       // Four at a time, tested against the cell in one pass over its
       // vertices: most bisectors cut nothing, and one that misses the cell

@@ -99,16 +99,19 @@ int planesBeyondPortable(const VertexSlots& in, const double planes[4][5], doubl
 }
 
 // d2 = (dx^2 + dy^2) + dz^2 in every kernel.
-int nearSitesPortable(const SitePoints& p, int begin, int end, const double x[3], double limit2,
-  int self, double* __restrict d2s, int* __restrict slots, int count)
+int nearSitesPortable(const SitePoints& p, const SlotRange* ranges, int rangeCount, const double x[3],
+  double limit2, int self, double* __restrict d2s, int* __restrict slots, int count)
 {
-  for (int k = begin; k < end; ++k)
+  for (int r = 0; r < rangeCount; ++r)
   {
-    const double dx = p.X[k] - x[0], dy = p.Y[k] - x[1], dz = p.Z[k] - x[2];
-    const double d2 = (dx * dx + dy * dy) + dz * dz;
-    d2s[count] = d2;
-    slots[count] = k;
-    count += (d2 < limit2) & (k != self);
+    for (int k = ranges[r].Begin; k < ranges[r].End; ++k)
+    {
+      const double dx = p.X[k] - x[0], dy = p.Y[k] - x[1], dz = p.Z[k] - x[2];
+      const double d2 = (dx * dx + dy * dy) + dz * dz;
+      d2s[count] = d2;
+      slots[count] = k;
+      count += (d2 < limit2) & (k != self);
+    }
   }
   return count;
 }
@@ -261,13 +264,16 @@ __attribute__((target("avx"))) int planesBeyondAVX(const VertexSlots& in, const 
 // The lanes of a block of four that lie before the end of a range.
 constexpr int LanesBefore[5] = { 0, 1, 3, 7, 15 };
 
-__attribute__((target("avx"))) int nearSitesAVX(const SitePoints& p, int begin, int end,
-  const double x[3], double limit2, int self, double* __restrict d2s, int* __restrict slots,
-  int count)
+__attribute__((target("avx"))) int nearSitesAVX(const SitePoints& p, const SlotRange* ranges,
+  int rangeCount, const double x[3], double limit2, int self, double* __restrict d2s,
+  int* __restrict slots, int count)
 {
   const __m256d vx = _mm256_set1_pd(x[0]), vy = _mm256_set1_pd(x[1]), vz = _mm256_set1_pd(x[2]),
                 vl = _mm256_set1_pd(limit2);
-  for (int k = begin; k < end; k += 4)
+  for (int r = 0; r < rangeCount; ++r)
+  {
+  const int end = ranges[r].End;
+  for (int k = ranges[r].Begin; k < end; k += 4)
   {
     const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(p.X + k), vx);
     const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(p.Y + k), vy);
@@ -288,6 +294,7 @@ __attribute__((target("avx"))) int nearSitesAVX(const SitePoints& p, int begin, 
     }
     count += BitCounts[keep];
   }
+  }
   return count;
 }
 
@@ -298,14 +305,17 @@ __attribute__((target("avx"))) int nearSitesAVX(const SitePoints& p, int begin, 
 // products and sums into: they round differently, so not here.
 constexpr unsigned LanesBefore8[9] = { 0x00, 0x01, 0x03, 0x07, 0x0f, 0x1f, 0x3f, 0x7f, 0xff };
 
-__attribute__((target("avx512f,avx512vl"), optimize("fp-contract=off"))) int nearSitesAVX512(const SitePoints& p, int begin,
-  int end, const double x[3], double limit2, int self, double* __restrict d2s, int* __restrict slots,
-  int count)
+__attribute__((target("avx512f,avx512vl"), optimize("fp-contract=off"))) int nearSitesAVX512(
+  const SitePoints& p, const SlotRange* ranges, int rangeCount, const double x[3], double limit2,
+  int self, double* __restrict d2s, int* __restrict slots, int count)
 {
   const __m512d vx = _mm512_set1_pd(x[0]), vy = _mm512_set1_pd(x[1]), vz = _mm512_set1_pd(x[2]),
                 vl = _mm512_set1_pd(limit2);
   const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-  for (int k = begin; k < end; k += 8)
+  for (int r = 0; r < rangeCount; ++r)
+  {
+  const int end = ranges[r].End;
+  for (int k = ranges[r].Begin; k < end; k += 8)
   {
     const __mmask8 valid = static_cast<__mmask8>(LanesBefore8[std::min(end - k, 8)]);
     const __m512d dx = _mm512_sub_pd(_mm512_maskz_loadu_pd(valid, p.X + k), vx);
@@ -321,6 +331,7 @@ __attribute__((target("avx512f,avx512vl"), optimize("fp-contract=off"))) int nea
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(slots + count),
       _mm256_maskz_compress_epi32(keep, _mm256_add_epi32(_mm256_set1_epi32(k), lanes)));
     count += __builtin_popcount(keep);
+  }
   }
   return count;
 }

@@ -4,7 +4,7 @@
 // order, in `conflicts`, their number returned; the squared radius max
 // |x_t|^2; which of four planes have any slot beyond, in one pass; the
 // moments of the cone from the origin, ConeMoments), and the
-// scan of a row of grid slots for a cell's candidate neighbours (NearSites).
+// scan of rows of grid slots for a cell's candidate neighbours (NearSites).
 // Lists are written four entries at a time: they need four spare.
 //
 // Slots come in blocks of four; free slots hold NaN, which no comparison
@@ -55,6 +55,12 @@ struct SitePoints
   const double *X, *Y, *Z;
 };
 
+/// Grid slots [Begin, End): a row of a block or ring.
+struct SlotRange
+{
+  int Begin, End;
+};
+
 enum class CellSimd
 {
   Portable, ///< plain C++
@@ -73,11 +79,11 @@ struct CellKernels
   /// SquaredRadius gives it, in the same pass.
   int (*PlanesBeyond)(const VertexSlots& slots, const double planes[4][5], double& squaredRadius);
   ConeMoments (*Moments)(const VertexSlots& slots, const TriangleSlots& triangles);
-  /// Appends (d2, k), d2 = |p_k - x|^2, for the slots k in [begin, end)
-  /// but `self` with d2 < limit2, to d2s and slots from `count` on;
-  /// returns the new count.
-  int (*NearSites)(const SitePoints& points, int begin, int end, const double x[3], double limit2,
-    int self, double* d2s, int* slots, int count);
+  /// Appends (d2, k), d2 = |p_k - x|^2, for the slots k of the ranges but
+  /// `self` with d2 < limit2, to d2s and slots from `count` on (range by
+  /// range, in order); returns the new count.
+  int (*NearSites)(const SitePoints& points, const SlotRange* ranges, int rangeCount, const double x[3],
+    double limit2, int self, double* d2s, int* slots, int count);
 };
 
 /// The kernels in use: the widest, chosen when the library is loaded.
