@@ -239,8 +239,10 @@ struct RestrictedVoronoi3D::Impl
   // most this fraction of the cells changed since the evaluation before.
   // Before, a triangulation is rebuilt at every try (measured at 2000
   // sites: hundreds of cells change per L-BFGS step early on, a few or
-  // none once a kept triangulation pays).
-  static constexpr double SettledFraction = 1.0 / 200.0;
+  // none once a kept triangulation pays; in Example 5 at 1000, 2000 and
+  // 4000 sites, 1 in 1000 rebuilt fewer times than 1 in 200, and ran
+  // faster or as fast).
+  static constexpr double SettledFraction = 1.0 / 1000.0;
   Eigen::VectorXd Sites, Masses, Centroids, Energies, FirstMoments;
   double Energy = 0.0;
   std::vector<Eigen::Vector3d> Circumcentres;
