@@ -5,13 +5,14 @@
 // |x_t|^2; which of four planes have any slot beyond, in one pass; the
 // moments of the cone from the origin, ConeMoments), and the
 // scan of rows of grid slots for a cell's candidate neighbours (NearSites).
-// Lists are written four entries at a time: they need four spare.
+// Lists are written four entries at a time (NearSites: up to eight): they
+// need that many spare.
 //
 // Slots come in blocks of four; free slots hold NaN, which no comparison
-// counts. With AVX where the processor has it, chosen at run time (the
-// library is built for plain x86-64), else SSE2, else plain C++: the same
-// operations in the same order (no fused multiply-add), so all give the
-// same bits. Written by hand: the loops are the cell's hot path, and the
+// counts. With AVX where the processor has it (and AVX-512 for NearSites),
+// chosen at run time (the library is built for plain x86-64), else SSE2,
+// else plain C++: the same operations in the same order (no fused
+// multiply-add), so all give the same bits. Written by hand: the loops are the cell's hot path, and the
 // compiler vectorises neither the conflict list, nor the NaN-ignoring max,
 // nor the moments' gathers.
 #ifndef CVT_VORONOI_CONVEXCELLKERNELS_H

@@ -2,14 +2,15 @@
 // first: the neighbour search of ClippedVoronoi3D.
 //
 // Cubic grid cells over the sites' bounding box hold about two sites each
-// (counting sort: the sites' indices and positions stored cell by cell).
+// (counting sort: the sites' indices and coordinates stored cell by cell,
+// by coordinate for the SIMD scan, ConvexCellKernels' NearSites).
 // Around a query site's cell, the cells come as the block of Chebyshev
 // distance 1, then the rings at distance 2, 3, ...; after each, every site
 // not yet seen lies at least certifiedDistance() away. That bound is what
 // lets a Voronoi cell stop clipping: a site farther than twice the cell's
-// radius cannot cut it. A block or ring is read row by row: the cells of
-// a row along x are consecutive, so are their sites, and a row is one loop
-// (per cell, a loop of about two sites ends in a mispredicted branch).
+// radius cannot cut it. A block or ring is given row by row, as slot
+// ranges: the cells of a row along x are consecutive, so are their sites
+// (a loop per cell, of about two sites, would end in a mispredicted branch).
 // Written by hand: CGAL's incremental neighbour search (kd-tree, priority
 // queue) costs several times more per neighbour than this, and the bound
 // is all the clipping needs.
