@@ -56,7 +56,7 @@ struct BoxTriangles
 void ConvexCell::setBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int label)
 {
   static const BoxTriangles box;
-  if (X.size() < 8)
+  if (Capacity < 8)
   {
     reserveSlots(8);
   }
@@ -104,10 +104,13 @@ Eigen::Vector3d ConvexCell::vertexMean() const
 void ConvexCell::reserveSlots(int slots)
 {
   slots = (slots + 3) & ~3; // the kernels read whole blocks of four
-  Triangles.resize(slots);
-  X.resize(slots, NAN);
-  Y.resize(slots, NAN);
-  Z.resize(slots, NAN);
+  // Plus the scratch slot, past every slot the kernels read.
+  Triangles.resize(slots + 1);
+  Triangles[slots].Planes[0] = -1;
+  X.resize(slots + 1, NAN);
+  Y.resize(slots + 1, NAN);
+  Z.resize(slots + 1, NAN);
+  Capacity = slots;
   Side.resize(slots);
   FreeSlots.resize(slots + 1);
   Conflicts.resize(slots + 4); // the sign pass writes four at a time
@@ -204,36 +207,44 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
   // zone, in place of the conflict triangle t = (a, b, x) next to the kept
   // triangle u = (b, a, y): its vertex is where the plane cuts the old edge
   // from t's vertex to u's.
-  // The new triangles take the slots of conflict triangles already dealt
-  // with (their Side stays > snap, so those still to come see them as the
-  // conflict zone they were), keeping the slots few: every sign pass runs
-  // over all of them.
   // First the boundary edges (conflict c, edge k) as 4 c + k, listed
   // without a branch (whether a neighbour is kept is a coin toss to the
-  // branch predictor), then the new triangles.
+  // branch predictor), then the new triangles. A conflict with no boundary
+  // edge (inside the zone) is freed at once (nothing reads it again): its
+  // slot is marked free, or the scratch slot is, by masks.
   int edges = 0;
   for (int c = 0; c < conflicts; ++c)
   {
-    const auto& across = Triangles[Conflicts[c]].Neighbors;
+    const int t = Conflicts[c];
+    const auto& across = Triangles[t].Neighbors;
+    const int before = edges;
     Boundary[edges] = 4 * c;
     edges += !(Side[across[0]] > snap);
     Boundary[edges] = 4 * c + 1;
     edges += !(Side[across[1]] > snap);
     Boundary[edges] = 4 * c + 2;
     edges += !(Side[across[2]] > snap);
+    const int inside = edges == before;
+    const int freed = (t & -inside) | (Capacity & (inside - 1));
+    Triangles[freed].Planes[0] = -1;
+    X[freed] = Y[freed] = Z[freed] = NAN;
+    FreeSlots[FreeTop + 1] = t;
+    FreeTop += inside;
   }
   if (edges == 0)
   {
     return ClipResult::Failed; // no boundary: the triangles do not form one sphere
   }
-  if (Used + edges > static_cast<int>(X.size()))
+  if (Used + edges > Capacity)
   {
     reserveSlots(2 * (Used + edges));
   }
-  // A conflict triangle's slot is reused once its edges are all listed
-  // (reused < c), else a free slot is taken, else a new one: chosen without
-  // a branch.
-  int reused = 0, created = 0, last = -1;
+  // The last new triangle of each conflict takes its slot (nothing reads
+  // it after), the others a free slot, else a new one: chosen by masks, not
+  // selects (the compiler turns those into branches, and which comes is a
+  // coin toss). Boundary[edges] ends the last conflict's run.
+  Boundary[edges] = -4;
+  int created = 0, last = -1;
   for (int e = 0; e < edges; ++e)
   {
     const int c = Boundary[e] >> 2, k = Boundary[e] & 3;
@@ -244,22 +255,23 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
     {
       return ClipResult::Failed; // the zone's boundary passes a plane twice: not a disk
     }
-    // Masks, not selects: the compiler turns those into branches.
-    const int reuse = reused < c, fromStack = FreeTop > 0;
+    const int own = (Boundary[e + 1] >> 2) != c, fromStack = FreeTop > 0;
     const int spare = (FreeSlots[FreeTop] & -fromStack) | (Used & (fromStack - 1)); // FreeSlots[0] is readable
-    const int n = (Conflicts[reused] & -reuse) | (spare & (reuse - 1));
-    reused += reuse;
-    FreeTop -= (1 - reuse) & fromStack;
-    Used += (1 - reuse) & (1 - fromStack);
-    Triangles[n].Planes = { a, b, plane };
-    Triangles[n].Neighbors = { u, -1, -1 };
-    auto& back = Triangles[u].Neighbors;
-    back[indexOf(back, t)] = n;
+    const int n = (t & -own) | (spare & (own - 1));
+    FreeTop -= (1 - own) & fromStack;
+    Used += (1 - own) & (1 - fromStack);
     // A vertex snapped onto the plane (0 < side <= snap) counts as on it.
     const double lambda = Side[t] / (Side[t] - std::min(Side[u], 0.0));
-    X[n] = X[t] + lambda * (X[u] - X[t]);
-    Y[n] = Y[t] + lambda * (Y[u] - Y[t]);
-    Z[n] = Z[t] + lambda * (Z[u] - Z[t]);
+    const double x = X[t] + lambda * (X[u] - X[t]);
+    const double y = Y[t] + lambda * (Y[u] - Y[t]);
+    const double z = Z[t] + lambda * (Z[u] - Z[t]);
+    auto& back = Triangles[u].Neighbors;
+    back[indexOf(back, t)] = n;
+    Triangles[n].Planes = { a, b, plane };
+    Triangles[n].Neighbors = { u, -1, -1 };
+    X[n] = x;
+    Y[n] = y;
+    Z[n] = z;
     StartStamp[a] = Round;
     StartsAt[a] = n;
     EndsAt[a] = b;
@@ -291,13 +303,6 @@ ConvexCell::ClipResult ConvexCell::clip(const Eigen::Vector3d& normal, double of
   if (p != start || steps != created)
   {
     return ClipResult::Failed;
-  }
-  for (int c = reused; c < conflicts; ++c)
-  {
-    const int t = Conflicts[c];
-    Triangles[t].Planes[0] = -1;
-    X[t] = Y[t] = Z[t] = NAN;
-    FreeSlots[++FreeTop] = t;
   }
   Alive += created - conflicts;
   return ClipResult::Clipped;

@@ -116,13 +116,14 @@ private:
     std::array<int, 3> Neighbors{};          // Neighbors[k]: across the edge (Planes[k], Planes[k + 1])
   };
   // Slots [0, Used) hold the triangles and the free slots between them;
-  // every slot from Used on is free, up to the capacity (X.size()).
+  // every slot from Used on is free, up to Capacity; slot Capacity is
+  // scratch (written for nothing, read by no kernel).
   std::vector<Triangle> Triangles;
   // The vertex of each triangle, by coordinate (a free slot holds NaN, which
   // no plane test counts as beyond): the kernels run over the first Slots
   // entries (Used rounded up to a multiple of four).
   std::vector<double> X, Y, Z;
-  int Used = 0, Slots = 0;
+  int Used = 0, Slots = 0, Capacity = 0;
   std::vector<int> Labels;             // per plane
   std::vector<std::uint64_t> LabelMixes; // per plane: its label, mixed (faceHash)
   std::vector<Eigen::Vector3d> Feet;   // per plane: the point nearest the origin
