@@ -221,10 +221,9 @@ struct ClippedVoronoi3D::Impl
     // each nearest first: the near bisectors shrink the cell early, and
     // sites beyond twice its radius are not even kept.
     auto& candidates = s.Candidates;
-    // Only sites within twice the radius: it only shrinks, the others never cut.
     const SitePoints points = Grid.slotPoints();
     const double x[3] = { xi.x(), xi.y(), xi.z() };
-    const auto keep = [&](int begin, int end) { candidates.addRange(begin, end); };
+    const auto noteRow = [&](int begin, int end) { candidates.addRange(begin, end); };
     // The block of Chebyshev distance 1 (the nearest sites, mostly), then
     // ring after ring.
     for (int r = 1;; ++r)
@@ -234,12 +233,13 @@ struct ClippedVoronoi3D::Impl
       bool more = true;
       if (r == 1)
       {
-        Grid.forEachInBlock(home, 1, keep);
+        Grid.forEachInBlock(home, 1, noteRow);
       }
       else
       {
-        more = Grid.forEachInRing(home, r, keep);
+        more = Grid.forEachInRing(home, r, noteRow);
       }
+      // Only sites within twice the radius: it only shrinks, the others never cut.
       candidates.gather(points, x, 4.0 * radius2, self);
       candidates.order();
       // Four at a time, tested against the cell in one pass over its

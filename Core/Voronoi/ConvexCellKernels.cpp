@@ -41,9 +41,27 @@ double squaredRadiusPortable(const VertexSlots& in)
   return r;
 }
 
-// Each lane of four accumulates the slots t = lane (mod 4); the lanes are
-// added as (0 + 1) + (2 + 3). A free slot's a, b and f are zero (its
-// indices are replaced by 0 and its vertex by the origin), so it adds 0.
+// The lanes of four added as (0 + 1) + (2 + 3), in every kernel.
+double laneSum(const double (&l)[4])
+{
+  return (l[0] + l[1]) + (l[2] + l[3]);
+}
+
+ConeMoments coneMomentsFromLanes(const double (&volume)[4], const double (&fx)[4],
+  const double (&fy)[4], const double (&fz)[4], const double (&second)[4])
+{
+  ConeMoments m;
+  m.Volume6 = laneSum(volume);
+  m.First24[0] = laneSum(fx);
+  m.First24[1] = laneSum(fy);
+  m.First24[2] = laneSum(fz);
+  m.Second120 = laneSum(second);
+  return m;
+}
+
+// Each lane of four accumulates the slots t = lane (mod 4). A free slot's
+// a, b and f are zero (its indices are replaced by 0 and its vertex by
+// the origin), so it adds 0.
 ConeMoments coneMomentsPortable(const VertexSlots& in, const TriangleSlots& cells)
 {
   double volume[4] = {}, fx[4] = {}, fy[4] = {}, fz[4] = {}, second[4] = {};
@@ -71,14 +89,7 @@ ConeMoments coneMomentsPortable(const VertexSlots& in, const TriangleSlots& cell
       second[lane] += v * q;
     }
   }
-  const auto total = [](const double (&l)[4]) { return (l[0] + l[1]) + (l[2] + l[3]); };
-  ConeMoments m;
-  m.Volume6 = total(volume);
-  m.First24[0] = total(fx);
-  m.First24[1] = total(fy);
-  m.First24[2] = total(fz);
-  m.Second120 = total(second);
-  return m;
+  return coneMomentsFromLanes(volume, fx, fy, fz, second);
 }
 
 int planesBeyondPortable(const VertexSlots& in, const double planes[4][5], double& squaredRadius)
@@ -179,6 +190,19 @@ struct BitPositionTable
 const BitPositionTable BitPositions;
 constexpr int BitCounts[16] = { 0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4 };
 
+__attribute__((target("avx"))) inline __m256d squaredNormAVX(__m256d x, __m256d y, __m256d z)
+{
+  return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(x, x), _mm256_mul_pd(y, y)), _mm256_mul_pd(z, z));
+}
+
+// The largest of the four lanes (NaN-free: the maxima below keep NaN out).
+__attribute__((target("avx"))) inline double laneMaxAVX(__m256d x)
+{
+  double quad[4];
+  _mm256_storeu_pd(quad, x);
+  return std::max(std::max(quad[0], quad[1]), std::max(quad[2], quad[3]));
+}
+
 // AVX without FMA: a fused multiply-add would round differently from the
 // SSE2 path.
 __attribute__((target("avx"))) int signPassAVX(const VertexSlots& in, const double plane[3],
@@ -213,15 +237,11 @@ __attribute__((target("avx"))) double squaredRadiusAVX(const VertexSlots& in)
   __m256d m = _mm256_setzero_pd();
   for (int t = 0; t < in.Count; t += 4)
   {
-    const __m256d a = _mm256_loadu_pd(in.X + t), b = _mm256_loadu_pd(in.Y + t),
-                  c = _mm256_loadu_pd(in.Z + t);
     const __m256d d =
-      _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(a, a), _mm256_mul_pd(b, b)), _mm256_mul_pd(c, c));
+      squaredNormAVX(_mm256_loadu_pd(in.X + t), _mm256_loadu_pd(in.Y + t), _mm256_loadu_pd(in.Z + t));
     m = _mm256_max_pd(d, m); // NaN in d: m is kept
   }
-  double quad[4];
-  _mm256_storeu_pd(quad, m);
-  return std::max(std::max(quad[0], quad[1]), std::max(quad[2], quad[3]));
+  return laneMaxAVX(m);
 }
 
 __attribute__((target("avx"))) int planesBeyondAVX(const VertexSlots& in, const double planes[4][5],
@@ -237,9 +257,7 @@ __attribute__((target("avx"))) int planesBeyondAVX(const VertexSlots& in, const 
   {
     const __m256d x = _mm256_loadu_pd(in.X + t), y = _mm256_loadu_pd(in.Y + t),
                   z = _mm256_loadu_pd(in.Z + t);
-    const __m256d r =
-      _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(x, x), _mm256_mul_pd(y, y)), _mm256_mul_pd(z, z));
-    radius = _mm256_max_pd(r, radius); // NaN in r: radius is kept
+    radius = _mm256_max_pd(squaredNormAVX(x, y, z), radius); // NaN: radius is kept
     for (int p = 0; p < 4; ++p)
     {
       const __m256d d = _mm256_sub_pd(
@@ -250,9 +268,7 @@ __attribute__((target("avx"))) int planesBeyondAVX(const VertexSlots& in, const 
       any[p] = _mm256_or_pd(any[p], _mm256_cmp_pd(d, _mm256_set1_pd(planes[p][4]), _CMP_GT_OQ));
     }
   }
-  double quad[4];
-  _mm256_storeu_pd(quad, radius);
-  squaredRadius = std::max(std::max(quad[0], quad[1]), std::max(quad[2], quad[3]));
+  squaredRadius = laneMaxAVX(radius);
   int beyond = 0;
   for (int p = 0; p < 4; ++p)
   {
@@ -272,28 +288,27 @@ __attribute__((target("avx"))) int nearSitesAVX(const SitePoints& p, const SlotR
                 vl = _mm256_set1_pd(limit2);
   for (int r = 0; r < rangeCount; ++r)
   {
-  const int end = ranges[r].End;
-  for (int k = ranges[r].Begin; k < end; k += 4)
-  {
-    const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(p.X + k), vx);
-    const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(p.Y + k), vy);
-    const __m256d dz = _mm256_sub_pd(_mm256_loadu_pd(p.Z + k), vz);
-    const __m256d d2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)),
-      _mm256_mul_pd(dz, dz));
-    const unsigned selfLane = static_cast<unsigned>(self - k);
-    const int keep = _mm256_movemask_pd(_mm256_cmp_pd(d2, vl, _CMP_LT_OQ)) &
-      LanesBefore[std::min(end - k, 4)] & ~(static_cast<int>(selfLane < 4u) << (selfLane & 3u));
-    double lane[4];
-    _mm256_storeu_pd(lane, d2);
-    // The kept lanes' positions, by table: no branch to mispredict.
-    const auto& at = BitPositions[keep];
-    for (int j = 0; j < 4; ++j)
+    const int end = ranges[r].End;
+    for (int k = ranges[r].Begin; k < end; k += 4)
     {
-      d2s[count + j] = lane[at[j]];
-      slots[count + j] = k + at[j];
+      const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(p.X + k), vx);
+      const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(p.Y + k), vy);
+      const __m256d dz = _mm256_sub_pd(_mm256_loadu_pd(p.Z + k), vz);
+      const __m256d d2 = squaredNormAVX(dx, dy, dz);
+      const unsigned selfLane = static_cast<unsigned>(self - k);
+      const int keep = _mm256_movemask_pd(_mm256_cmp_pd(d2, vl, _CMP_LT_OQ)) &
+        LanesBefore[std::min(end - k, 4)] & ~(static_cast<int>(selfLane < 4u) << (selfLane & 3u));
+      double lane[4];
+      _mm256_storeu_pd(lane, d2);
+      // The kept lanes' positions, by table: no branch to mispredict.
+      const auto& at = BitPositions[keep];
+      for (int j = 0; j < 4; ++j)
+      {
+        d2s[count + j] = lane[at[j]];
+        slots[count + j] = k + at[j];
+      }
+      count += BitCounts[keep];
     }
-    count += BitCounts[keep];
-  }
   }
   return count;
 }
@@ -314,38 +329,26 @@ __attribute__((target("avx512f,avx512vl"), optimize("fp-contract=off"))) int nea
   const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   for (int r = 0; r < rangeCount; ++r)
   {
-  const int end = ranges[r].End;
-  for (int k = ranges[r].Begin; k < end; k += 8)
-  {
-    const __mmask8 valid = static_cast<__mmask8>(LanesBefore8[std::min(end - k, 8)]);
-    const __m512d dx = _mm512_sub_pd(_mm512_maskz_loadu_pd(valid, p.X + k), vx);
-    const __m512d dy = _mm512_sub_pd(_mm512_maskz_loadu_pd(valid, p.Y + k), vy);
-    const __m512d dz = _mm512_sub_pd(_mm512_maskz_loadu_pd(valid, p.Z + k), vz);
-    const __m512d d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)),
-      _mm512_mul_pd(dz, dz));
-    const unsigned selfLane = static_cast<unsigned>(self - k);
-    const unsigned notSelf = ~(static_cast<unsigned>(selfLane < 8u) << (selfLane & 7u));
-    const __mmask8 keep =
-      static_cast<__mmask8>(_mm512_mask_cmp_pd_mask(valid, d2, vl, _CMP_LT_OQ) & notSelf);
-    _mm512_storeu_pd(d2s + count, _mm512_maskz_compress_pd(keep, d2));
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(slots + count),
-      _mm256_maskz_compress_epi32(keep, _mm256_add_epi32(_mm256_set1_epi32(k), lanes)));
-    count += __builtin_popcount(keep);
-  }
+    const int end = ranges[r].End;
+    for (int k = ranges[r].Begin; k < end; k += 8)
+    {
+      const __mmask8 valid = static_cast<__mmask8>(LanesBefore8[std::min(end - k, 8)]);
+      const __m512d dx = _mm512_sub_pd(_mm512_maskz_loadu_pd(valid, p.X + k), vx);
+      const __m512d dy = _mm512_sub_pd(_mm512_maskz_loadu_pd(valid, p.Y + k), vy);
+      const __m512d dz = _mm512_sub_pd(_mm512_maskz_loadu_pd(valid, p.Z + k), vz);
+      const __m512d d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)),
+        _mm512_mul_pd(dz, dz));
+      const unsigned selfLane = static_cast<unsigned>(self - k);
+      const unsigned notSelf = ~(static_cast<unsigned>(selfLane < 8u) << (selfLane & 7u));
+      const __mmask8 keep =
+        static_cast<__mmask8>(_mm512_mask_cmp_pd_mask(valid, d2, vl, _CMP_LT_OQ) & notSelf);
+      _mm512_storeu_pd(d2s + count, _mm512_maskz_compress_pd(keep, d2));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(slots + count),
+        _mm256_maskz_compress_epi32(keep, _mm256_add_epi32(_mm256_set1_epi32(k), lanes)));
+      count += __builtin_popcount(keep);
+    }
   }
   return count;
-}
-
-__attribute__((target("avx"))) inline __m256d squaredNormAVX(__m256d x, __m256d y, __m256d z)
-{
-  return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(x, x), _mm256_mul_pd(y, y)), _mm256_mul_pd(z, z));
-}
-
-__attribute__((target("avx"))) inline double laneSumAVX(__m256d x)
-{
-  double l[4];
-  _mm256_storeu_pd(l, x);
-  return (l[0] + l[1]) + (l[2] + l[3]);
 }
 
 // The portable kernel's operations, four slots at a time; a, b and f are
@@ -402,13 +405,13 @@ __attribute__((target("avx"))) ConeMoments coneMomentsAVX(const VertexSlots& in,
       second = _mm256_add_pd(second, _mm256_mul_pd(v, q));
     }
   }
-  ConeMoments m;
-  m.Volume6 = laneSumAVX(volume);
-  m.First24[0] = laneSumAVX(fx);
-  m.First24[1] = laneSumAVX(fy);
-  m.First24[2] = laneSumAVX(fz);
-  m.Second120 = laneSumAVX(second);
-  return m;
+  double lanes[5][4];
+  _mm256_storeu_pd(lanes[0], volume);
+  _mm256_storeu_pd(lanes[1], fx);
+  _mm256_storeu_pd(lanes[2], fy);
+  _mm256_storeu_pd(lanes[3], fz);
+  _mm256_storeu_pd(lanes[4], second);
+  return coneMomentsFromLanes(lanes[0], lanes[1], lanes[2], lanes[3], lanes[4]);
 }
 #endif
 
@@ -417,17 +420,22 @@ __attribute__((target("avx"))) ConeMoments coneMomentsAVX(const VertexSlots& in,
 // Constant-initialised to the plain kernels, so that a cell clipped by
 // another file's static initialiser (before the choice below runs) still
 // finds working ones; all give the same bits.
-CellKernels ActiveCellKernels = { signPassPortable, squaredRadiusPortable, planesBeyondPortable,
+namespace
+{
+constexpr CellKernels PortableKernels = { signPassPortable, squaredRadiusPortable, planesBeyondPortable,
   coneMomentsPortable, nearSitesPortable };
+} // namespace
+
+CellKernels ActiveCellKernels = PortableKernels;
 
 void selectCellSimd(CellSimd simd)
 {
-  CellKernels k = { signPassPortable, squaredRadiusPortable, planesBeyondPortable, coneMomentsPortable,
-    nearSitesPortable };
+  CellKernels k = PortableKernels;
   if (simd != CellSimd::Portable)
   {
 #ifdef __SSE2__
-    k = { signPassSSE2, squaredRadiusSSE2, planesBeyondPortable, coneMomentsPortable, nearSitesPortable };
+    k.SignPass = signPassSSE2;
+    k.SquaredRadius = squaredRadiusSSE2;
 #endif
 #ifdef CVT_CONVEXCELL_AVX
     if (simd == CellSimd::Widest && __builtin_cpu_supports("avx"))
