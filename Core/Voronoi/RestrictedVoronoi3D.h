@@ -36,12 +36,14 @@
 // by the rule's error, and the energy must not jump when the path
 // changes.) The
 // triangulation is cheaper where it can be kept or repaired (near
-// convergence; at 2000 sites 4-6 ms against 7-9 ms, BENCHMARKS.md) and
-// dearer where it must be rebuilt (16 ms: every step of an optimisation
-// from random sites). So evaluations clip, and every so often try the
+// convergence; at 2000 sites 4-6 ms against about 6 ms, BENCHMARKS.md)
+// and dearer where it must be rebuilt (17 ms: every step of an
+// optimisation from random sites). So evaluations clip, and try the
 // triangulation (two evaluations: one to bring it up to date, one to see
-// whether it holds): while it is kept or repaired, it stays; when it
-// must be rebuilt, the next 2, 4, ... 64 evaluations clip again. The
+// whether it holds) once the clipped cells' neighbours have settled (at
+// most 1 in 1000 cells changed since the evaluation before): while it is
+// kept or repaired, it stays; when it must be rebuilt, the next 2, 4, ...
+// 64 evaluations clip before the next try. The
 // triangulation is also brought up to date when something needs it (the
 // Hessian, cellPieces(), neighbors()) or when a clip fails in rounding.
 // setNeighborClipping(false) always takes the Delaunay path.
